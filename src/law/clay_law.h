@@ -1,0 +1,225 @@
+// The clay contact law of López Bravo, Tijskens, Herrera Suárez & Ramon
+// ("DEM simulation of clay soil de-compaction by subsoiling"), section 2.1,
+// as plain C++ over plain structs: no LIGGGHTS include, header-only so that
+// the LIGGGHTS adapter can inline it and a LIGGGHTS source tree can compile it.
+//
+// Units are SI throughout: m, s, kg, N, Pa. Overlap delta > 0 means the two
+// bodies interpenetrate. The dimensional corrections to the printed equations
+// (eq. 2 denominator, eq. 5, eq. 6) are derived in docs/contact-model.md.
+#ifndef CLAY_LAW_H
+#define CLAY_LAW_H
+
+#include <cmath>
+
+namespace clay {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Material parameters of one contact pair (type a against type b), as the
+// user gives them. Names in comments are the fix property/global names.
+struct ClayParameters {
+  double youngsA = 0.0;              // E_a, Pa            (youngsModulus)
+  double youngsB = 0.0;              // E_b, Pa            (youngsModulus)
+  double poissonA = 0.0;             // nu_a, -            (poissonsRatio)
+  double poissonB = 0.0;             // nu_b, -            (poissonsRatio)
+  double alphaK = 1.0;               // alpha_k of eqs. 2/4 (clayStiffnessAlpha)
+  double betaK = 1.0;                // beta_k of eq. 2     (clayStiffnessBeta)
+  double gammaK = 1.0;               // gamma_k of eq. 2    (clayStiffnessGamma)
+  double dampingRatio = 0.0;         // beta of eq. 5, -   (clayDampingRatio)
+  double friction = 0.0;             // mu = tan(phi_mu)   (coefficientFriction)
+  double cohesion = 0.0;             // c of eq. 6, Pa     (clayCohesion)
+  double cohesionK3 = 1.0;           // k3 of eq. 6, -     (clayCohesionK3)
+  double cohesionK4 = 1.0;           // k4 of eq. 6, -     (clayCohesionK4)
+  double elasticLimit = 0.5;         // eps_e = delta/D_eq (clayElasticLimit)
+  double plasticStiffnessRatio = 0.5; // k_p/k_n, -        (clayPlasticStiffnessRatio)
+  double breakageLimit = 0.0;        // eps_b = delta/D_eq (clayBreakageLimit)
+};
+
+// Radius-independent coefficients of a type pair, computed once per run.
+struct PairCoefficients {
+  double stiffnessModulus = 0.0; // E_ab (1+a)/(b(1+nu)+g(1-a nu)), Pa: kn = this * A_int / D_eq
+  double shearRatio = 0.0;       // ks/kn of eq. 4, -
+  double sqrtShearRatio = 0.0;   // sqrt(ks/kn), so eta_s = eta_n sqrt(ks/kn) (eq. 5)
+  double dampingRatio = 0.0;     // beta of eq. 5
+  double friction = 0.0;         // mu
+  double cohesionStress = 0.0;   // c (tan phi_mu)^k4 / k3, Pa (eq. 6)
+  double elasticLimit = 0.0;     // eps_e
+  double plasticStiffnessRatio = 0.0;
+  double breakageLimit = 0.0;    // eps_b
+};
+
+// Constants of one contact, from the pair coefficients and the geometry.
+struct ContactConstants {
+  double kn = 0.0;            // normal spring, N/m (eq. 2)
+  double ks = 0.0;            // shear spring, N/m (eq. 4)
+  double kp = 0.0;            // plastic loading stiffness, N/m
+  double kc = 0.0;            // cohesion stiffness dF_coh/d delta, N/m (eq. 6)
+  double etaN = 0.0;          // normal damping, N s/m (eq. 5)
+  double etaS = 0.0;          // shear damping, N s/m (eq. 5)
+  double friction = 0.0;      // mu
+  double elasticOverlap = 0.0; // delta_e = eps_e D_eq, m
+  double breakageOverlap = 0.0; // delta_b = eps_b D_eq, m
+};
+
+// Bond state of a contact. Stored as a double in the engine's history.
+enum BondState { kUnbonded = 0, kBonded = 1, kBroken = 2 };
+
+// What a contact remembers between time steps (normal part).
+struct NormalHistory {
+  double plasticOverlap = 0.0; // delta_p: overlap at which the elastic repulsion vanishes, m
+  double bondState = kUnbonded;
+};
+
+// Result of one normal-force evaluation; all forces in N, positive = repulsive.
+struct NormalForce {
+  double total = 0.0;     // F_n = F_rep - F_coh + F_damp: what acts on the bodies
+  double repulsive = 0.0; // elastic-plastic repulsion F_rep >= 0
+  double cohesive = 0.0;  // attraction F_coh >= 0 (eq. 6)
+  double damping = 0.0;   // eta_n * approach rate (eq. 1)
+};
+
+// Equivalent Young's modulus of two elastic segments of equal length in series, Pa.
+inline double equivalentYoungs(double ea, double eb) { return 2.0 * ea * eb / (ea + eb); }
+
+// Radius-independent coefficients of a pair. Assumes validated parameters
+// (see validateParameters in clay_parameters.h).
+inline PairCoefficients pairCoefficients(const ClayParameters &p) {
+  PairCoefficients c;
+  const double e = equivalentYoungs(p.youngsA, p.youngsB);
+  const double nu = 0.5 * (p.poissonA + p.poissonB);
+  // Eq. 2, with Hentz et al. (2004)'s denominator b(1+nu)+g(1-a nu); the
+  // paper prints g(1-a), which does not follow from Hentz's relations.
+  c.stiffnessModulus = e * (1.0 + p.alphaK) / (p.betaK * (1.0 + nu) + p.gammaK * (1.0 - p.alphaK * nu));
+  c.shearRatio = (1.0 - p.alphaK * nu) / (1.0 + nu); // eq. 4
+  c.sqrtShearRatio = std::sqrt(c.shearRatio);
+  c.dampingRatio = p.dampingRatio;
+  c.friction = p.friction;
+  // Eq. 6: c (tan phi_mu)^k4 / k3 multiplies a contact area (see contactConstants).
+  c.cohesionStress = p.cohesion * std::pow(p.friction, p.cohesionK4) / p.cohesionK3;
+  c.elasticLimit = p.elasticLimit;
+  c.plasticStiffnessRatio = p.plasticStiffnessRatio;
+  c.breakageLimit = p.breakageLimit;
+  return c;
+}
+
+// Contact constants for spheres of radii ra, rb (m), or a sphere of radius ra
+// on a flat wall when rb <= 0, with effective mass meff (kg).
+//   Sphere-sphere: D_eq = ra + rb, A_int = pi min(ra,rb)^2, R* = ra rb/(ra+rb).
+//   Sphere-wall:   D_eq = ra,      A_int = pi ra^2,         R* = ra
+// (the wall is the mirror image of the sphere: same strain, same force).
+inline ContactConstants contactConstants(const PairCoefficients &c, double ra, double rb,
+                                         double meff) {
+  const bool wall = rb <= 0.0;
+  const double dEq = wall ? ra : ra + rb;
+  const double rMin = wall ? ra : (ra < rb ? ra : rb);
+  const double rStar = wall ? ra : ra * rb / (ra + rb);
+  ContactConstants k;
+  k.kn = c.stiffnessModulus * kPi * rMin * rMin / dEq; // eq. 2, N/m
+  k.ks = c.shearRatio * k.kn;                          // eq. 4, N/m
+  k.kp = c.plasticStiffnessRatio * k.kn;
+  // Eq. 6 made dimensionally consistent: F_coh = c (tan phi)^k4/k3 * A_c(delta),
+  // A_c = 2 pi R* delta the geometric contact area of the overlapping spheres.
+  k.kc = 2.0 * kPi * rStar * c.cohesionStress;
+  // Eq. 5 made dimensionally consistent: eta = 2 beta sqrt(m_eff k).
+  k.etaN = 2.0 * c.dampingRatio * std::sqrt(meff * k.kn);
+  k.etaS = k.etaN * c.sqrtShearRatio;
+  k.friction = c.friction;
+  k.elasticOverlap = c.elasticLimit * dEq;
+  k.breakageOverlap = c.breakageLimit * dEq;
+  return k;
+}
+
+// Normal force for overlap delta (m) and approach rate deltaDot (m/s, > 0 when
+// the bodies approach). Updates the history when updateHistory is true.
+//
+//   Repulsion (eq. 1 spring, elastic-plastic): F_rep = max(kn (delta - delta_p), 0);
+//     loading past delta_e follows the yield line F_y = kn delta_e + kp (delta - delta_e)
+//     and leaves the permanent (plastic) overlap delta_p = delta - F_y/kn.
+//   Cohesion (eq. 6): F_coh = kc delta while the contact is not broken.
+//   A contact bonds when it first yields plastically: F_rep and F_coh then
+//   balance at delta_eq = kn delta_p/(kn - kc) and the contact carries tension
+//   below it; the bond breaks, for good, when delta falls below delta_b.
+//   Damping (eqs. 1 and 5): F_damp = eta_n deltaDot.
+inline NormalForce normalForce(const ContactConstants &k, double delta, double deltaDot,
+                               NormalHistory &h, bool updateHistory = true) {
+  double deltaP = h.plasticOverlap;
+  double state = h.bondState;
+  if (delta > k.elasticOverlap) {
+    const double yieldForce = k.kn * k.elasticOverlap + k.kp * (delta - k.elasticOverlap);
+    if (k.kn * (delta - deltaP) > yieldForce)
+      deltaP = delta - yieldForce / k.kn; // plastic loading moves the permanent overlap
+  }
+  if (state == kUnbonded && deltaP > 0.0 && k.kc > 0.0)
+    state = kBonded;
+  if (state == kBonded && delta < k.breakageOverlap)
+    state = kBroken;
+
+  NormalForce f;
+  const double elastic = k.kn * (delta - deltaP);
+  f.repulsive = elastic > 0.0 ? elastic : 0.0;
+  f.cohesive = (state != kBroken && delta > 0.0) ? k.kc * delta : 0.0;
+  f.damping = k.etaN * deltaDot;
+  f.total = f.repulsive - f.cohesive + f.damping;
+  if (updateHistory) {
+    h.plasticOverlap = deltaP;
+    h.bondState = state;
+  }
+  return f;
+}
+
+// Mohr-Coulomb strength of the contact in shear, N: friction on the repulsive
+// force plus the cohesive term (c A_c (tan phi)^k4/k3 = F_coh) while not broken.
+inline double shearStrength(const ContactConstants &k, const NormalForce &f) {
+  return k.friction * f.repulsive + f.cohesive;
+}
+
+// Incremental shear spring with damping and sliding (eq. 3 and Coulomb).
+//   spring: accumulated tangential displacement (m), history, in/out
+//   en: unit normal; vt: tangential relative velocity (m/s); dt: time step (s)
+//   force: tangential force on body a (N), out. Returns true when sliding.
+inline bool shearForce(const ContactConstants &k, double strength, const double en[3],
+                       const double vt[3], double dt, bool updateHistory, double spring[3],
+                       double force[3]) {
+  double s[3] = {spring[0], spring[1], spring[2]};
+  if (updateHistory) {
+    for (int d = 0; d < 3; ++d)
+      s[d] += vt[d] * dt;
+    // keep the spring in the current tangent plane (the contact rotates)
+    const double sn = s[0] * en[0] + s[1] * en[1] + s[2] * en[2];
+    for (int d = 0; d < 3; ++d)
+      s[d] -= sn * en[d];
+  }
+  const double mag = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+  const double springForce = k.ks * mag;
+  bool sliding = false;
+  if (springForce > strength) {
+    // sliding: the spring is cut back to the strength, no viscous part
+    sliding = true;
+    const double ratio = mag > 0.0 ? strength / springForce : 0.0;
+    for (int d = 0; d < 3; ++d) {
+      s[d] *= ratio;
+      force[d] = -k.ks * s[d];
+    }
+  } else {
+    for (int d = 0; d < 3; ++d)
+      force[d] = -k.ks * s[d] - k.etaS * vt[d];
+  }
+  if (updateHistory)
+    for (int d = 0; d < 3; ++d)
+      spring[d] = s[d];
+  return sliding;
+}
+
+// Overlap at which repulsion and attraction of a bonded contact balance, m.
+inline double equilibriumOverlap(const ContactConstants &k, double plasticOverlap) {
+  return k.kn * plasticOverlap / (k.kn - k.kc);
+}
+
+// Coefficient of restitution of the linear spring-dashpot with damping ratio beta.
+inline double restitutionCoefficient(double beta) {
+  return std::exp(-kPi * beta / std::sqrt(1.0 - beta * beta));
+}
+
+} // namespace clay
+
+#endif

@@ -1,0 +1,125 @@
+// The parameter table of model clay: names, units, ranges and defaults, and
+// the checks that turn bad input into a message naming the parameter, its
+// unit and its valid range. No LIGGGHTS include; the adapter raises the
+// messages as LIGGGHTS errors. docs/contact-model.md lists the same table.
+#ifndef CLAY_PARAMETERS_H
+#define CLAY_PARAMETERS_H
+
+#include "clay_law.h"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace clay {
+
+enum class Layout { PerType, PerTypePair, Scalar };
+
+struct ParameterSpec {
+  const char *name;     // fix property/global name (camelCase, LIGGGHTS style)
+  const char *symbol;   // symbol and equation of the paper
+  const char *unit;     // SI unit, "-" if dimensionless
+  Layout layout;
+  bool required;        // false: 'fallback' is used when the fix is absent
+  double fallback;
+  double lo, hi;        // valid range
+  bool loOpen, hiOpen;  // true: the bound itself is excluded
+};
+
+// clang-format off
+inline const ParameterSpec kParameterSpecs[] = {
+  {"youngsModulus",             "E (eq. 2)",             "Pa", Layout::PerType,     true,  0.0, 0.0, HUGE_VAL, true,  true},
+  {"poissonsRatio",             "nu (eqs. 2, 4)",        "-",  Layout::PerType,     true,  0.0, 0.0, 0.5,      false, true},
+  {"coefficientFriction",       "mu = tan(phi_mu) (Coulomb, eq. 6)", "-", Layout::PerTypePair, true, 0.0, 0.0, HUGE_VAL, false, true},
+  {"clayDampingRatio",          "beta (eq. 5)",          "-",  Layout::PerTypePair, true,  0.0, 0.0, 1.0,      false, true},
+  {"clayCohesion",              "c (eq. 6)",             "Pa", Layout::PerTypePair, true,  0.0, 0.0, HUGE_VAL, false, true},
+  {"clayElasticLimit",          "eps_e = delta/D_eq",    "-",  Layout::PerTypePair, true,  0.0, 0.0, 1.0,      true,  false},
+  {"clayCohesionK3",            "k3 (eq. 6)",            "-",  Layout::PerTypePair, false, 1.0, 0.0, HUGE_VAL, true,  true},
+  {"clayCohesionK4",            "k4 (eq. 6)",            "-",  Layout::PerTypePair, false, 1.0, 0.0, HUGE_VAL, false, true},
+  {"clayPlasticStiffnessRatio", "k_p/k_n",               "-",  Layout::PerTypePair, false, 0.5, 0.0, 1.0,      true,  false},
+  {"clayBreakageLimit",         "eps_b = delta/D_eq",    "-",  Layout::PerTypePair, false, 0.0, 0.0, 1.0,      false, true},
+  {"clayStiffnessAlpha",        "alpha_k (eqs. 2, 4)",   "-",  Layout::Scalar,      false, 1.0, 0.0, HUGE_VAL, false, true},
+  {"clayStiffnessBeta",         "beta_k (eq. 2)",        "-",  Layout::Scalar,      false, 1.0, 0.0, HUGE_VAL, true,  true},
+  {"clayStiffnessGamma",        "gamma_k (eq. 2)",       "-",  Layout::Scalar,      false, 1.0, 0.0, HUGE_VAL, false, true},
+};
+// clang-format on
+
+inline const ParameterSpec *findSpec(const std::string &name) {
+  for (const ParameterSpec &s : kParameterSpecs)
+    if (name == s.name)
+      return &s;
+  return nullptr;
+}
+
+inline std::string formatNumber(double v) {
+  if (std::isinf(v))
+    return v > 0 ? "inf" : "-inf";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+// "[0, 0.5)" style text of the valid range.
+inline std::string rangeText(const ParameterSpec &s) {
+  return std::string(s.loOpen ? "(" : "[") + formatNumber(s.lo) + ", " + formatNumber(s.hi) +
+         (s.hiOpen || std::isinf(s.hi) ? ")" : "]");
+}
+
+inline bool inRange(const ParameterSpec &s, double v) {
+  if (!std::isfinite(v))
+    return false;
+  if (s.loOpen ? !(v > s.lo) : !(v >= s.lo))
+    return false;
+  if (s.hiOpen ? !(v < s.hi) : !(v <= s.hi))
+    return false;
+  return true;
+}
+
+// Empty when fine, else the message to stop the run with. 'where' names the
+// type or type pair ("type 2", "types 1-2").
+inline std::string checkValue(const ParameterSpec &s, double v, const std::string &where) {
+  if (inRange(s, v))
+    return "";
+  return std::string("model clay: ") + s.name + " (" + s.symbol + ", unit " + s.unit +
+         ") = " + formatNumber(v) + " for " + where + " is outside its valid range " +
+         rangeText(s);
+}
+
+inline std::string missingMessage(const ParameterSpec &s) {
+  const char *layout = s.layout == Layout::PerType       ? "peratomtype"
+                       : s.layout == Layout::PerTypePair ? "peratomtypepair"
+                                                         : "scalar";
+  return std::string("model clay: required parameter ") + s.name + " (" + s.symbol + ", unit " +
+         s.unit + ", valid range " + rangeText(s) + ") is missing: define it with 'fix ID all " +
+         "property/global " + s.name + " " + layout + " ...'";
+}
+
+// Checks that involve more than one parameter of a pair; empty when fine.
+inline std::string checkPair(const ClayParameters &p, const std::string &where) {
+  const double nu = 0.5 * (p.poissonA + p.poissonB);
+  if (!(p.alphaK * nu < 1.0))
+    return "model clay: clayStiffnessAlpha * poissonsRatio must be < 1 (eq. 4 gives a shear "
+           "spring ks = kn (1 - alpha_k nu)/(1 + nu) <= 0 otherwise); alpha_k = " +
+           formatNumber(p.alphaK) + ", nu = " + formatNumber(nu) + " for " + where;
+  if (!(p.breakageLimit < p.elasticLimit))
+    return "model clay: clayBreakageLimit (eps_b, unit -) = " + formatNumber(p.breakageLimit) +
+           " for " + where + " must be smaller than clayElasticLimit = " +
+           formatNumber(p.elasticLimit) + " (valid range [0, clayElasticLimit))";
+  if (p.cohesion > 0.0) {
+    // kc/kp for equal spheres (and for a sphere on a wall): attraction must
+    // grow more slowly than plastic repulsion or loaded contacts collapse.
+    const PairCoefficients c = pairCoefficients(p);
+    const double ratio = 2.0 * c.cohesionStress / (c.stiffnessModulus * p.plasticStiffnessRatio);
+    if (!(ratio < 1.0))
+      return "model clay: cohesion too strong for " + where +
+             ": the cohesive stiffness of eq. 6 reaches " + formatNumber(ratio) +
+             " times the plastic stiffness (must be < 1); lower clayCohesion (Pa) or "
+             "coefficientFriction^clayCohesionK4/clayCohesionK3, or raise youngsModulus or "
+             "clayPlasticStiffnessRatio";
+  }
+  return "";
+}
+
+} // namespace clay
+
+#endif

@@ -1,0 +1,125 @@
+// Reads model clay's parameters from 'fix property/global' (LIGGGHTS'
+// convention), checks each against the table in clay_parameters.h and keeps
+// the radius-independent coefficients of every type pair. Translation only:
+// the law itself lives in src/law/.
+#ifndef CLAY_PROPERTY_TABLE_H
+#define CLAY_PROPERTY_TABLE_H
+
+#include "clay_law.h"
+#include "clay_parameters.h"
+
+#include "error.h"
+#include "fix_property_global.h"
+#include "lammps.h"
+#include "modify.h"
+
+#include <string>
+#include <vector>
+
+namespace clay {
+
+class PropertyTable {
+public:
+  // Reads every parameter; stops the run with a LIGGGHTS error on bad input.
+  void read(LAMMPS_NS::LAMMPS *lmp, int ntypes, const char *caller) {
+    ntypes_ = ntypes;
+    std::vector<std::vector<ClayParameters>> params(ntypes + 1,
+                                                    std::vector<ClayParameters>(ntypes + 1));
+    for (const ParameterSpec &spec : kParameterSpecs) {
+      for (int i = 1; i <= ntypes; ++i)
+        for (int j = 1; j <= ntypes; ++j) {
+          ClayParameters &p = params[i][j];
+          if (spec.layout == Layout::PerType) {
+            const double a = value(lmp, spec, i, 0, caller);
+            const double b = value(lmp, spec, j, 0, caller);
+            if (std::string(spec.name) == "youngsModulus") {
+              p.youngsA = a;
+              p.youngsB = b;
+            } else {
+              p.poissonA = a;
+              p.poissonB = b;
+            }
+          } else {
+            assign(p, spec.name, value(lmp, spec, i, j, caller));
+          }
+        }
+    }
+    coefficients_.assign((ntypes + 1) * (ntypes + 1), PairCoefficients());
+    for (int i = 1; i <= ntypes; ++i)
+      for (int j = 1; j <= ntypes; ++j) {
+        const std::string msg = checkPair(params[i][j], where(i, j));
+        if (!msg.empty())
+          lmp->error->all(FLERR, msg.c_str());
+        coefficients_[i * (ntypes + 1) + j] = pairCoefficients(params[i][j]);
+      }
+    anyCohesion_ = false;
+    for (const PairCoefficients &c : coefficients_)
+      anyCohesion_ = anyCohesion_ || c.cohesionStress > 0.0;
+  }
+
+  const PairCoefficients &pair(int i, int j) const { return coefficients_[i * (ntypes_ + 1) + j]; }
+  bool anyCohesion() const { return anyCohesion_; }
+
+private:
+  static std::string where(int i, int j) {
+    if (j == 0)
+      return "type " + std::to_string(i);
+    return "types " + std::to_string(i) + "-" + std::to_string(j);
+  }
+
+  // One value of one parameter (fallback when the fix is absent and optional).
+  double value(LAMMPS_NS::LAMMPS *lmp, const ParameterSpec &spec, int i, int j,
+               const char *caller) {
+    const int n = ntypes_;
+    const char *svm = spec.layout == Layout::PerType       ? "peratomtype"
+                      : spec.layout == Layout::PerTypePair ? "peratomtypepair"
+                                                           : "scalar";
+    const int len1 = spec.layout == Layout::Scalar ? 0 : n;
+    const int len2 = spec.layout == Layout::PerTypePair ? n : 0;
+    auto *fix = static_cast<LAMMPS_NS::FixPropertyGlobal *>(lmp->modify->find_fix_property(
+        spec.name, "property/global", svm, len1, len2, caller, false));
+    if (!fix) {
+      if (spec.required)
+        lmp->error->all(FLERR, missingMessage(spec).c_str());
+      return spec.fallback;
+    }
+    double v = 0.0;
+    std::string at;
+    if (spec.layout == Layout::Scalar) {
+      v = fix->compute_scalar();
+      at = "all types";
+    } else if (spec.layout == Layout::PerType) {
+      v = fix->compute_vector(i - 1);
+      at = where(i, 0);
+    } else {
+      v = fix->compute_array(i - 1, j - 1);
+      at = where(i, j);
+    }
+    const std::string msg = checkValue(spec, v, at);
+    if (!msg.empty())
+      lmp->error->all(FLERR, msg.c_str());
+    return v;
+  }
+
+  static void assign(ClayParameters &p, const std::string &name, double v) {
+    if (name == "coefficientFriction") p.friction = v;
+    else if (name == "clayDampingRatio") p.dampingRatio = v;
+    else if (name == "clayCohesion") p.cohesion = v;
+    else if (name == "clayElasticLimit") p.elasticLimit = v;
+    else if (name == "clayCohesionK3") p.cohesionK3 = v;
+    else if (name == "clayCohesionK4") p.cohesionK4 = v;
+    else if (name == "clayPlasticStiffnessRatio") p.plasticStiffnessRatio = v;
+    else if (name == "clayBreakageLimit") p.breakageLimit = v;
+    else if (name == "clayStiffnessAlpha") p.alphaK = v;
+    else if (name == "clayStiffnessBeta") p.betaK = v;
+    else if (name == "clayStiffnessGamma") p.gammaK = v;
+  }
+
+  int ntypes_ = 0;
+  bool anyCohesion_ = false;
+  std::vector<PairCoefficients> coefficients_;
+};
+
+} // namespace clay
+
+#endif

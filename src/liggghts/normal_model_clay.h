@@ -1,0 +1,116 @@
+/* LIGGGHTS-Clay: 'model clay', the normal part of the clay contact law of
+   López Bravo et al. (section 2.1) for pair gran and fix wall/gran.
+   This file only translates between LIGGGHTS and the pure law in
+   src/law/clay_law.h; see docs/contact-model.md for the equations.
+   Follows LIGGGHTS' model-header convention, so it can also be dropped into
+   a LIGGGHTS source tree (with clay_law.h, clay_parameters.h and
+   clay_property_table.h). */
+#ifdef NORMAL_MODEL
+NORMAL_MODEL(CLAY, clay, 20)
+#else
+#ifndef NORMAL_MODEL_CLAY_H_
+#define NORMAL_MODEL_CLAY_H_
+
+#include "atom.h"
+#include "contact_models.h"
+#include "error.h"
+#include "force.h"
+#include "normal_model_base.h"
+#include "update.h"
+
+#include "clay_law.h"
+#include "clay_property_table.h"
+
+namespace LIGGGHTS {
+namespace ContactModels {
+
+template <> class NormalModel<CLAY> : public NormalModelBase {
+public:
+  NormalModel(LAMMPS *lmp, IContactHistorySetup *hsetup, class ContactModelBase *c)
+      : NormalModelBase(lmp, hsetup, c), cmb_(c) {
+    // history: plastic overlap and bond state persist; the two forces are
+    // this step's values, handed to 'tangential clay' (newton flag 0: symmetric)
+    historyOffset_ = hsetup->add_history_value("clayPlasticOverlap", "0");
+    hsetup->add_history_value("clayBondState", "0");
+    hsetup->add_history_value("clayRepulsiveForce", "0");
+    hsetup->add_history_value("clayCohesiveForce", "0");
+    c->add_history_offset("clay_normal", historyOffset_);
+  }
+
+  inline void registerSettings(Settings &) {}
+  inline void postSettings(IContactHistorySetup *, ContactModelBase *) {}
+
+  inline void connectToProperties(PropertyRegistry &registry) {
+    table_.read(lmp, registry.max_type(), "model clay");
+    if (force->cg_active())
+      error->cg(FLERR, "model clay");
+  }
+
+  inline double stressStrainExponent() { return 1.0; }
+
+  inline void surfacesIntersect(SurfacesIntersectData &sidata, ForceData &i_forces,
+                                ForceData &j_forces) {
+    if (sidata.contact_flags)
+      *sidata.contact_flags |= CONTACT_NORMAL_MODEL;
+    const clay::PairCoefficients &pc = table_.pair(sidata.itype, sidata.jtype);
+    const double rb = sidata.is_wall ? 0.0 : sidata.radj;
+    const clay::ContactConstants k = clay::contactConstants(pc, sidata.radi, rb, sidata.meff);
+
+    double *const hist = &sidata.contact_history[historyOffset_];
+    clay::NormalHistory h;
+    h.plasticOverlap = hist[0];
+    h.bondState = hist[1];
+    const bool updateHistory = sidata.computeflag && sidata.shearupdate;
+    // LIGGGHTS' vn < 0 when approaching; the law's deltaDot > 0 when approaching
+    const clay::NormalForce f = clay::normalForce(k, sidata.deltan, -sidata.vn, h, updateHistory);
+    if (updateHistory) {
+      hist[0] = h.plasticOverlap;
+      hist[1] = h.bondState;
+    }
+    hist[2] = f.repulsive;
+    hist[3] = f.cohesive;
+
+    sidata.Fn = f.total;
+    sidata.kn = k.kn;
+    sidata.kt = k.ks;
+    sidata.gamman = k.etaN;
+    sidata.gammat = k.etaS;
+
+    if (sidata.is_wall) {
+      const double fn = f.total * sidata.area_ratio;
+      i_forces.delta_F[0] = fn * sidata.en[0];
+      i_forces.delta_F[1] = fn * sidata.en[1];
+      i_forces.delta_F[2] = fn * sidata.en[2];
+    } else {
+      i_forces.delta_F[0] = f.total * sidata.en[0];
+      i_forces.delta_F[1] = f.total * sidata.en[1];
+      i_forces.delta_F[2] = f.total * sidata.en[2];
+      j_forces.delta_F[0] = -i_forces.delta_F[0];
+      j_forces.delta_F[1] = -i_forces.delta_F[1];
+      j_forces.delta_F[2] = -i_forces.delta_F[2];
+    }
+  }
+
+  // The bodies no longer overlap: the attraction of eq. 6 is zero at touching,
+  // so a bond cannot hold beyond it; the contact ends (a new one starts fresh).
+  inline void surfacesClose(SurfacesCloseData &scdata, ForceData &, ForceData &) {
+    if (scdata.contact_flags)
+      *scdata.contact_flags &= ~CONTACT_NORMAL_MODEL;
+    double *const hist = &scdata.contact_history[historyOffset_];
+    hist[0] = hist[1] = hist[2] = hist[3] = 0.0;
+  }
+
+  void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
+  void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
+
+protected:
+  ContactModelBase *cmb_;
+  clay::PropertyTable table_;
+  int historyOffset_ = -1;
+};
+
+} // namespace ContactModels
+} // namespace LIGGGHTS
+
+#endif // NORMAL_MODEL_CLAY_H_
+#endif

@@ -1,0 +1,118 @@
+/* LIGGGHTS-Clay: 'tangential clay', the shear part of the clay law (eqs. 3-5)
+   with a Mohr-Coulomb limit at the contact: friction on the repulsive force
+   plus the cohesive term of eq. 6 while the bond holds. LIGGGHTS' own
+   'tangential history' limits by coeffFrict*|Fn| of the net normal force,
+   which is near zero for a bonded contact at equilibrium; hence this model.
+   Translation only: the law is clay::shearForce in src/law/clay_law.h. */
+#ifdef TANGENTIAL_MODEL
+TANGENTIAL_MODEL(TANGENTIAL_CLAY, clay, 20)
+#else
+#ifndef TANGENTIAL_MODEL_CLAY_H_
+#define TANGENTIAL_MODEL_CLAY_H_
+
+#include "contact_models.h"
+#include "error.h"
+#include "tangential_model_base.h"
+#include "update.h"
+
+#include "clay_law.h"
+
+namespace LIGGGHTS {
+namespace ContactModels {
+
+template <> class TangentialModel<TANGENTIAL_CLAY> : public TangentialModelBase {
+public:
+  TangentialModel(LAMMPS *lmp, IContactHistorySetup *hsetup, class ContactModelBase *c)
+      : TangentialModelBase(lmp, hsetup, c) {
+    // the shear spring flips sign when i and j swap (newton flag 1)
+    springOffset_ = hsetup->add_history_value("clayShearX", "1");
+    hsetup->add_history_value("clayShearY", "1");
+    hsetup->add_history_value("clayShearZ", "1");
+  }
+
+  inline void registerSettings(Settings &) {}
+
+  inline void postSettings(IContactHistorySetup *, ContactModelBase *cmb) {
+    normalOffset_ = cmb->get_history_offset("clay_normal");
+    if (normalOffset_ < 0)
+      error->all(FLERR, "tangential clay needs 'model clay' as its normal model");
+  }
+
+  inline void connectToProperties(PropertyRegistry &registry) {
+    // coefficientFriction is read and checked by model clay; connect for the
+    // per-pair value (same fix, LIGGGHTS' own reader).
+    registry.registerProperty("coeffFrict", &MODEL_PARAMS::createCoeffFrict);
+    registry.connect("coeffFrict", coeffFrict_, "tangential_model clay");
+  }
+
+  inline void surfacesIntersect(const SurfacesIntersectData &sidata, ForceData &i_forces,
+                                ForceData &j_forces) {
+    if (sidata.contact_flags)
+      *sidata.contact_flags |= CONTACT_TANGENTIAL_MODEL;
+    double *const spring = &sidata.contact_history[springOffset_];
+    const double *const normal = &sidata.contact_history[normalOffset_];
+
+    clay::ContactConstants k;
+    k.ks = sidata.kt;
+    k.etaS = sidata.gammat;
+    k.friction = coeffFrict_[sidata.itype][sidata.jtype];
+    clay::NormalForce nf;
+    nf.repulsive = normal[2];
+    nf.cohesive = normal[3];
+    const double strength = clay::shearStrength(k, nf);
+
+    const double vt[3] = {sidata.vtr1, sidata.vtr2, sidata.vtr3};
+    double ft[3];
+    const bool updateHistory = sidata.computeflag && sidata.shearupdate;
+    clay::shearForce(k, strength, sidata.en, vt, update->dt, updateHistory, spring, ft);
+
+    // torque from the tangential force at the contact point (as tangential history)
+    const double *en = sidata.en;
+    const double tor1 = en[1] * ft[2] - en[2] * ft[1];
+    const double tor2 = en[2] * ft[0] - en[0] * ft[2];
+    const double tor3 = en[0] * ft[1] - en[1] * ft[0];
+    if (sidata.is_wall) {
+      const double a = sidata.area_ratio;
+      i_forces.delta_F[0] += ft[0] * a;
+      i_forces.delta_F[1] += ft[1] * a;
+      i_forces.delta_F[2] += ft[2] * a;
+      i_forces.delta_torque[0] += -sidata.cri * tor1 * a;
+      i_forces.delta_torque[1] += -sidata.cri * tor2 * a;
+      i_forces.delta_torque[2] += -sidata.cri * tor3 * a;
+    } else {
+      i_forces.delta_F[0] += ft[0];
+      i_forces.delta_F[1] += ft[1];
+      i_forces.delta_F[2] += ft[2];
+      i_forces.delta_torque[0] += -sidata.cri * tor1;
+      i_forces.delta_torque[1] += -sidata.cri * tor2;
+      i_forces.delta_torque[2] += -sidata.cri * tor3;
+      j_forces.delta_F[0] -= ft[0];
+      j_forces.delta_F[1] -= ft[1];
+      j_forces.delta_F[2] -= ft[2];
+      j_forces.delta_torque[0] += -sidata.crj * tor1;
+      j_forces.delta_torque[1] += -sidata.crj * tor2;
+      j_forces.delta_torque[2] += -sidata.crj * tor3;
+    }
+  }
+
+  inline void surfacesClose(SurfacesCloseData &scdata, ForceData &, ForceData &) {
+    if (scdata.contact_flags)
+      *scdata.contact_flags &= ~CONTACT_TANGENTIAL_MODEL;
+    double *const spring = &scdata.contact_history[springOffset_];
+    spring[0] = spring[1] = spring[2] = 0.0;
+  }
+
+  inline void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
+  inline void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
+
+private:
+  double **coeffFrict_ = nullptr;
+  int springOffset_ = -1;
+  int normalOffset_ = -1;
+};
+
+} // namespace ContactModels
+} // namespace LIGGGHTS
+
+#endif // TANGENTIAL_MODEL_CLAY_H_
+#endif
