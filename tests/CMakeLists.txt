@@ -1,0 +1,18 @@
+include(GoogleTest)
+
+# --- tier 1: the pure law and the soil tool, without the engine
+add_executable(test_clay_law law/test_clay_law.cpp law/test_clay_parameters.cpp)
+target_link_libraries(test_clay_law PRIVATE clay_law GTest::gtest_main)
+target_compile_options(test_clay_law PRIVATE ${CLAY_WARNINGS})
+gtest_discover_tests(test_clay_law TEST_PREFIX "law.")
+
+add_executable(test_soil soil/test_soil_regressions.cpp)
+target_link_libraries(test_soil PRIVATE clay_soil GTest::gtest_main)
+target_compile_options(test_soil PRIVATE ${CLAY_WARNINGS})
+gtest_discover_tests(test_soil TEST_PREFIX "soil.")
+
+set(PY /usr/bin/python3)
+add_test(NAME soil.cli COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/soil/test_clay_soil_cli.py
+                               $<TARGET_FILE:clay-soil>)
+add_test(NAME soil.committed_states_are_current
+         COMMAND ${CMAKE_SOURCE_DIR}/scripts/make-soil-states.sh --check $<TARGET_FILE:clay-soil>)

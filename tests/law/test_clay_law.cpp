@@ -1,0 +1,294 @@
+// Tier 1: the pure clay law against analytic values (docs/contact-model.md).
+#include "clay_law.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace clay;
+
+namespace {
+
+ClayParameters soil() {
+  ClayParameters p;
+  p.youngsA = p.youngsB = 50e6;
+  p.poissonA = p.poissonB = 0.3;
+  p.dampingRatio = 0.0;
+  p.friction = 0.5;
+  p.cohesion = 0.0;
+  p.elasticLimit = 0.5;
+  return p;
+}
+
+// Drives the law along a list of overlaps (quasi-static: deltaDot = 0).
+NormalForce at(const ContactConstants &k, NormalHistory &h, double delta) {
+  return normalForce(k, delta, 0.0, h);
+}
+
+} // namespace
+
+TEST(Stiffness, Eq2WithHentzDenominator) {
+  ClayParameters p = soil();
+  p.alphaK = 2.0;
+  p.betaK = 1.5;
+  p.gammaK = 0.8;
+  const PairCoefficients c = pairCoefficients(p);
+  const double r = 0.004;
+  const ContactConstants k = contactConstants(c, r, r, 1e-3);
+  // kn = E A/D (1+a)/(b(1+nu)+g(1-a nu)), A = pi r^2, D = 2r
+  const double expected = 50e6 * M_PI * r * r / (2 * r) * 3.0 / (1.5 * 1.3 + 0.8 * (1 - 0.6));
+  EXPECT_NEAR(k.kn, expected, 1e-9 * expected);
+  // the paper's printed denominator b(1+nu)+g(1-a) would give a different value
+  const double printed = 50e6 * M_PI * r * r / (2 * r) * 3.0 / (1.5 * 1.3 + 0.8 * (1 - 2.0));
+  EXPECT_GT(std::fabs(k.kn - printed), 0.1 * expected);
+}
+
+TEST(Stiffness, DefaultFitParametersGiveBarStiffness) {
+  const ContactConstants k = contactConstants(pairCoefficients(soil()), 0.005, 0.005, 1e-3);
+  EXPECT_NEAR(k.kn, 50e6 * M_PI * 0.005 * 0.005 / 0.01, 1e-6);
+}
+
+TEST(Stiffness, Eq4ShearRatio) {
+  ClayParameters p = soil();
+  p.alphaK = 2.0;
+  const ContactConstants k = contactConstants(pairCoefficients(p), 0.003, 0.005, 1e-3);
+  EXPECT_NEAR(k.ks / k.kn, (1 - 2.0 * 0.3) / 1.3, 1e-12);
+}
+
+TEST(Stiffness, UnequalSpheresAndWall) {
+  const PairCoefficients c = pairCoefficients(soil());
+  const ContactConstants pair = contactConstants(c, 0.002, 0.006, 1e-3);
+  EXPECT_NEAR(pair.kn, 50e6 * M_PI * 0.002 * 0.002 / 0.008, 1e-6);
+  EXPECT_NEAR(pair.elasticOverlap, 0.5 * 0.008, 1e-15);
+  // a sphere on a wall is the sphere against its mirror image: kn(wall) delta
+  // equals kn(mirror pair) * 2 delta
+  const ContactConstants wall = contactConstants(c, 0.004, 0.0, 1e-3);
+  const ContactConstants mirror = contactConstants(c, 0.004, 0.004, 1e-3);
+  EXPECT_NEAR(wall.kn * 1e-5, mirror.kn * 2e-5, 1e-12);
+}
+
+TEST(Stiffness, HarmonicEquivalentModulus) {
+  ClayParameters p = soil();
+  p.youngsA = 20e6;
+  p.youngsB = 60e6;
+  const PairCoefficients c = pairCoefficients(p);
+  EXPECT_NEAR(c.stiffnessModulus, 30e6, 1e-3); // 2 E_a E_b/(E_a+E_b)
+}
+
+TEST(Damping, Eq5DimensionallyConsistent) {
+  ClayParameters p = soil();
+  p.dampingRatio = 0.3;
+  const double meff = 2e-4;
+  const ContactConstants k = contactConstants(pairCoefficients(p), 0.004, 0.004, meff);
+  EXPECT_NEAR(k.etaN, 2 * 0.3 * std::sqrt(meff * k.kn), 1e-12);
+  EXPECT_NEAR(k.etaS, 2 * 0.3 * std::sqrt(meff * k.ks), 1e-12);
+  NormalHistory h;
+  const NormalForce f = normalForce(k, 1e-6, 0.2, h);
+  EXPECT_NEAR(f.damping, k.etaN * 0.2, 1e-12);
+  EXPECT_NEAR(f.total, k.kn * 1e-6 + k.etaN * 0.2, 1e-9);
+}
+
+TEST(Damping, RestitutionOfLinearSpringDashpot) {
+  // integrate a head-on collision with the law and compare with exp(-pi b/sqrt(1-b^2))
+  for (double beta : {0.05, 0.2, 0.5}) {
+    ClayParameters p = soil();
+    p.dampingRatio = beta;
+    const double meff = 1e-3;
+    const ContactConstants k = contactConstants(pairCoefficients(p), 0.005, 0.005, meff);
+    NormalHistory h;
+    const double v0 = 1.0;
+    double delta = 0, rate = v0; // rate = d delta/dt
+    const double dt = 2e-3 * std::sqrt(meff / k.kn);
+    while (delta >= 0) {
+      const NormalForce f = normalForce(k, delta, rate, h);
+      rate -= f.total / meff * dt;
+      delta += rate * dt;
+    }
+    EXPECT_NEAR(-rate / v0, restitutionCoefficient(beta), 5e-3) << "beta " << beta;
+  }
+}
+
+TEST(Normal, ElasticLoadingUnloadingRetraces) {
+  const ContactConstants k = contactConstants(pairCoefficients(soil()), 0.005, 0.005, 1e-3);
+  NormalHistory h;
+  for (double d : {1e-5, 4e-5, 2e-5, 4e-5, 1e-6}) {
+    EXPECT_NEAR(at(k, h, d).total, k.kn * d, 1e-9);
+    EXPECT_EQ(h.plasticOverlap, 0.0);
+  }
+}
+
+TEST(Normal, PlasticLoadingLeavesPermanentOverlap) {
+  ClayParameters p = soil();
+  p.elasticLimit = 0.001; // delta_e = 1e-5 m for D_eq = 0.01 m
+  p.plasticStiffnessRatio = 0.25;
+  const ContactConstants k = contactConstants(pairCoefficients(p), 0.005, 0.005, 1e-3);
+  NormalHistory h;
+  const double de = 1e-5;
+  EXPECT_NEAR(at(k, h, de).total, k.kn * de, 1e-9); // at the limit: still elastic
+  EXPECT_EQ(h.plasticOverlap, 0.0);
+  const double d = 3e-5;
+  const double fy = k.kn * de + k.kp * (d - de); // yield line
+  EXPECT_NEAR(at(k, h, d).total, fy, 1e-9);
+  EXPECT_NEAR(h.plasticOverlap, (d - de) * (1 - 0.25), 1e-15);
+  // unloading is elastic with kn from the permanent overlap
+  const double dp = h.plasticOverlap;
+  EXPECT_NEAR(at(k, h, 2e-5).total, k.kn * (2e-5 - dp), 1e-9);
+  EXPECT_NEAR(at(k, h, dp * 0.5).total, 0.0, 1e-12); // no cohesion: no tension
+  // reloading retraces the unloading line up to the yield line
+  EXPECT_NEAR(at(k, h, 2.5e-5).total, k.kn * (2.5e-5 - dp), 1e-9);
+  EXPECT_NEAR(h.plasticOverlap, dp, 1e-18);
+}
+
+TEST(Normal, ReducesToLinearSpringDashpotWithoutCohesion) {
+  ClayParameters p = soil();
+  p.dampingRatio = 0.1;
+  const ContactConstants k = contactConstants(pairCoefficients(p), 0.005, 0.005, 1e-3);
+  NormalHistory h;
+  const NormalForce f = normalForce(k, 1e-3, -0.3, h);
+  EXPECT_NEAR(f.total, k.kn * 1e-3 - k.etaN * 0.3, 1e-9);
+  EXPECT_EQ(f.cohesive, 0.0);
+  EXPECT_EQ(h.bondState, kUnbonded);
+}
+
+class Cohesive : public ::testing::Test {
+protected:
+  void SetUp() override {
+    p = soil();
+    p.cohesion = 100e3;
+    p.cohesionK3 = 0.01;
+    p.cohesionK4 = 1.0;
+    p.elasticLimit = 0.001;
+    p.plasticStiffnessRatio = 0.5;
+    p.breakageLimit = 0.0002;
+    k = contactConstants(pairCoefficients(p), 0.005, 0.005, 1e-3);
+  }
+  ClayParameters p;
+  ContactConstants k;
+};
+
+TEST_F(Cohesive, Eq6ConsistentForm) {
+  // F_coh = c (tan phi)^k4 / k3 * 2 pi R* delta; R* = 2.5 mm
+  const double kc = 100e3 * 0.5 / 0.01 * 2 * M_PI * 0.0025;
+  EXPECT_NEAR(k.kc, kc, 1e-9 * kc);
+  NormalHistory h;
+  const NormalForce f = at(k, h, 5e-6);
+  EXPECT_NEAR(f.cohesive, kc * 5e-6, 1e-12);
+  EXPECT_NEAR(f.total, (k.kn - kc) * 5e-6, 1e-9);
+}
+
+TEST_F(Cohesive, CohesionGrowsWithOverlap) {
+  NormalHistory h;
+  double last = 0;
+  for (double d : {1e-6, 5e-6, 1e-5, 2e-5, 4e-5}) {
+    const double c = at(k, h, d).cohesive;
+    EXPECT_GT(c, last);
+    last = c;
+  }
+}
+
+TEST_F(Cohesive, BondFormsAtYieldAndCarriesTension) {
+  NormalHistory h;
+  at(k, h, 0.5e-5);
+  EXPECT_EQ(h.bondState, kUnbonded); // elastic: no bond yet
+  at(k, h, 4e-5);
+  EXPECT_EQ(h.bondState, kBonded);
+  const double dp = h.plasticOverlap;
+  ASSERT_GT(dp, 0.0);
+  const double deq = equilibriumOverlap(k, dp);
+  EXPECT_NEAR(at(k, h, deq).total, 0.0, 1e-9); // repulsion and attraction balance
+  EXPECT_GT(deq, dp);
+  const NormalForce t = at(k, h, dp);          // below equilibrium: tension
+  EXPECT_LT(t.total, 0.0);
+  EXPECT_NEAR(t.total, -k.kc * dp, 1e-12);
+  EXPECT_EQ(h.bondState, kBonded);
+}
+
+TEST_F(Cohesive, BreakageIsIrreversible) {
+  NormalHistory h;
+  at(k, h, 4e-5);
+  const double dp = h.plasticOverlap;
+  const double db = k.breakageOverlap; // 0.0002 * 0.01 m
+  EXPECT_LT(at(k, h, db * 1.01).total, 0.0);
+  EXPECT_EQ(h.bondState, kBonded);
+  const NormalForce broken = at(k, h, db * 0.99);
+  EXPECT_EQ(h.bondState, kBroken);
+  EXPECT_EQ(broken.total, 0.0); // repulsive only, and below delta_p: nothing
+  // re-compressed, even past the elastic limit: repulsion and friction only
+  const NormalForce again = at(k, h, 6e-5);
+  EXPECT_EQ(h.bondState, kBroken);
+  EXPECT_EQ(again.cohesive, 0.0);
+  EXPECT_GT(again.total, 0.0);
+  EXPECT_GT(h.plasticOverlap, dp);
+  EXPECT_NEAR(shearStrength(k, again), k.friction * again.repulsive, 1e-12);
+}
+
+TEST_F(Cohesive, ShearStrengthIsMohrCoulomb) {
+  NormalHistory h;
+  const NormalForce f = at(k, h, 4e-5);
+  EXPECT_NEAR(shearStrength(k, f), 0.5 * f.repulsive + f.cohesive, 1e-12);
+  // at equilibrium the net normal force is zero, the bond still resists shear
+  const double deq = equilibriumOverlap(k, h.plasticOverlap);
+  const NormalForce e = at(k, h, deq);
+  EXPECT_NEAR(e.total, 0.0, 1e-9);
+  EXPECT_GT(shearStrength(k, e), 0.0);
+}
+
+TEST(Shear, SpringThenCoulombSliding) {
+  const ContactConstants k = contactConstants(pairCoefficients(soil()), 0.005, 0.005, 1e-3);
+  const double en[3] = {1, 0, 0};
+  const double vt[3] = {0, 1e-3, 0};
+  double spring[3] = {0, 0, 0}, f[3];
+  const double dt = 1e-5;
+  const double strength = 0.5 * 10.0; // mu F_rep with F_rep = 10 N
+  bool sliding = shearForce(k, strength, en, vt, dt, true, spring, f);
+  EXPECT_FALSE(sliding);
+  EXPECT_NEAR(f[1], -k.ks * 1e-8, 1e-12); // eq. 3, no damping (beta 0)
+  for (int i = 0; i < 100000 && !sliding; ++i)
+    sliding = shearForce(k, strength, en, vt, dt, true, spring, f);
+  EXPECT_TRUE(sliding);
+  EXPECT_NEAR(std::fabs(f[1]), strength, 1e-9);
+  EXPECT_NEAR(k.ks * std::fabs(spring[1]), strength, 1e-9); // spring cut back
+}
+
+TEST(Shear, SpringRotatesIntoTangentPlane) {
+  const ContactConstants k = contactConstants(pairCoefficients(soil()), 0.005, 0.005, 1e-3);
+  const double en[3] = {0, 0, 1};
+  const double vt[3] = {0, 0, 0};
+  double spring[3] = {1e-6, 0, 1e-6}, f[3];
+  shearForce(k, 1e9, en, vt, 1e-5, true, spring, f);
+  EXPECT_EQ(spring[2], 0.0);
+  EXPECT_NEAR(spring[0], 1e-6, 1e-18);
+}
+
+TEST(Symmetry, SwappingBodiesGivesEqualAndOpposite) {
+  ClayParameters p = soil();
+  p.youngsA = 30e6;
+  p.youngsB = 80e6;
+  p.poissonA = 0.2;
+  p.poissonB = 0.4;
+  p.cohesion = 50e3;
+  p.cohesionK3 = 0.02;
+  p.elasticLimit = 0.002;
+  ClayParameters q = p;
+  std::swap(q.youngsA, q.youngsB);
+  std::swap(q.poissonA, q.poissonB);
+  const ContactConstants kab = contactConstants(pairCoefficients(p), 0.003, 0.006, 1e-3);
+  const ContactConstants kba = contactConstants(pairCoefficients(q), 0.006, 0.003, 1e-3);
+  EXPECT_DOUBLE_EQ(kab.kn, kba.kn);
+  EXPECT_DOUBLE_EQ(kab.kc, kba.kc);
+  EXPECT_DOUBLE_EQ(kab.etaN, kba.etaN);
+  NormalHistory ha, hb;
+  for (double d : {1e-5, 5e-5, 2e-5, 1e-5}) {
+    EXPECT_DOUBLE_EQ(at(kab, ha, d).total, at(kba, hb, d).total);
+  }
+  // shear: the spring of b on a is minus that of a on b
+  const double en[3] = {1, 0, 0}, enB[3] = {-1, 0, 0};
+  const double vt[3] = {0, 2e-3, 1e-3}, vtB[3] = {0, -2e-3, -1e-3};
+  double sa[3] = {0, 0, 0}, sb[3] = {0, 0, 0}, fa[3], fb[3];
+  for (int i = 0; i < 10; ++i) {
+    shearForce(kab, 1.0, en, vt, 1e-5, true, sa, fa);
+    shearForce(kba, 1.0, enB, vtB, 1e-5, true, sb, fb);
+  }
+  for (int d = 0; d < 3; ++d)
+    EXPECT_DOUBLE_EQ(fa[d], -fb[d]);
+}
