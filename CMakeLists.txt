@@ -44,5 +44,10 @@ add_executable(liggghts-clay src/liggghts/main.cpp $<TARGET_OBJECTS:clay_liggght
 target_link_libraries(liggghts-clay PRIVATE clay_liggghts ${LIGGGHTS_LIBRARY} MPI::MPI_CXX)
 target_compile_options(liggghts-clay PRIVATE ${CLAY_WARNINGS})
 
+# --- the law along a prescribed overlap history (tests, docs figure)
+add_executable(clay-law-replay src/tools/clay_law_replay.cpp)
+target_link_libraries(clay-law-replay PRIVATE clay_law)
+target_compile_options(clay-law-replay PRIVATE ${CLAY_WARNINGS})
+
 enable_testing()
 add_subdirectory(tests)

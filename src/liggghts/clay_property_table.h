@@ -8,6 +8,7 @@
 #include "clay_law.h"
 #include "clay_parameters.h"
 
+#include "comm.h"
 #include "error.h"
 #include "fix_property_global.h"
 #include "lammps.h"
@@ -23,6 +24,7 @@ public:
   // Reads every parameter; stops the run with a LIGGGHTS error on bad input.
   void read(LAMMPS_NS::LAMMPS *lmp, int ntypes, const char *caller) {
     ntypes_ = ntypes;
+    defaultsUsed_.clear();
     std::vector<std::vector<ClayParameters>> params(ntypes + 1,
                                                     std::vector<ClayParameters>(ntypes + 1));
     for (const ParameterSpec &spec : kParameterSpecs) {
@@ -52,6 +54,12 @@ public:
           lmp->error->all(FLERR, msg.c_str());
         coefficients_[i * (ntypes + 1) + j] = pairCoefficients(params[i][j]);
       }
+    if (!defaultsUsed_.empty() && lmp->comm->me == 0) {
+      // defaults are never silent: say which ones are in effect
+      const std::string msg = std::string(caller) + ": parameters not set, defaults used: " +
+                              defaultsUsed_ + " (docs/contact-model.md)";
+      lmp->error->message(FLERR, msg.c_str());
+    }
     anyCohesion_ = false;
     for (const PairCoefficients &c : coefficients_)
       anyCohesion_ = anyCohesion_ || c.cohesionStress > 0.0;
@@ -81,6 +89,9 @@ private:
     if (!fix) {
       if (spec.required)
         lmp->error->all(FLERR, missingMessage(spec).c_str());
+      if (i == 1 && (j <= 1))
+        defaultsUsed_ += (defaultsUsed_.empty() ? "" : ", ") + std::string(spec.name) + " = " +
+                         formatNumber(spec.fallback);
       return spec.fallback;
     }
     double v = 0.0;
@@ -116,6 +127,7 @@ private:
   }
 
   int ntypes_ = 0;
+  std::string defaultsUsed_;
   bool anyCohesion_ = false;
   std::vector<PairCoefficients> coefficients_;
 };

@@ -34,6 +34,11 @@ public:
     hsetup->add_history_value("clayBondState", "0");
     hsetup->add_history_value("clayRepulsiveForce", "0");
     hsetup->add_history_value("clayCohesiveForce", "0");
+    // LIGGGHTS keeps a pair's history while it stays in the neighbour list,
+    // also after the bodies separate (surfacesClose is only called within
+    // the contact distance factor); the step of the last touch tells a
+    // continuing contact from a new one.
+    hsetup->add_history_value("clayLastTouchStep", "0");
     c->add_history_offset("clay_normal", historyOffset_);
   }
 
@@ -57,6 +62,10 @@ public:
     const clay::ContactConstants k = clay::contactConstants(pc, sidata.radi, rb, sidata.meff);
 
     double *const hist = &sidata.contact_history[historyOffset_];
+    const double step = static_cast<double>(update->ntimestep);
+    if (hist[4] < step - 1.0) // not touching on the previous step: a new contact
+      hist[0] = hist[1] = 0.0;
+    hist[4] = step;
     clay::NormalHistory h;
     h.plasticOverlap = hist[0];
     h.bondState = hist[1];
@@ -97,7 +106,7 @@ public:
     if (scdata.contact_flags)
       *scdata.contact_flags &= ~CONTACT_NORMAL_MODEL;
     double *const hist = &scdata.contact_history[historyOffset_];
-    hist[0] = hist[1] = hist[2] = hist[3] = 0.0;
+    hist[0] = hist[1] = hist[2] = hist[3] = hist[4] = 0.0;
   }
 
   void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) {}

@@ -28,6 +28,8 @@ public:
     springOffset_ = hsetup->add_history_value("clayShearX", "1");
     hsetup->add_history_value("clayShearY", "1");
     hsetup->add_history_value("clayShearZ", "1");
+    // step of the last touch: a spring left from an earlier contact is discarded
+    hsetup->add_history_value("clayShearLastTouchStep", "0");
   }
 
   inline void registerSettings(Settings &) {}
@@ -50,6 +52,10 @@ public:
     if (sidata.contact_flags)
       *sidata.contact_flags |= CONTACT_TANGENTIAL_MODEL;
     double *const spring = &sidata.contact_history[springOffset_];
+    const double step = static_cast<double>(update->ntimestep);
+    if (spring[3] < step - 1.0)
+      spring[0] = spring[1] = spring[2] = 0.0;
+    spring[3] = step;
     const double *const normal = &sidata.contact_history[normalOffset_];
 
     clay::ContactConstants k;
@@ -99,7 +105,7 @@ public:
     if (scdata.contact_flags)
       *scdata.contact_flags &= ~CONTACT_TANGENTIAL_MODEL;
     double *const spring = &scdata.contact_history[springOffset_];
-    spring[0] = spring[1] = spring[2] = 0.0;
+    spring[0] = spring[1] = spring[2] = spring[3] = 0.0;
   }
 
   inline void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) {}

@@ -1,0 +1,280 @@
+#!/usr/bin/python3
+"""Engine-level (tier 2) and deck-level (tier 3) tests: run liggghts-clay on
+the tiny decks in decks/ and compare with the pure law (clay-law-replay).
+
+usage: engine_cases.py CASE --exe build/liggghts-clay --replay build/clay-law-replay [--np N]
+"""
+import argparse
+import math
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+DECKS = os.path.join(HERE, "decks")
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+           OMPI_MCA_rmaps_base_oversubscribe="1")
+
+
+class Failure(Exception):
+    pass
+
+
+def check(cond, what):
+    print(("ok   " if cond else "FAIL ") + what)
+    if not cond:
+        raise Failure(what)
+
+
+def run_deck(args, workdir, deck, variables=None, np=None, expect_fail=False):
+    """Runs one deck in workdir; returns (returncode, combined output)."""
+    for f in os.listdir(DECKS):
+        shutil.copy(os.path.join(DECKS, f), workdir)
+    cmd = [args.exe, "-in", deck, "-echo", "none", "-log", "log.lammps"]
+    for k, v in (variables or {}).items():
+        cmd += ["-var", k, str(v)]
+    np = np or args.np
+    if np > 1:
+        cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(np)] + cmd
+    p = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, errors="replace", env=ENV, timeout=600)
+    out = p.stdout + p.stderr
+    if p.returncode != 0 and not expect_fail:
+        print(out[-3000:])
+        raise Failure(f"{deck} failed with exit status {p.returncode}")
+    return p.returncode, out
+
+
+def result_line(out):
+    for line in out.splitlines():
+        if line.startswith("RESULT"):
+            w = line.split()[1:]
+            return {w[i]: float(w[i + 1]) for i in range(0, len(w), 2)}
+    raise Failure("no RESULT line in the output")
+
+
+def replay(args, params, rows):
+    cmd = [args.replay] + [str(x) for kv in params.items() for x in kv]
+    text = "".join(f"{d!r} {r!r}\n" for d, r in rows)
+    p = subprocess.run(cmd, input=text, capture_output=True, text=True, check=True)
+    return [tuple(float(x) for x in line.split()) for line in p.stdout.splitlines()]
+
+
+def sphere_mass(d=0.01, rho=2000.0):
+    return rho * math.pi * d ** 3 / 6
+
+
+# ---------------------------------------------------------------- cases
+def case_restitution(args, tmp):
+    for beta in (0.1, 0.3):
+        for tangential in ("clay", "history"):
+            _, out = run_deck(args, tmp, "collision.liggghts",
+                              {"beta": beta, "tangential": tangential})
+            r = result_line(out)
+            e = (r["v2"] - r["v1"]) / (2 * 0.5)
+            expected = math.exp(-math.pi * beta / math.sqrt(1 - beta * beta))
+            check(abs(e / expected - 1) < 0.02,
+                  f"restitution beta={beta} tangential {tangential}: {e:.4f} vs {expected:.4f}")
+
+
+def case_rolling(args, tmp):
+    for rolling in ("cdt", "epsd2"):
+        _, out = run_deck(args, tmp, "collision.liggghts", {"beta": 0.2, "rolling": rolling})
+        r = result_line(out)
+        check(r["v1"] < 0 < r["v2"], f"rolling_friction {rolling}: the spheres rebound")
+
+
+def pull_params(c, epsE, k3, epsB=0.0):
+    return {"--youngs": 5e6, "--poisson": 0.3, "--friction": 0.5, "--damping": 0.0,
+            "--cohesion": c, "--elastic-limit": epsE, "--k3": k3, "--breakage-limit": epsB,
+            "--ra": 0.005, "--rb": 0.005, "--meff": sphere_mass() / 2}
+
+
+def read_pull(path):
+    rows = []
+    with open(path) as f:
+        for line in f:
+            x1, x2, vx2, fx1 = (float(w) for w in line.split())
+            rows.append((0.01 - (x2 - x1), -vx2, fx1))
+    return rows
+
+
+def compare_with_law(args, rows, params, label):
+    law = replay(args, params, [(d, r) for d, r, _ in rows])
+    fmax = max(abs(f) for _, _, f in rows)
+    worst = max(abs(-f_engine - f_law[0]) for (_, _, f_engine), f_law in zip(rows, law))
+    # fx on sphere 1 is minus the normal force (sphere 2 sits on +x)
+    check(worst < 1e-6 * fmax + 1e-12,
+          f"{label}: engine force matches the law (worst {worst:.3g} N of {fmax:.3g} N)")
+    return law
+
+
+def case_pull_apart(args, tmp):
+    v = {"c": 1e4, "epsE": 0.001, "k3": 0.01, "epsB": 0.0005, "amp": -4e-5}
+    run_deck(args, tmp, "pull_apart.liggghts", v)
+    rows = read_pull(os.path.join(tmp, "pull.txt"))
+    law = compare_with_law(args, rows, pull_params(1e4, 0.001, 0.01, 0.0005),
+                           f"bonded pair pulled apart, {args.np} rank(s)")
+    states = [s for *_, s in law]
+    check(1 in states and 2 in states, "the cycle forms a bond and breaks it")
+    check(min(f for f, *_ in law) < 0, "the bond carried tension")
+    dmin = min(d for d, _, _ in rows)
+    check(dmin < 0, f"the spheres separated beyond touching (min overlap {dmin:.2e} m)")
+    first = rows.index(next(r for r in rows if r[0] < 0))
+    recontact = [i for i in range(first, len(rows)) if rows[i][0] > 0]
+    check(len(recontact) > 0, "the spheres re-contacted")
+
+
+def case_ranks(args, tmp):
+    """Same deck, 1 and 2 ranks: the contact straddles the processor boundary."""
+    v = {"c": 1e4, "epsE": 0.001, "k3": 0.01, "epsB": 0.0005, "out": "pull1.txt"}
+    run_deck(args, tmp, "pull_apart.liggghts", v, np=1)
+    v["out"] = "pull2.txt"
+    _, out = run_deck(args, tmp, "pull_apart.liggghts", v, np=2)
+    check("2 by 1 by 1 MPI processor grid" in out, "the 2-rank run splits the box along x")
+    a = read_pull(os.path.join(tmp, "pull1.txt"))
+    b = read_pull(os.path.join(tmp, "pull2.txt"))
+    check(len(a) == len(b), "same number of steps")
+    worst = max(abs(x[2] - y[2]) for x, y in zip(a, b))
+    check(worst == 0.0, f"1 and 2 ranks give the same forces (worst {worst:.3g} N)")
+
+
+def write_plane(path, z=-0.045, half=0.045):
+    with open(path, "w") as f:
+        f.write("solid plane\n")
+        for tri in (((-half, -half), (half, -half), (half, half)),
+                    ((-half, -half), (half, half), (-half, half))):
+            f.write(" facet normal 0 0 1\n  outer loop\n")
+            for x, y in tri:
+                f.write(f"   vertex {x} {y} {z}\n")
+            f.write("  endloop\n endfacet\n")
+        f.write("endsolid plane\n")
+
+
+def case_wall(args, tmp):
+    write_plane(os.path.join(tmp, "plane.stl"))
+    r = 0.005
+    for c, k3 in ((0.0, 1.0), (1e4, 0.01)):
+        _, out = run_deck(args, tmp, "wall.liggghts", {"beta": 0.5, "c": c, "k3": k3})
+        res = result_line(out)
+        overlap = r - (res["z"] - (-0.045))
+        kn = 5e6 * math.pi * r * r / r           # eq. 2, wall: D_eq = R, A_int = pi R^2
+        kc = 2 * math.pi * r * c * 0.5 / k3      # eq. 6, wall: R* = R
+        expected = res["m"] * 9.81 / (kn - kc)
+        check(abs(res["vz"]) < 1e-5, f"sphere at rest on the mesh (vz {res['vz']:.2e})")
+        check(abs(overlap / expected - 1) < 0.01,
+              f"rest overlap on the mesh, c={c}: {overlap:.4e} m vs m g/(kn-kc) {expected:.4e} m")
+
+
+def case_restart(args, tmp):
+    v = {"c": 1e4, "epsE": 0.001, "k3": 0.01, "epsB": 0.0}
+    run_deck(args, tmp, "restart_write.liggghts", v)
+    run_deck(args, tmp, "restart_read.liggghts", v)
+    a = open(os.path.join(tmp, "continued_direct.txt")).read().split("\n")
+    b = open(os.path.join(tmp, "continued_restart.txt")).read().split("\n")
+    check(len(a) > 100 and len(a) == len(b), f"both continuations ran ({len(a)} lines)")
+    fx = [float(line.split()[1]) for line in a if line]
+    # fx on sphere 1 > 0 means sphere 2 pulls it: tension, which only a bond carries
+    check(max(fx) > 0, f"the bond carries tension after the restart (max {max(fx):.3g} N)")
+    fy = [float(line.split()[2]) for line in a if line]
+    check(max(abs(f) for f in fy) > 0, "the shear spring carries force across the restart")
+    same = sum(1 for x, y in zip(a, b) if x == y)
+    check(same == len(a), f"restart continues exactly ({same}/{len(a)} lines identical)")
+
+
+# bad input: (what, deck edits) -> the error must name the parameter
+BAD = [
+    ("missing youngsModulus", {"drop": "m_E"}, "youngsModulus"),
+    ("missing clayCohesion", {"drop": "m_c"}, "clayCohesion"),
+    ("missing clayElasticLimit", {"drop": "m_ee"}, "clayElasticLimit"),
+    ("missing clayDampingRatio", {"drop": "m_beta"}, "clayDampingRatio"),
+    ("missing coefficientFriction", {"drop": "m_mu"}, "coefficientFriction"),
+    ("missing poissonsRatio", {"drop": "m_nu"}, "poissonsRatio"),
+    ("nu = 0.5", {"line": ("m_nu", "fix m_nu all property/global poissonsRatio peratomtype 0.5 0.3")}, "poissonsRatio"),
+    ("nu < 0", {"line": ("m_nu", "fix m_nu all property/global poissonsRatio peratomtype -0.1 0.3")}, "poissonsRatio"),
+    ("beta = 1", {"var": {"beta": 1.0}}, "clayDampingRatio"),
+    ("beta < 0", {"var": {"beta": -0.1}}, "clayDampingRatio"),
+    ("E < 0", {"var": {"E": -5e6}}, "youngsModulus"),
+    ("cohesion < 0", {"var": {"c": -1.0}}, "clayCohesion"),
+    ("elastic limit 0", {"var": {"epsE": 0.0}}, "clayElasticLimit"),
+    ("k3 = 0", {"var": {"k3": 0.0, "c": 1e3}}, "clayCohesionK3"),
+    ("breakage >= elastic", {"var": {"epsB": 0.6}}, "clayBreakageLimit"),
+    # the library's own parser rejects an unknown model keyword; its message
+    # does not name the keyword (pair_gran_proxy.cpp), see docs/contact-model.md
+    ("unknown model keyword", {"var": {"tangential": "clayy"}}, "Invalid model specified"),
+]
+
+
+def case_bad_input(args, tmp):
+    base = open(os.path.join(DECKS, "collision.liggghts")).read()
+    mats = open(os.path.join(DECKS, "materials.liggghts")).read()
+    for what, edit, name in BAD:
+        work = tempfile.mkdtemp(dir=tmp)
+        run_dir_files = dict(edit)
+        m = mats
+        if "drop" in run_dir_files:
+            m = "\n".join(l for l in m.splitlines() if f" {run_dir_files['drop']} " not in l)
+        if "line" in run_dir_files:
+            fid, new = run_dir_files["line"]
+            m = "\n".join(new if f" {fid} " in l else l for l in m.splitlines())
+        for f in os.listdir(DECKS):
+            shutil.copy(os.path.join(DECKS, f), work)
+        with open(os.path.join(work, "materials_bad.liggghts"), "w") as f:
+            f.write(m + "\n")
+        with open(os.path.join(work, "bad.liggghts"), "w") as f:
+            f.write(base.replace("include materials.liggghts", "include materials_bad.liggghts")
+                    .replace("run 20000", "run 10"))
+        cmd = [args.exe, "-in", "bad.liggghts", "-echo", "none", "-log", "none"]
+        for k, v in edit.get("var", {}).items():
+            cmd += ["-var", k, str(v)]
+        p = subprocess.run(cmd, cwd=work, capture_output=True, text=True, errors="replace", env=ENV, timeout=120)
+        out = p.stdout + p.stderr
+        err = [l for l in out.splitlines() if "ERROR" in l]
+        check(p.returncode != 0 and err and name in err[0],
+              f"bad input ({what}) stops with an error naming {name}: {err[0] if err else out[-300:]!r}")
+        if name in {s for s in ("youngsModulus", "poissonsRatio", "clayDampingRatio", "clayCohesion")}:
+            check("unit" in err[0] and "range" in err[0], f"  ... and gives unit and range")
+
+
+def case_defaults_only(args, tmp):
+    """A deck with only the six required parameters runs."""
+    base = open(os.path.join(DECKS, "collision.liggghts")).read()
+    mats = "\n".join(l for l in open(os.path.join(DECKS, "materials.liggghts")).read().splitlines()
+                     if " m_k3 " not in l and " m_eb " not in l)
+    for f in os.listdir(DECKS):
+        shutil.copy(os.path.join(DECKS, f), tmp)
+    open(os.path.join(tmp, "six.liggghts"), "w").write(mats + "\n")
+    open(os.path.join(tmp, "deck.liggghts"), "w").write(
+        base.replace("include materials.liggghts", "include six.liggghts"))
+    p = subprocess.run([args.exe, "-in", "deck.liggghts", "-echo", "none", "-log", "none",
+                        "-var", "c", "1e4", "-var", "epsE", "0.01"],
+                       cwd=tmp, capture_output=True, text=True, errors="replace", env=ENV, timeout=120)
+    check(p.returncode == 0 and "RESULT" in p.stdout, "a deck with only the six required parameters runs")
+
+
+CASES = {name[5:]: fn for name, fn in globals().items() if name.startswith("case_")}
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("case", choices=sorted(CASES))
+    ap.add_argument("--exe", required=True)
+    ap.add_argument("--replay", required=True)
+    ap.add_argument("--np", type=int, default=1)
+    args = ap.parse_args()
+    args.exe = os.path.abspath(args.exe)
+    args.replay = os.path.abspath(args.replay)
+    tmp = tempfile.mkdtemp(prefix=f"clay-{args.case}-")
+    try:
+        CASES[args.case](args, tmp)
+    except Failure:
+        print(f"case {args.case} FAILED; files kept in {tmp}")
+        return 1
+    shutil.rmtree(tmp, ignore_errors=True)
+    print(f"case {args.case} passed")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
