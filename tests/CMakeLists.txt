@@ -16,3 +16,13 @@ add_test(NAME soil.cli COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/soil/test_clay_
                                $<TARGET_FILE:clay-soil>)
 add_test(NAME soil.committed_states_are_current
          COMMAND ${CMAKE_SOURCE_DIR}/scripts/make-soil-states.sh --check $<TARGET_FILE:clay-soil>)
+
+# --- tiers 2 and 3: liggghts-clay on tiny decks, compared with the pure law
+set(ENGINE ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/engine/engine_cases.py --exe $<TARGET_FILE:liggghts-clay>
+    --replay $<TARGET_FILE:clay-law-replay>)
+foreach(case restitution rolling pull_apart wall restart bad_input defaults_only)
+  add_test(NAME engine.${case} COMMAND ${ENGINE} ${case})
+endforeach()
+add_test(NAME engine.pull_apart_2ranks COMMAND ${ENGINE} pull_apart --np 2)
+add_test(NAME engine.ranks_1_vs_2 COMMAND ${ENGINE} ranks)
+set_tests_properties(engine.pull_apart_2ranks engine.ranks_1_vs_2 PROPERTIES PROCESSORS 2)
