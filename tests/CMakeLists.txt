@@ -26,3 +26,8 @@ endforeach()
 add_test(NAME engine.pull_apart_2ranks COMMAND ${ENGINE} pull_apart --np 2)
 add_test(NAME engine.ranks_1_vs_2 COMMAND ${ENGINE} ranks)
 set_tests_properties(engine.pull_apart_2ranks engine.ranks_1_vs_2 PROPERTIES PROCESSORS 2)
+
+# --- tier 3: the demo deck, serial and on 2 ranks
+add_test(NAME decks.column_1_and_2_ranks
+         COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/column_check.py $<TARGET_FILE:liggghts-clay>)
+set_tests_properties(decks.column_1_and_2_ranks PROPERTIES PROCESSORS 2)
