@@ -101,9 +101,9 @@ ModelParameters mapToModel(const Table2 &table, const SoilState &state,
 
   // model clay, soil-tool
   p.frictionTool = std::tan(deg2rad(m.metalFrictionDeg));
-  // As printed (w in %), the adhesion equation gives 400-1300 kPa over the
-  // tested range, several times the soil's own cohesion, which an interface
-  // cannot carry. Read with w as a fraction it gives 3-9 kPa, rising with
+  // As printed (w in %), the adhesion equation gives 600-1500 kPa over the
+  // tested range, many times the soil's own cohesion, which an interface
+  // cannot carry. Read with w as a fraction it gives 2-14 kPa, rising with
   // moisture as soil-metal adhesion does: that reading is the one used.
   const Regression &ad = table.adhesion;
   const double adhesionFractionKPa = ad.a + ad.b * g + ad.c * (w / 100.0);

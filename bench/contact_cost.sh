@@ -1,0 +1,43 @@
+#!/bin/sh
+# Contact-cost benchmark (issue 2): the same settled bed of about 40,000
+# spheres timed with model clay (cohesion and plasticity active), LIGGGHTS'
+# hertz + history + sjkr, and hooke/stiffness as a bare spring, on 1 and 2
+# MPI ranks; each number the median of REPEAT runs. Ends with one line
+#   clay/hertz_sjkr=R1 clay/spring=R2 speedup_2ranks=S
+# usage: bench/contact_cost.sh [build-dir]   (N=35 STEPS=2000 REPEAT=3 to change)
+set -eu
+here=$(cd "$(dirname "$0")" && pwd)
+exe=${1:-$here/../build}/liggghts-clay
+N=${N:-35}; STEPS=${STEPS:-2000}; REPEAT=${REPEAT:-3}
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+cd "$here"
+results=$(mktemp)
+for model in clay clay_nohistory hertz_sjkr spring; do
+  for np in 1 2; do
+    for r in $(seq "$REPEAT"); do
+      t=$(mpirun --allow-run-as-root -np "$np" "$exe" -in contact_cost.liggghts -log none \
+            -var n "$N" -var steps "$STEPS" -var model "$model" |
+          awk '/^Loop time of/ {t=$4} END {print t}')
+      echo "$model $np $t" >>"$results"
+      echo "  $model, $np rank(s), run $r: $t s" >&2
+    done
+  done
+done
+/usr/bin/python3 - "$results" "$N" "$STEPS" <<'PY'
+import statistics, sys
+rows = [l.split() for l in open(sys.argv[1])]
+n, steps = int(sys.argv[2]), int(sys.argv[3])
+atoms = n ** 3
+med = {}
+for m, np in {(r[0], r[1]) for r in rows}:
+    med[m, np] = statistics.median(float(r[2]) for r in rows if r[0] == m and r[1] == np)
+print(f"{atoms} spheres, {steps} steps, median of the runs")
+print(f"{'model':16s} {'ranks':>5s} {'time s':>8s} {'Mparticle-steps/s':>18s}")
+for (m, np), t in sorted(med.items()):
+    print(f"{m:16s} {np:>5s} {t:8.3f} {atoms * steps / t / 1e6:18.2f}")
+r1 = med["clay", "1"] / med["hertz_sjkr", "1"]
+r2 = med["clay", "1"] / med["spring", "1"]
+s = med["clay", "1"] / med["clay", "2"]
+print(f"clay/hertz_sjkr={r1:.3f} clay/spring={r2:.3f} speedup_2ranks={s:.3f}")
+PY
+rm -f "$results"
