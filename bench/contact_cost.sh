@@ -4,17 +4,18 @@
 # hertz + history + sjkr, and hooke/stiffness as a bare spring, on 1 and 2
 # MPI ranks; each number the median of REPEAT runs. Ends with one line
 #   clay/hertz_sjkr=R1 clay/spring=R2 speedup_2ranks=S
-# usage: bench/contact_cost.sh [build-dir]   (N=35 STEPS=2000 REPEAT=3 to change)
+# usage: bench/contact_cost.sh [build-dir]   (N=35 STEPS=2000 REPEAT=5 MODELS=... to change)
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 exe=${1:-$here/../build}/liggghts-clay
-N=${N:-35}; STEPS=${STEPS:-2000}; REPEAT=${REPEAT:-3}
+N=${N:-35}; STEPS=${STEPS:-2000}; REPEAT=${REPEAT:-5}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 cd "$here"
 results=$(mktemp)
-for model in clay clay_nohistory hertz_sjkr spring; do
-  for np in 1 2; do
-    for r in $(seq "$REPEAT"); do
+# interleaved (repeat, model, ranks) so that drifts of the machine hit all models alike
+for r in $(seq "$REPEAT"); do
+  for model in ${MODELS:-clay clay_nohistory hertz_sjkr spring}; do
+    for np in 1 2; do
       t=$(mpirun --allow-run-as-root -np "$np" "$exe" -in contact_cost.liggghts -log none \
             -var n "$N" -var steps "$STEPS" -var model "$model" |
           awk '/^Loop time of/ {t=$4} END {print t}')

@@ -28,22 +28,22 @@ template <> class NormalModel<CLAY> : public NormalModelBase {
 public:
   NormalModel(LAMMPS *lmp, IContactHistorySetup *hsetup, class ContactModelBase *c)
       : NormalModelBase(lmp, hsetup, c), cmb_(c) {
-    // history: plastic overlap and bond state persist; the two forces are
-    // this step's values, handed to 'tangential clay' (newton flag 0: symmetric)
-    historyOffset_ = hsetup->add_history_value("clayPlasticOverlap", "0");
-    hsetup->add_history_value("clayBondState", "0");
-    hsetup->add_history_value("clayRepulsiveForce", "0");
-    hsetup->add_history_value("clayCohesiveForce", "0");
+    // history: plastic overlap, bond state, and the step of the last touch.
     // LIGGGHTS keeps a pair's history while it stays in the neighbour list,
     // also after the bodies separate (surfacesClose is only called within
-    // the contact distance factor); the step of the last touch tells a
-    // continuing contact from a new one.
+    // the contact distance factor); the step tells a continuing contact
+    // from a new one.
+    historyOffset_ = hsetup->add_history_value("clayPlasticOverlap", "0");
+    hsetup->add_history_value("clayBondState", "0");
     hsetup->add_history_value("clayLastTouchStep", "0");
     c->add_history_offset("clay_normal", historyOffset_);
   }
 
   inline void registerSettings(Settings &) {}
-  inline void postSettings(IContactHistorySetup *, ContactModelBase *) {}
+  inline void postSettings(IContactHistorySetup *, ContactModelBase *cmb) {
+    // with 'tangential clay' a new contact also starts with a fresh shear spring
+    shearOffset_ = cmb->get_history_offset("clay_shear");
+  }
 
   inline void connectToProperties(PropertyRegistry &registry) {
     table_.read(lmp, registry.max_type(), "model clay");
@@ -63,9 +63,14 @@ public:
 
     double *const hist = &sidata.contact_history[historyOffset_];
     const double step = static_cast<double>(update->ntimestep);
-    if (hist[4] < step - 1.0) // not touching on the previous step: a new contact
+    if (hist[2] < step - 1.0) { // not touching on the previous step: a new contact
       hist[0] = hist[1] = 0.0;
-    hist[4] = step;
+      if (shearOffset_ >= 0) {
+        double *const spring = &sidata.contact_history[shearOffset_];
+        spring[0] = spring[1] = spring[2] = 0.0;
+      }
+    }
+    hist[2] = step;
     clay::NormalHistory h;
     h.plasticOverlap = hist[0];
     h.bondState = hist[1];
@@ -76,8 +81,10 @@ public:
       hist[0] = h.plasticOverlap;
       hist[1] = h.bondState;
     }
-    hist[2] = f.repulsive;
-    hist[3] = f.cohesive;
+    // The Mohr-Coulomb shear strength goes to 'tangential clay' in sidata.Ft,
+    // a field of LIGGGHTS' contact data that no stock model reads; keeping
+    // it out of the history saves memory traffic per contact (bench/).
+    sidata.Ft = clay::shearStrength(k, f);
 
     sidata.Fn = f.total;
     sidata.kn = k.kn;
@@ -106,7 +113,7 @@ public:
     if (scdata.contact_flags)
       *scdata.contact_flags &= ~CONTACT_NORMAL_MODEL;
     double *const hist = &scdata.contact_history[historyOffset_];
-    hist[0] = hist[1] = hist[2] = hist[3] = hist[4] = 0.0;
+    hist[0] = hist[1] = hist[2] = 0.0;
   }
 
   void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
@@ -116,6 +123,7 @@ protected:
   ContactModelBase *cmb_;
   clay::PropertyTable table_;
   int historyOffset_ = -1;
+  int shearOffset_ = -1;
 };
 
 } // namespace ContactModels

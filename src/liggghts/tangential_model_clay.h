@@ -28,8 +28,8 @@ public:
     springOffset_ = hsetup->add_history_value("clayShearX", "1");
     hsetup->add_history_value("clayShearY", "1");
     hsetup->add_history_value("clayShearZ", "1");
-    // step of the last touch: a spring left from an earlier contact is discarded
-    hsetup->add_history_value("clayShearLastTouchStep", "0");
+    // model clay clears the spring when a contact starts afresh
+    c->add_history_offset("clay_shear", springOffset_);
   }
 
   inline void registerSettings(Settings &) {}
@@ -40,32 +40,21 @@ public:
       error->all(FLERR, "tangential clay needs 'model clay' as its normal model");
   }
 
-  inline void connectToProperties(PropertyRegistry &registry) {
-    // coefficientFriction is read and checked by model clay; connect for the
-    // per-pair value (same fix, LIGGGHTS' own reader).
-    registry.registerProperty("coeffFrict", &MODEL_PARAMS::createCoeffFrict);
-    registry.connect("coeffFrict", coeffFrict_, "tangential_model clay");
-  }
+  // coefficientFriction is read and checked by model clay, which hands over
+  // the strength it enters.
+  inline void connectToProperties(PropertyRegistry &) {}
 
   inline void surfacesIntersect(const SurfacesIntersectData &sidata, ForceData &i_forces,
                                 ForceData &j_forces) {
     if (sidata.contact_flags)
       *sidata.contact_flags |= CONTACT_TANGENTIAL_MODEL;
     double *const spring = &sidata.contact_history[springOffset_];
-    const double step = static_cast<double>(update->ntimestep);
-    if (spring[3] < step - 1.0)
-      spring[0] = spring[1] = spring[2] = 0.0;
-    spring[3] = step;
-    const double *const normal = &sidata.contact_history[normalOffset_];
 
     clay::ContactConstants k;
     k.ks = sidata.kt;
     k.etaS = sidata.gammat;
-    k.friction = coeffFrict_[sidata.itype][sidata.jtype];
-    clay::NormalForce nf;
-    nf.repulsive = normal[2];
-    nf.cohesive = normal[3];
-    const double strength = clay::shearStrength(k, nf);
+    // Mohr-Coulomb strength mu F_rep + F_coh, from model clay (sidata.Ft)
+    const double strength = sidata.Ft;
 
     const double vt[3] = {sidata.vtr1, sidata.vtr2, sidata.vtr3};
     double ft[3];
@@ -105,14 +94,13 @@ public:
     if (scdata.contact_flags)
       *scdata.contact_flags &= ~CONTACT_TANGENTIAL_MODEL;
     double *const spring = &scdata.contact_history[springOffset_];
-    spring[0] = spring[1] = spring[2] = spring[3] = 0.0;
+    spring[0] = spring[1] = spring[2] = 0.0;
   }
 
   inline void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
   inline void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
 
 private:
-  double **coeffFrict_ = nullptr;
   int springOffset_ = -1;
   int normalOffset_ = -1;
 };

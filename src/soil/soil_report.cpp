@@ -190,6 +190,14 @@ std::string liggghtsFragment(const SoilProfile &p, const std::string &commandLin
   o << "# particle density, kg/m^3: wet bulk density / (1 - packing porosity)\n"
     << "variable clayDensityUpper equal " << fmt(u.particleDensity, "%.6g") << "\n"
     << "variable clayDensityLower equal " << fmt(l.particleDensity, "%.6g") << "\n"
+    << "# Young's modulus of the soil, Pa (as youngsModulus below; for time-step estimates)\n"
+    << "variable clayYoungsUpper equal " << fmt(u.youngsModulusPa, "%.6g") << "\n"
+    << "variable clayYoungsLower equal " << fmt(l.youngsModulusPa, "%.6g") << "\n"
+    << "# cohesion c and friction angle phi of the soil (Table 2), for Mohr-Coulomb checks\n"
+    << "variable clayCohesionUpperKPa equal " << fmt(u.macro.cohesionKPa, "%.6g") << "\n"
+    << "variable clayFrictionAngleUpperDeg equal " << fmt(u.macro.soilFrictionDeg, "%.6g") << "\n"
+    << "variable clayCohesionLowerKPa equal " << fmt(l.macro.cohesionKPa, "%.6g") << "\n"
+    << "variable clayFrictionAngleLowerDeg equal " << fmt(l.macro.soilFrictionDeg, "%.6g") << "\n"
     << "# depth of the top of the lower layer below the soil surface, m (0: one state)\n"
     << "variable clayPanTop equal " << fmt(p.layered ? p.panTop : 0.0, "%.6g") << "\n\n";
 
