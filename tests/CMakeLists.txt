@@ -31,3 +31,9 @@ set_tests_properties(engine.pull_apart_2ranks engine.ranks_1_vs_2 PROPERTIES PRO
 add_test(NAME decks.column_1_and_2_ranks
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/column_check.py $<TARGET_FILE:liggghts-clay>)
 set_tests_properties(decks.column_1_and_2_ranks PROPERTIES PROCESSORS 2)
+
+# --- issue 4: calibration (identifiability on a coarse specimen) and its SLURM dry run
+add_test(NAME calibration.identifiability
+         COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/calibration_identifiability.py $<TARGET_FILE:liggghts-clay>)
+set_tests_properties(calibration.identifiability PROPERTIES PROCESSORS 2)
+add_test(NAME calibration.slurm_dry_run COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/calibration_slurm_dry_run.py)

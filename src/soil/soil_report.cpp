@@ -187,6 +187,8 @@ std::string liggghtsFragment(const SoilProfile &p, const std::string &commandLin
   for (const Finding &f : allFindings(p))
     o << "# " << (f.error ? "ERROR: " : "WARNING: ") << f.text << "\n";
   o << "\n";
+  o << "# the steel tool's E = 200 GPa is above LIGGGHTS' 1 GPa sanity limit for SI units\n"
+    << "hard_particles yes\n\n";
   o << "# particle density, kg/m^3: wet bulk density / (1 - packing porosity)\n"
     << "variable clayDensityUpper equal " << fmt(u.particleDensity, "%.6g") << "\n"
     << "variable clayDensityLower equal " << fmt(l.particleDensity, "%.6g") << "\n"

@@ -1,0 +1,66 @@
+"""Reads one unconfined-compression run (input/ucs/ucs.liggghts output) and
+computes its summary: peak stress, strain at peak, secant modulus at half
+the peak, particle count, time step, run time."""
+import csv
+import os
+import re
+
+
+def read_curve(folder):
+    """(strain, stress_kPa) lists from ucs_raw.csv, the strain counted from the
+    platen's first contact with the specimen (the last record without force):
+    the top of a specimen of spheres is rough, so its height H0 from the
+    highest particle overstates the height the platen meets."""
+    raw = []
+    with open(os.path.join(folder, "ucs_raw.csv")) as f:
+        for row in csv.DictReader(f):
+            raw.append((float(row["axial_strain"]), float(row["axial_stress_kPa"])))
+    touch = next((k for k, (_, s) in enumerate(raw) if s > 0), None)
+    if touch is None:
+        return [], []
+    e0 = raw[touch - 1][0] if touch > 0 else raw[0][0]
+    strain = [(e - e0) / (1 - e0) for e, _ in raw[max(touch - 1, 0):]]
+    stress = [s for _, s in raw[max(touch - 1, 0):]]
+    return strain, stress
+
+
+def read_log(folder):
+    """Particle count, radius, dt, H0 and wall time from log.lammps."""
+    info = {"particles": None, "radius_m": None, "dt_s": None, "H0_m": None, "wall_time_s": 0.0}
+    path = os.path.join(folder, "log.lammps")
+    if not os.path.exists(path):
+        return info
+    for line in open(path, errors="replace"):
+        m = re.search(r"UCS: specimen height H0 = (\S+) m, (\d+) particles, dt = (\S+) s", line)
+        if m:
+            info["H0_m"], info["particles"], info["dt_s"] = float(m.group(1)), int(m.group(2)), float(m.group(3))
+        m = re.search(r"UCS: done, .* radius (\S+) m", line)
+        if m:
+            info["radius_m"] = float(m.group(1))
+        m = re.match(r"Loop time of (\S+) on", line)
+        if m:
+            info["wall_time_s"] += float(m.group(1))
+    return info
+
+
+def summarize(strain, stress):
+    """Peak stress (kPa), strain at peak, secant modulus at half the peak (MPa)."""
+    if not stress:
+        return {"peak_stress_kPa": float("nan"), "strain_at_peak": float("nan"),
+                "secant_modulus_MPa": float("nan")}
+    i = max(range(len(stress)), key=lambda k: stress[k])
+    peak = stress[i]
+    half = peak / 2
+    e50 = float("nan")
+    for k in range(1, i + 1):  # first crossing of half the peak, interpolated
+        if stress[k] >= half > stress[k - 1]:
+            e = strain[k - 1] + (half - stress[k - 1]) * (strain[k] - strain[k - 1]) / (stress[k] - stress[k - 1])
+            e50 = half / e / 1000.0 if e > 0 else float("nan")
+            break
+    return {"peak_stress_kPa": peak, "strain_at_peak": strain[i], "secant_modulus_MPa": e50}
+
+
+def mohr_coulomb_ucs(cohesion_kpa, phi_deg):
+    """Unconfined compressive strength of a Mohr-Coulomb material, 2 c tan(45 + phi/2), kPa."""
+    import math
+    return 2 * cohesion_kpa * math.tan(math.radians(45 + phi_deg / 2))

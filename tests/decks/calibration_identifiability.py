@@ -1,0 +1,81 @@
+#!/usr/bin/python3
+"""Identifiability of the calibration (issue 4), small and quick: a large
+radius and a short strain range. Makes a "measured" curve by running the
+virtual test with known parameters on a prepared specimen, starts
+postprocess/calibrate.py away from them on the same specimen, and requires
+it to recover them within TOLERANCE (relative).
+
+usage: calibration_identifiability.py path/to/liggghts-clay
+"""
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(ROOT, "postprocess"))
+import calibrate  # noqa: E402
+from ucs_data import read_curve  # noqa: E402
+
+TRUTH = {"clayElasticLimit": 0.004, "clayCohesionK3": 0.0015}
+RANGES = {"clayElasticLimit": "0.001:0.012:log", "clayCohesionK3": "0.0003:0.008:log"}
+START = {"clayElasticLimit": 0.0015, "clayCohesionK3": 0.005}
+TOLERANCE = 0.10
+COMMON = ["--radius", "0.004", "--dstrain", "0.0005", "--soil",
+          os.path.join(ROOT, "input", "soils", "hard-dry.liggghts")]
+
+
+def main():
+    exe = os.path.abspath(sys.argv[1])
+    work = tempfile.mkdtemp(prefix="clay-identifiability-")
+    run_dir = os.path.join(work, "calibration")
+    # 1. the "measured" curve: the truth, on the specimen the calibration will use
+    args = argparse.Namespace(run_dir=run_dir, exe=exe, soil=COMMON[5], radius=0.004,
+                              strain_end=0.015, dstrain=0.0005, vplaten=1 / 60, specimen_height=None)
+    params = [calibrate.Param(f"{k}={v}") for k, v in RANGES.items()]
+    runner = calibrate.Runner(args, params)
+    restart = runner.specimen()
+    truth_dir = os.path.join(work, "truth")
+    os.makedirs(truth_dir)
+    frag = os.path.join(truth_dir, "params.liggghts")
+    open(frag, "w").write(runner.params_fragment(TRUTH))
+    runner.liggghts(truth_dir, runner.common + ["-var", "prepare", "0", "-var", "specimen", restart,
+                                                "-var", "params", frag, "-var", "out", truth_dir])
+    strain, stress = read_curve(truth_dir)
+    exp = os.path.join(work, "measured.csv")
+    with open(exp, "w") as f:
+        f.write("axial_strain,axial_stress_kPa\n")
+        for e, s in zip(strain, stress):
+            f.write(f"{e:.8g},{s:.8g}\n")
+    print(f"measured curve: {len(strain)} points, peak {max(stress):.1f} kPa")
+    # 2. calibrate from a start away from the truth
+    cmd = [sys.executable, os.path.join(ROOT, "postprocess", "calibrate.py"), "--experiment", exp,
+           "--run-dir", run_dir, "--exe", exe, "--rounds", "8", "--batch", "6"] + COMMON
+    for k, v in RANGES.items():
+        cmd += ["--param", f"{k}={v}", "--start", f"{k}={START[k]}"]
+    subprocess.run(cmd, check=True)
+    best = json.load(open(os.path.join(run_dir, "best.json")))["params"]
+    ok = True
+    for k, v in TRUTH.items():
+        err = abs(best[k] / v - 1)
+        print(f"{k}: true {v:g}, recovered {best[k]:.4g}, error {err:.1%} (tolerance {TOLERANCE:.0%})")
+        ok = ok and err <= TOLERANCE
+    # 3. resuming does not redo finished runs
+    before = len(os.listdir(os.path.join(run_dir, "runs")))
+    p = subprocess.run(cmd, check=True, capture_output=True, text=True)
+    after = len(os.listdir(os.path.join(run_dir, "runs")))
+    same = json.load(open(os.path.join(run_dir, "best.json")))["params"] == best
+    print(f"resume: {before} run folders before, {after} after, same best: {same}")
+    ok = ok and before == after and same
+    if ok:
+        shutil.rmtree(work, ignore_errors=True)
+    else:
+        print("kept", work)
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,33 @@
+#!/usr/bin/python3
+"""calibrate.py --slurm --dry-run prints a SLURM job-array script for the
+first round of candidates, and runs nothing."""
+import os
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+work = tempfile.mkdtemp(prefix="clay-slurm-")
+exp = os.path.join(work, "exp.csv")
+open(exp, "w").write("axial_strain,axial_stress_kPa\n0.0,0\n0.01,100\n0.02,150\n")
+p = subprocess.run([sys.executable, os.path.join(ROOT, "postprocess", "calibrate.py"),
+                    "--experiment", exp, "--param", "clayElasticLimit=0.001:0.01:log",
+                    "--param", "clayCohesionK3=0.0005:0.005", "--batch", "7", "--slurm", "--dry-run",
+                    "--run-dir", os.path.join(work, "cal"), "--exe", "/nonexistent/liggghts-clay"],
+                   capture_output=True, text=True)
+out = p.stdout
+print(out)
+checks = [
+    (p.returncode == 0, "exit status 0"),
+    ("#SBATCH --array=0-6" in out, "one array task per candidate (7)"),
+    ("srun /nonexistent/liggghts-clay -in" in out, "each task runs liggghts-clay"),
+    ("input/ucs/ucs.liggghts" in out, "on the UCS deck"),
+    ("result.json" in out, "skipping finished candidates"),
+    (not os.path.exists(os.path.join(work, "cal", "specimen", "specimen.restart")), "nothing ran"),
+]
+jobs = os.path.join(work, "cal", "runs", "slurm-jobs.txt")
+checks.append((os.path.exists(jobs) and len(open(jobs).read().splitlines()) == 7, "7 candidate lines"))
+bad = [w for ok, w in checks if not ok]
+for ok, w in checks:
+    print(("ok   " if ok else "FAIL ") + w)
+sys.exit(1 if bad else 0)
