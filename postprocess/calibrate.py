@@ -151,9 +151,11 @@ class Runner:
         return restart
 
     def liggghts(self, folder, variables):
+        # (not '-screen none': some LIGGGHTS 3.8 fixes then write to a null screen and crash)
         cmd = [self.exe, "-in", os.path.join(ROOT, "input", "ucs", "ucs.liggghts"), "-echo", "none",
-               "-log", "none", "-screen", "none"] + variables
-        p = subprocess.run(cmd, cwd=folder, env=ENV, capture_output=True, text=True, errors="replace")
+               "-log", "none"] + variables
+        p = subprocess.run(cmd, cwd=folder, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                           text=True, errors="replace")
         if p.returncode != 0:
             log = os.path.join(folder, "log.lammps")
             tail = open(log, errors="replace").read()[-1500:] if os.path.exists(log) else p.stdout[-1500:]
@@ -215,7 +217,7 @@ def slurm_script(runner, batch, restart, jobs_file):
         'folder=${line%% *}; vars=${line#* }',
         'cd "$folder"',
         f'[ -e result.json ] || srun {runner.exe} -in {os.path.join(ROOT, "input", "ucs", "ucs.liggghts")} '
-        '-echo none -log none -screen none $vars && touch done',
+        '-echo none -log none $vars > /dev/null && touch done',
     ]
     return "\n".join(lines) + "\n"
 

@@ -67,6 +67,7 @@ enum BondState { kUnbonded = 0, kBonded = 1, kBroken = 2 };
 // What a contact remembers between time steps (normal part).
 struct NormalHistory {
   double plasticOverlap = 0.0; // delta_p: overlap at which the elastic repulsion vanishes, m
+  double maxOverlap = 0.0;     // delta_max: the largest overlap of this contact so far, m
   double bondState = kUnbonded;
 };
 
@@ -135,40 +136,44 @@ inline ContactConstants contactConstants(const PairCoefficients &c, double ra, d
 //   Repulsion (eq. 1 spring, elastic-plastic): F_rep = max(kn (delta - delta_p), 0);
 //     loading past delta_e follows the yield line F_y = kn delta_e + kp (delta - delta_e)
 //     and leaves the permanent (plastic) overlap delta_p = delta - F_y/kn.
-//   Cohesion (eq. 6): F_coh = kc delta while the contact is not broken.
-//   A contact bonds when it first yields plastically: F_rep and F_coh then
-//   balance at delta_eq = kn delta_p/(kn - kc) and the contact carries tension
-//   below it; the bond breaks, for good, when delta falls below delta_b.
+//   Cohesion (eq. 6): the attraction grows with the overlap during compression,
+//     F_coh = kc delta_max, and is kept when the contact unloads: repulsion and
+//     attraction then balance at delta_eq = delta_p + kc delta_max / kn and the
+//     contact carries tension below it (a bilateral bond). The bond forms when
+//     the overlap first exceeds delta_b and breaks, for good, when it falls
+//     below delta_b again; after that the contact is repulsive only.
 //   Damping (eqs. 1 and 5): F_damp = eta_n deltaDot.
 inline NormalForce normalForce(const ContactConstants &k, double delta, double deltaDot,
                                NormalHistory &h, bool updateHistory = true) {
   double deltaP = h.plasticOverlap;
+  const double deltaMax = delta > h.maxOverlap ? delta : h.maxOverlap;
   double state = h.bondState;
   if (delta > k.elasticOverlap) {
     const double yieldForce = k.kn * k.elasticOverlap + k.kp * (delta - k.elasticOverlap);
     if (k.kn * (delta - deltaP) > yieldForce)
       deltaP = delta - yieldForce / k.kn; // plastic loading moves the permanent overlap
   }
-  if (state == kUnbonded && deltaP > 0.0 && k.kc > 0.0)
+  if (state == kUnbonded && k.kc > 0.0 && delta > k.breakageOverlap)
     state = kBonded;
-  if (state == kBonded && delta < k.breakageOverlap)
+  else if (state == kBonded && delta < k.breakageOverlap)
     state = kBroken;
 
   NormalForce f;
   const double elastic = k.kn * (delta - deltaP);
   f.repulsive = elastic > 0.0 ? elastic : 0.0;
-  f.cohesive = (state != kBroken && delta > 0.0) ? k.kc * delta : 0.0;
+  f.cohesive = state == kBonded ? k.kc * deltaMax : 0.0;
   f.damping = k.etaN * deltaDot;
   f.total = f.repulsive - f.cohesive + f.damping;
   if (updateHistory) {
     h.plasticOverlap = deltaP;
+    h.maxOverlap = deltaMax;
     h.bondState = state;
   }
   return f;
 }
 
 // Mohr-Coulomb strength of the contact in shear, N: friction on the repulsive
-// force plus the cohesive term (c A_c (tan phi)^k4/k3 = F_coh) while not broken.
+// force plus the cohesive term (c A_c(delta_max) (tan phi)^k4/k3 = F_coh) while bonded.
 inline double shearStrength(const ContactConstants &k, const NormalForce &f) {
   return k.friction * f.repulsive + f.cohesive;
 }
@@ -211,8 +216,8 @@ inline bool shearForce(const ContactConstants &k, double strength, const double 
 }
 
 // Overlap at which repulsion and attraction of a bonded contact balance, m.
-inline double equilibriumOverlap(const ContactConstants &k, double plasticOverlap) {
-  return k.kn * plasticOverlap / (k.kn - k.kc);
+inline double equilibriumOverlap(const ContactConstants &k, const NormalHistory &h) {
+  return h.plasticOverlap + k.kc * h.maxOverlap / k.kn;
 }
 
 // Coefficient of restitution of the linear spring-dashpot with damping ratio beta.

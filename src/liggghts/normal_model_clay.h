@@ -34,6 +34,7 @@ public:
     // the contact distance factor); the step tells a continuing contact
     // from a new one.
     historyOffset_ = hsetup->add_history_value("clayPlasticOverlap", "0");
+    hsetup->add_history_value("clayMaxOverlap", "0");
     hsetup->add_history_value("clayBondState", "0");
     hsetup->add_history_value("clayLastTouchStep", "0");
     c->add_history_offset("clay_normal", historyOffset_);
@@ -63,23 +64,25 @@ public:
 
     double *const hist = &sidata.contact_history[historyOffset_];
     const double step = static_cast<double>(update->ntimestep);
-    if (hist[2] < step - 1.0) { // not touching on the previous step: a new contact
-      hist[0] = hist[1] = 0.0;
+    if (hist[3] < step - 1.0) { // not touching on the previous step: a new contact
+      hist[0] = hist[1] = hist[2] = 0.0;
       if (shearOffset_ >= 0) {
         double *const spring = &sidata.contact_history[shearOffset_];
         spring[0] = spring[1] = spring[2] = 0.0;
       }
     }
-    hist[2] = step;
+    hist[3] = step;
     clay::NormalHistory h;
     h.plasticOverlap = hist[0];
-    h.bondState = hist[1];
+    h.maxOverlap = hist[1];
+    h.bondState = hist[2];
     const bool updateHistory = sidata.computeflag && sidata.shearupdate;
     // LIGGGHTS' vn < 0 when approaching; the law's deltaDot > 0 when approaching
     const clay::NormalForce f = clay::normalForce(k, sidata.deltan, -sidata.vn, h, updateHistory);
     if (updateHistory) {
       hist[0] = h.plasticOverlap;
-      hist[1] = h.bondState;
+      hist[1] = h.maxOverlap;
+      hist[2] = h.bondState;
     }
     // The Mohr-Coulomb shear strength goes to 'tangential clay' in sidata.Ft,
     // a field of LIGGGHTS' contact data that no stock model reads; keeping
@@ -113,7 +116,7 @@ public:
     if (scdata.contact_flags)
       *scdata.contact_flags &= ~CONTACT_NORMAL_MODEL;
     double *const hist = &scdata.contact_history[historyOffset_];
-    hist[0] = hist[1] = hist[2] = 0.0;
+    hist[0] = hist[1] = hist[2] = hist[3] = 0.0;
   }
 
   void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) {}

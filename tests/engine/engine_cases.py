@@ -154,17 +154,31 @@ def write_plane(path, z=-0.045, half=0.045):
 
 def case_wall(args, tmp):
     write_plane(os.path.join(tmp, "plane.stl"))
-    r = 0.005
+    r, zplane = 0.005, -0.045
     for c, k3 in ((0.0, 1.0), (1e4, 0.01)):
         _, out = run_deck(args, tmp, "wall.liggghts", {"beta": 0.5, "c": c, "k3": k3})
         res = result_line(out)
-        overlap = r - (res["z"] - (-0.045))
-        kn = 5e6 * math.pi * r * r / r           # eq. 2, wall: D_eq = R, A_int = pi R^2
-        kc = 2 * math.pi * r * c * 0.5 / k3      # eq. 6, wall: R* = R
-        expected = res["m"] * 9.81 / (kn - kc)
+        m = res["m"]
+        rows = []
+        for line in open(os.path.join(tmp, "wall.txt")):
+            z, vz, fz = (float(w) for w in line.split())
+            # velocity Verlet: the force was computed with the half-step velocity
+            v_half = vz - fz / m * 0.5e-6
+            rows.append((r - (z - zplane), -v_half, fz + m * 9.81))  # overlap, rate, contact force
+        law = replay(args, {"--youngs": 5e6, "--poisson": 0.3, "--friction": 0.5, "--damping": 0.5,
+                            "--cohesion": c, "--elastic-limit": 0.5, "--k3": k3, "--ra": r,
+                            "--rb": 0.0, "--meff": m}, [(d, v) for d, v, _ in rows])
+        fmax = max(abs(f) for *_, f in rows)
+        worst = max(abs(f - l[0]) for (_, _, f), l in zip(rows, law))
+        check(worst < 1e-6 * fmax + 1e-12,
+              f"sphere on a mesh, c={c}: contact force matches the wall law "
+              f"(worst {worst:.3g} N of {fmax:.3g} N)")
         check(abs(res["vz"]) < 1e-5, f"sphere at rest on the mesh (vz {res['vz']:.2e})")
-        check(abs(overlap / expected - 1) < 0.01,
-              f"rest overlap on the mesh, c={c}: {overlap:.4e} m vs m g/(kn-kc) {expected:.4e} m")
+        if c == 0:
+            overlap = r - (res["z"] - zplane)
+            kn = 5e6 * math.pi * r * r / r  # eq. 2, wall: D_eq = R, A_int = pi R^2
+            check(abs(overlap / (m * 9.81 / kn) - 1) < 0.01,
+                  f"rest overlap on the mesh {overlap:.4e} m vs m g/kn {m * 9.81 / kn:.4e} m")
 
 
 def case_restart(args, tmp):

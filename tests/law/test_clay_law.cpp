@@ -159,7 +159,7 @@ protected:
     p.cohesionK4 = 1.0;
     p.elasticLimit = 0.001;
     p.plasticStiffnessRatio = 0.5;
-    p.breakageLimit = 0.0002;
+    p.breakageLimit = 0.00005; // delta_b = 5e-7 m
     k = contactConstants(pairCoefficients(p), 0.005, 0.005, 1e-3);
   }
   ClayParameters p;
@@ -179,35 +179,48 @@ TEST_F(Cohesive, Eq6ConsistentForm) {
 TEST_F(Cohesive, CohesionGrowsWithOverlap) {
   NormalHistory h;
   double last = 0;
-  for (double d : {1e-6, 5e-6, 1e-5, 2e-5, 4e-5}) {
+  for (double d : {1e-6, 5e-6, 1e-5, 2e-5, 4e-5}) { // loading: F_coh = kc delta
     const double c = at(k, h, d).cohesive;
     EXPECT_GT(c, last);
     last = c;
   }
 }
 
-TEST_F(Cohesive, BondFormsAtYieldAndCarriesTension) {
+TEST_F(Cohesive, BondFormsOnCompressionAndCarriesTension) {
   NormalHistory h;
-  at(k, h, 0.5e-5);
-  EXPECT_EQ(h.bondState, kUnbonded); // elastic: no bond yet
-  at(k, h, 4e-5);
+  at(k, h, 3e-7);
+  EXPECT_EQ(h.bondState, kUnbonded); // below delta_b = 5e-7 m: no bond yet
+  const double dmax = 0.5e-5;        // elastic: the bond needs no plasticity
+  at(k, h, dmax);
   EXPECT_EQ(h.bondState, kBonded);
+  EXPECT_EQ(h.plasticOverlap, 0.0);
+  // the attraction stays at kc delta_max on unloading: equilibrium and tension
+  const double deq = equilibriumOverlap(k, h);
+  EXPECT_NEAR(deq, k.kc * dmax / k.kn, 1e-18);
+  EXPECT_NEAR(at(k, h, deq).total, 0.0, 1e-9);
+  const NormalForce t = at(k, h, 0.6 * deq);
+  EXPECT_NEAR(t.total, k.kn * 0.6 * deq - k.kc * dmax, 1e-9);
+  EXPECT_LT(t.total, 0.0);
+  EXPECT_EQ(h.bondState, kBonded);
+}
+
+TEST_F(Cohesive, PlasticContactBondsAtItsPermanentOverlap) {
+  NormalHistory h;
+  at(k, h, 4e-5);
   const double dp = h.plasticOverlap;
   ASSERT_GT(dp, 0.0);
-  const double deq = equilibriumOverlap(k, dp);
-  EXPECT_NEAR(at(k, h, deq).total, 0.0, 1e-9); // repulsion and attraction balance
-  EXPECT_GT(deq, dp);
-  const NormalForce t = at(k, h, dp);          // below equilibrium: tension
-  EXPECT_LT(t.total, 0.0);
-  EXPECT_NEAR(t.total, -k.kc * dp, 1e-12);
-  EXPECT_EQ(h.bondState, kBonded);
+  const double deq = equilibriumOverlap(k, h);
+  EXPECT_NEAR(deq, dp + k.kc * 4e-5 / k.kn, 1e-15);
+  EXPECT_NEAR(at(k, h, deq).total, 0.0, 1e-9);
+  // below delta_p the repulsion is gone and the full attraction pulls
+  EXPECT_NEAR(at(k, h, 0.5 * dp).total, -k.kc * 4e-5, 1e-12);
 }
 
 TEST_F(Cohesive, BreakageIsIrreversible) {
   NormalHistory h;
   at(k, h, 4e-5);
   const double dp = h.plasticOverlap;
-  const double db = k.breakageOverlap; // 0.0002 * 0.01 m
+  const double db = k.breakageOverlap; // 0.00005 * 0.01 m
   EXPECT_LT(at(k, h, db * 1.01).total, 0.0);
   EXPECT_EQ(h.bondState, kBonded);
   const NormalForce broken = at(k, h, db * 0.99);
@@ -227,10 +240,9 @@ TEST_F(Cohesive, ShearStrengthIsMohrCoulomb) {
   const NormalForce f = at(k, h, 4e-5);
   EXPECT_NEAR(shearStrength(k, f), 0.5 * f.repulsive + f.cohesive, 1e-12);
   // at equilibrium the net normal force is zero, the bond still resists shear
-  const double deq = equilibriumOverlap(k, h.plasticOverlap);
-  const NormalForce e = at(k, h, deq);
+  const NormalForce e = at(k, h, equilibriumOverlap(k, h));
   EXPECT_NEAR(e.total, 0.0, 1e-9);
-  EXPECT_GT(shearStrength(k, e), 0.0);
+  EXPECT_NEAR(shearStrength(k, e), 0.5 * e.repulsive + k.kc * 4e-5, 1e-12);
 }
 
 TEST(Shear, SpringThenCoulombSliding) {
