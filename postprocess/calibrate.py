@@ -134,7 +134,6 @@ class Runner:
                 raise SystemExit(f"calibrate: {p.name} is not a peratomtypepair property of {args.soil}")
         self.common = ["-var", "r", str(args.radius), "-var", "soil", self.soil,
                        "-var", "here", os.path.join(ROOT, "input", "ucs"),
-                       "-var", "params", os.path.join(ROOT, "input", "ucs", "nothing.liggghts"),
                        "-var", "platenMesh", os.path.join(ROOT, "meshes", "platen.stl"),
                        "-var", "strainEnd", str(args.strain_end), "-var", "dstrain", str(args.dstrain),
                        "-var", "vplaten", str(args.vplaten)]
@@ -147,7 +146,8 @@ class Runner:
         if not os.path.exists(restart):
             os.makedirs(folder, exist_ok=True)
             print(f"calibrate: preparing the specimen in {folder}", flush=True)
-            self.liggghts(folder, self.common + ["-var", "compress", "0", "-var", "out", folder])
+            self.liggghts(folder, self.common + ["-var", "compress", "0", "-var", "out", folder,
+                                                 "-var", "params", os.path.join(ROOT, "input", "ucs", "nothing.liggghts")])
         return restart
 
     def liggghts(self, folder, variables):
@@ -190,7 +190,13 @@ class Runner:
         result = os.path.join(folder, "result.json")
         if os.path.exists(result):  # finished in an earlier (interrupted) calibration
             return json.load(open(result))["objective"]
-        self.liggghts(folder, variables)
+        try:
+            self.liggghts(folder, variables)
+        except RuntimeError as e:  # e.g. a parameter set the model rejects: no fit
+            print(f"calibrate: candidate {values} failed, misfit = inf\n{str(e)[-400:]}", flush=True)
+            with open(result, "w") as f:
+                json.dump({"params": values, "objective": float("inf"), "error": str(e)[-2000:]}, f)
+            return float("inf")
         return self.finish(folder, values, exp)
 
     def finish(self, folder, values, exp):

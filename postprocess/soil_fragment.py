@@ -25,8 +25,11 @@ def read_fragment(path):
     return variables, props
 
 
-def property_line(name, matrix):
-    """A 'fix property/global' line that replaces the fragment's fix for name."""
+def property_line(name, matrix, new_id="cal"):
+    """Lines that replace the fragment's fix for property 'name': the
+    fragment's fix (clay_<name>) is removed and one with a new ID defined, so
+    that the log shows which values are in effect."""
     n = len(matrix)
     rows = " &\n   ".join(" ".join(f"{v:.8g}" for v in row) for row in matrix)
-    return f"fix clay_{name} all property/global {name} peratomtypepair {n} &\n   {rows}\n"
+    return (f"unfix clay_{name}\n"
+            f"fix {new_id}_{name} all property/global {name} peratomtypepair {n} &\n   {rows}\n")

@@ -37,3 +37,6 @@ add_test(NAME calibration.identifiability
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/calibration_identifiability.py $<TARGET_FILE:liggghts-clay>)
 set_tests_properties(calibration.identifiability PROPERTIES PROCESSORS 2)
 add_test(NAME calibration.slurm_dry_run COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/calibration_slurm_dry_run.py)
+
+# --- issue 5: tool meshes; a tiny bin and short pulls (physical sense, resume)
+add_test(NAME tillage.tool_meshes COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/tools_meshes.py $<TARGET_FILE:liggghts-clay>)

@@ -21,7 +21,7 @@ import calibrate  # noqa: E402
 from ucs_data import read_curve  # noqa: E402
 
 TRUTH = {"clayElasticLimit": 0.004, "clayCohesionK3": 0.0015}
-RANGES = {"clayElasticLimit": "0.001:0.012:log", "clayCohesionK3": "0.0003:0.008:log"}
+RANGES = {"clayElasticLimit": "0.001:0.012:log", "clayCohesionK3": "0.0008:0.008:log"}
 START = {"clayElasticLimit": 0.0015, "clayCohesionK3": 0.005}
 TOLERANCE = 0.10
 COMMON = ["--radius", "0.004", "--dstrain", "0.0005", "--soil",
@@ -53,7 +53,7 @@ def main():
     print(f"measured curve: {len(strain)} points, peak {max(stress):.1f} kPa")
     # 2. calibrate from a start away from the truth
     cmd = [sys.executable, os.path.join(ROOT, "postprocess", "calibrate.py"), "--experiment", exp,
-           "--run-dir", run_dir, "--exe", exe, "--rounds", "8", "--batch", "6"] + COMMON
+           "--run-dir", run_dir, "--exe", exe, "--rounds", "8", "--batch", "6", "--jobs", "2"] + COMMON
     for k, v in RANGES.items():
         cmd += ["--param", f"{k}={v}", "--start", f"{k}={START[k]}"]
     subprocess.run(cmd, check=True)

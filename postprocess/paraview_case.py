@@ -1,0 +1,60 @@
+#!/usr/bin/env pvpython
+"""Opens a tillage case in ParaView: the particle dumps as spheres coloured
+by their displacement since the pull began (the dump's 'dsp' array) and the
+tool dumps, as time series. Run with ParaView's pvpython:
+
+  pvpython postprocess/paraview_case.py out/tillage/cases/chisel-hard-dry [--screenshot view.png]
+
+or from ParaView's Python shell (Tools > Python Shell > Run Script). Debian's
+paraview package provides pvpython (it conflicts with python3-vtk9, which the
+rest of postprocess/ uses; install one or the other).
+"""
+import glob
+import os
+import re
+import sys
+
+from paraview.simple import (ColorBy, GetActiveViewOrCreate, GetAnimationScene, Glyph,  # noqa: E402
+                             GetColorTransferFunction, LegacyVTKReader, Render, ResetCamera,
+                             SaveScreenshot, Show)
+
+
+def series(folder, prefix):
+    files = [f for f in glob.glob(os.path.join(folder, prefix + "_*.vtk"))
+             if re.fullmatch(re.escape(prefix) + r"_\d+\.vtk", os.path.basename(f))]
+    return sorted(files, key=lambda f: int(re.findall(r"(\d+)\.vtk$", f)[0]))
+
+
+def main(argv):
+    if not argv:
+        sys.exit(__doc__)
+    folder = argv[0]
+    shot = argv[argv.index("--screenshot") + 1] if "--screenshot" in argv else None
+    particles = series(folder, "particles")
+    tool = series(folder, "tool")
+    if not particles:
+        sys.exit(f"no particles_*.vtk in {folder}")
+    view = GetActiveViewOrCreate("RenderView")
+    reader = LegacyVTKReader(FileNames=particles)
+    spheres = Glyph(Input=reader, GlyphType="Sphere")
+    spheres.ScaleArray = ["POINTS", "radius"]
+    spheres.ScaleFactor = 2.0  # the sphere glyph has unit diameter
+    spheres.GlyphMode = "All Points"
+    display = Show(spheres, view)
+    ColorBy(display, ("POINTS", "dsp"))
+    lut = GetColorTransferFunction("dsp")
+    lut.RescaleTransferFunction(0.0, 0.02)
+    display.SetScalarBarVisibility(view, True)
+    if tool:
+        Show(LegacyVTKReader(FileNames=tool), view)
+    GetAnimationScene().UpdateAnimationUsingDataTimeSteps()
+    ResetCamera()
+    Render()
+    if shot:
+        GetAnimationScene().AnimationTime = GetAnimationScene().EndTime
+        SaveScreenshot(shot, view, ImageResolution=[1400, 800])
+        print("wrote", shot)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])

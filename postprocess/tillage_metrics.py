@@ -1,0 +1,172 @@
+#!/usr/bin/python3
+"""Metrics of one tool pull (a case folder of input/tillage/pull.liggghts):
+forces against displacement (the paper's Figs. 5-7 style), draft mean and
+standard deviation over the steady part, work, the disturbed cross-section
+from the particle displacements in the VTK dumps, specific draft, a picture
+of the loosening pattern, and the analytical drafts for the same tool.
+
+usage: tillage_metrics.py CASE_DIR TOOL SOIL [--scale S] [--travel T]
+
+Steady window: the paper reads 200-500 mm of a 500 mm travel; here the
+window is the same fraction, 40-100 % of the travel. Disturbed soil: a
+particle whose displacement exceeds DISTURBED_FRACTION x the top layer's mean
+diameter (8.5 mm) when the pull ends (docs/tillage.md).
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+from draft_models import analytical_drafts  # noqa: E402
+from soil_fragment import read_fragment  # noqa: E402
+from vtk_particles import dump_files, read_particles  # noqa: E402
+
+STEADY = (0.4, 1.0)
+DISTURBED_FRACTION = 0.5
+TOP_DIAMETER = 0.0085
+
+
+def read_forces(folder):
+    with open(os.path.join(folder, "forces.csv")) as f:
+        rows = list(csv.DictReader(f))
+    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+
+
+def bin_info(folder):
+    """soilbin_info.liggghts variables of the case's bin (from its log's include)."""
+    info = {}
+    log = os.path.join(folder, "log.lammps")
+    path = None
+    for line in open(log, errors="replace"):
+        if "soilbin_info.liggghts" in line and line.startswith("include"):
+            path = line.split()[1]
+            break
+    if path and os.path.exists(path):
+        for line in open(path):
+            w = line.split()
+            if len(w) == 4 and w[0] == "variable":
+                info[w[1]] = float(w[3])
+    return info
+
+
+def disturbed_section(folder, scale, tool_width, depth, surface, x_window):
+    """Disturbed cross-section (m^2) from the last dump: the volume of the
+    disturbed particles in the window's slab over the slab length and the
+    bed's solid fraction; plus the points for the picture."""
+    files = dump_files(folder, "particles")
+    if not files:
+        return float("nan"), None
+    p, a = read_particles(files[-1])
+    r = a["radius"]
+    dsp = a["dsp"]
+    x0, x1 = x_window
+    slab = (p[:, 0] >= x0) & (p[:, 0] <= x1) & (p[:, 2] <= surface + 0.2 * scale)
+    threshold = DISTURBED_FRACTION * TOP_DIAMETER
+    dist = slab & (dsp > threshold)
+    below = slab & (p[:, 2] <= surface)
+    width = float(np.ptp(p[:, 1])) + 2 * float(r.max()) if len(p) else 0.0
+    solid = (4.0 / 3.0 * math.pi * r[below] ** 3).sum() / max((x1 - x0) * width * surface, 1e-12)
+    area = (4.0 / 3.0 * math.pi * r[dist] ** 3).sum() / max((x1 - x0) * max(solid, 1e-3), 1e-12)
+    return area, {"y": p[slab, 1], "z": p[slab, 2], "dsp": dsp[slab], "threshold": threshold,
+                  "solid_fraction": solid}
+
+
+def plot_forces(folder, d, name, window):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7, 4))
+    x = d["displacement_m"] * 1000
+    for key, label, colour in (("draft_N", "draft", "tab:red"), ("vertical_N", "vertical", "tab:blue"),
+                               ("lateral_N", "lateral", "tab:green")):
+        ax.plot(x, d[key], color=colour, lw=1, label=label)
+    ax.axvspan(window[0] * 1000, window[1] * 1000, color="0.9", zorder=0, label="steady window")
+    ax.set_xlabel("tool displacement (mm)")
+    ax.set_ylabel("force on the tool (N)")
+    ax.set_title(name)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, "forces.png"), dpi=100)
+    plt.close(fig)
+
+
+def plot_loosening(folder, section, name, ycentre):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    if section is None:
+        return
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    sc = ax.scatter((section["y"] - ycentre) * 1000, section["z"] * 1000, c=section["dsp"] * 1000,
+                    s=6, cmap="viridis", vmin=0, vmax=4 * section["threshold"] * 1000)
+    fig.colorbar(sc, ax=ax, label="displacement (mm)")
+    ax.set_aspect("equal")
+    ax.set_xlabel("across travel, y (mm)")
+    ax.set_ylabel("height, z (mm)")
+    ax.set_title(f"{name}: loosening pattern in the steady window")
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, "loosening.png"), dpi=100)
+    plt.close(fig)
+
+
+def case_metrics(folder, tool, soil, scale, travel):
+    d = read_forces(folder)
+    info = bin_info(folder)
+    x = d["displacement_m"]
+    travel_s = travel * scale
+    window = (STEADY[0] * travel_s, STEADY[1] * travel_s)
+    w = (x >= window[0]) & (x <= window[1])
+    draft = d["draft_N"]
+    inside = x >= 0
+    work = float(np.trapz(draft[inside], x[inside])) if inside.sum() > 1 else float("nan")
+    tools = json.load(open(os.path.join(ROOT, "meshes", "tools.json")))
+    t = tools[tool]
+    depth = t["working_depth_m"] * scale
+    width = t["working_width_m"] * scale
+    surface = info.get("soilSurface", float("nan"))
+    x0 = -0.02 * scale
+    area, section = disturbed_section(folder, scale, width, depth, surface,
+                                      (x0 + window[0], x0 + window[1]))
+    mean = float(draft[w].mean()) if w.any() else float("nan")
+    std = float(draft[w].std()) if w.any() else float("nan")
+    variables, _ = read_fragment(os.path.join(ROOT, "input", "soils", f"{soil}.liggghts"))
+    analytic = analytical_drafts(tool, t, soil, scale, args_speed_ms=None)
+    summary = {
+        "case": f"{tool}-{soil}", "tool": tool, "soil": soil, "scale": scale,
+        "travel_m": travel_s, "steady_window_m": list(window), "rows": int(len(x)),
+        "draft_mean_N": mean, "draft_std_N": std,
+        "draft_cv": std / mean if mean and math.isfinite(mean) and mean != 0 else float("nan"),
+        "vertical_mean_N": float(d["vertical_N"][w].mean()) if w.any() else float("nan"),
+        "lateral_mean_N": float(d["lateral_N"][w].mean()) if w.any() else float("nan"),
+        "work_J": work, "disturbed_area_m2": area,
+        "specific_draft_kPa": mean / area / 1000 if area and area > 0 else float("nan"),
+        "disturbed_threshold_m": DISTURBED_FRACTION * TOP_DIAMETER,
+        "working_depth_m": depth, "working_width_m": width,
+        "particles": info.get("binParticles"), "analytical": analytic,
+    }
+    plot_forces(folder, d, f"{tool} in {soil} (scale {scale:g})", window)
+    plot_loosening(folder, section, f"{tool} in {soil}", info.get("binW", 0.4 * scale) / 2)
+    return summary
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("case")
+    ap.add_argument("tool")
+    ap.add_argument("soil")
+    ap.add_argument("--scale", type=float, default=1.0)
+    ap.add_argument("--travel", type=float, default=0.5)
+    a = ap.parse_args()
+    s = case_metrics(a.case, a.tool, a.soil, a.scale, a.travel)
+    print(json.dumps(s, indent=1))
+
+
+if __name__ == "__main__":
+    main()

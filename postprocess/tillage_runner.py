@@ -1,0 +1,207 @@
+#!/usr/bin/python3
+"""Runs the paper's tillage matrix (sections 2.2, 3.2, 3.3): soil bins for
+each soil state, the tool pulls, their metrics, and the report.
+
+  postprocess/tillage_runner.py                       # the whole matrix, full scale
+  postprocess/tillage_runner.py --scale 0.4 --travel 0.2 --cases chisel:hard-dry
+  postprocess/tillage_runner.py --list
+
+Independent cases run side by side (--jobs processes, each case under
+`mpirun -np --np-per-case`). Soil bins are built once per (soil, scale) and
+reused; finished cases are skipped; a case that was killed resumes from its
+last checkpoint and its CSV parts are merged into one that matches an
+uninterrupted run. An unknown tool, soil or case is an error before anything
+runs. Output: OUT/bins/<soil>-s<scale>/, OUT/cases/<tool>-<soil>/ (forces.csv,
+VTK dumps, summary.json, plots) and OUT/report.md.
+"""
+import argparse
+import concurrent.futures
+import glob
+import json
+import os
+import re
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+
+SOILS = ("soft-wet", "friable", "hard-dry", "hardpan")
+TOOLS = ("cultivator", "chisel", "knife", "combined")
+# the paper's matrix: (tool, soil)
+MATRIX = [("cultivator", "soft-wet"), ("cultivator", "friable"), ("cultivator", "hard-dry"),
+          ("chisel", "hard-dry"), ("knife", "hard-dry"),
+          ("combined", "hard-dry"), ("combined", "hardpan")]
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+
+
+def tool_info():
+    with open(os.path.join(ROOT, "meshes", "tools.json")) as f:
+        return json.load(f)
+
+
+def mpirun(np_, args, cwd, log):
+    cmd = [os.path.join(ROOT, "build", "liggghts-clay")] + args
+    if np_ > 1:
+        cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(np_)] + cmd
+    with open(log, "a") as out:
+        p = subprocess.run(cmd, cwd=cwd, env=ENV, stdout=out, stderr=subprocess.STDOUT)
+    return p.returncode
+
+
+def bin_dir(out, soil, scale):
+    return os.path.join(out, "bins", f"{soil}-s{scale:g}")
+
+
+def build_bin(args, soil):
+    folder = bin_dir(args.out, soil, args.scale)
+    if os.path.exists(os.path.join(folder, "soilbin.restart")):
+        return folder
+    os.makedirs(folder, exist_ok=True)
+    print(f"[bin] {soil}, scale {args.scale:g}: filling and settling", flush=True)
+    rc = mpirun(args.np_per_case, ["-in", "input/soilbin/soilbin.liggghts", "-echo", "none",
+                                   "-log", os.path.join(folder, "log.lammps"),
+                                   "-var", "soil", f"input/soils/{soil}.liggghts",
+                                   "-var", "scale", str(args.scale), "-var", "out", folder],
+                ROOT, os.path.join(folder, "screen.txt"))
+    if rc != 0 or not os.path.exists(os.path.join(folder, "soilbin.restart")):
+        raise RuntimeError(f"soil bin {soil} failed: see {folder}/log.lammps")
+    return folder
+
+
+def checkpoints(folder):
+    files = glob.glob(os.path.join(folder, "checkpoint.*.restart"))
+    return sorted(files, key=lambda f: int(re.findall(r"checkpoint\.(\d+)\.restart$", f)[0]))
+
+
+def parts(folder):
+    files = glob.glob(os.path.join(folder, "forces_part*.csv"))
+    return sorted(files, key=lambda f: int(re.findall(r"forces_part(\d+)\.csv$", f)[0]))
+
+
+def merge_parts(folder):
+    """forces.csv from the parts: where part k+1 resumed at step s, the rows
+    of the earlier parts after s are dropped (they were redone)."""
+    rows, header = {}, None
+    starts = {}
+    if os.path.exists(os.path.join(folder, "resumes.json")):
+        starts = {int(k): v for k, v in json.load(open(os.path.join(folder, "resumes.json"))).items()}
+    for path in parts(folder):
+        k = int(re.findall(r"forces_part(\d+)\.csv$", path)[0])
+        lines = open(path).read().splitlines()
+        if not lines:
+            continue
+        header = lines[0]
+        if k in starts:
+            rows = {s: r for s, r in rows.items() if s <= starts[k]}
+        for line in lines[1:]:
+            if line.strip():
+                rows[int(line.split(",")[0])] = line
+    with open(os.path.join(folder, "forces.csv"), "w") as f:
+        f.write((header or "step,time_s,displacement_m,draft_N,vertical_N,lateral_N") + "\n")
+        for s in sorted(rows):
+            f.write(rows[s] + "\n")
+
+
+def run_case(args, tool, soil):
+    name = f"{tool}-{soil}"
+    folder = os.path.join(args.out, "cases", name)
+    os.makedirs(folder, exist_ok=True)
+    if os.path.exists(os.path.join(folder, "done")):
+        print(f"[case] {name}: finished earlier, skipped", flush=True)
+    else:
+        bfolder = bin_dir(args.out, soil, args.scale)
+        depth = tool_info()[tool]["working_depth_m"]
+        common = ["-in", "input/tillage/pull.liggghts", "-echo", "none",
+                  "-log", os.path.join(folder, "log.lammps"),
+                  "-var", "bin", bfolder, "-var", "soil", f"input/soils/{soil}.liggghts",
+                  "-var", "tool", tool, "-var", "out", folder, "-var", "toolDepth", str(depth),
+                  "-var", "travel", str(args.travel), "-var", "speed", str(args.speed),
+                  "-var", "dxDump", str(args.dx_dump * args.scale),
+                  "-var", "dxCheckpoint", str(args.dx_checkpoint * args.scale),
+                  "-var", "dxOut", str(args.dx_out * args.scale)]
+        ck = checkpoints(folder)
+        part = len(parts(folder))
+        if ck and part > 0:
+            step = int(re.findall(r"checkpoint\.(\d+)\.restart$", ck[-1])[0])
+            print(f"[case] {name}: resuming from the checkpoint at step {step}", flush=True)
+            resumes = {}
+            path = os.path.join(folder, "resumes.json")
+            if os.path.exists(path):
+                resumes = json.load(open(path))
+            resumes[str(part)] = step
+            json.dump(resumes, open(path, "w"))
+            common += ["-var", "resume", "1", "-var", "checkpoint", ck[-1], "-var", "part", str(part)]
+        else:
+            for f in parts(folder):
+                os.remove(f)
+            print(f"[case] {name}: pulling", flush=True)
+        rc = mpirun(args.np_per_case, common, ROOT, os.path.join(folder, "screen.txt"))
+        if rc != 0 or not os.path.exists(os.path.join(folder, "done")):
+            raise RuntimeError(f"case {name} failed: see {folder}/log.lammps")
+        merge_parts(folder)
+        for f in checkpoints(folder)[:-1]:
+            os.remove(f)
+    from tillage_metrics import case_metrics
+    summary = case_metrics(folder, tool, soil, args.scale, args.travel)
+    with open(os.path.join(folder, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=1)
+    print(f"[case] {name}: mean draft {summary['draft_mean_N']:.3g} N", flush=True)
+    return name, summary
+
+
+def parse_cases(spec):
+    if spec in (None, "all"):
+        return list(MATRIX)
+    cases = []
+    for item in spec.split(","):
+        if ":" not in item:
+            raise SystemExit(f"tillage_runner: case '{item}' is not TOOL:SOIL")
+        tool, soil = item.split(":", 1)
+        if tool not in TOOLS:
+            raise SystemExit(f"tillage_runner: unknown tool '{tool}' (known: {', '.join(TOOLS)})")
+        if soil not in SOILS:
+            raise SystemExit(f"tillage_runner: unknown soil '{soil}' (known: {', '.join(SOILS)})")
+        cases.append((tool, soil))
+    return cases
+
+
+def main():
+    ap = argparse.ArgumentParser(description="Run the paper's tillage matrix.",
+                                 formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
+    ap.add_argument("--cases", help="TOOL:SOIL[,TOOL:SOIL...] (default: the paper's matrix)")
+    ap.add_argument("--scale", type=float, default=1.0, help="bin and tool scale (1: 650 x 400 x 300 mm)")
+    ap.add_argument("--travel", type=float, default=0.5, help="travel at scale 1, m (scaled)")
+    ap.add_argument("--speed", type=float, default=2.0 / 60.0, help="tool speed, m/s (2 m/min)")
+    ap.add_argument("--dx-out", type=float, default=0.002, help="m of travel between CSV rows (scaled)")
+    ap.add_argument("--dx-dump", type=float, default=0.05, help="m between VTK dumps (scaled)")
+    ap.add_argument("--dx-checkpoint", type=float, default=0.05, help="m between checkpoints (scaled)")
+    ap.add_argument("--jobs", type=int, default=None, help="cases side by side (default: cores / np-per-case)")
+    ap.add_argument("--np-per-case", type=int, default=1, help="MPI ranks per case")
+    ap.add_argument("--out", default=os.path.join(ROOT, "out", "tillage"))
+    ap.add_argument("--list", action="store_true", help="print the matrix and exit")
+    ap.add_argument("--no-report", action="store_true")
+    args = ap.parse_args()
+    cases = parse_cases(args.cases)
+    if args.list:
+        for t, s in cases:
+            print(f"{t}:{s}")
+        return 0
+    if not (0 < args.scale <= 1.0):
+        raise SystemExit("tillage_runner: --scale must be in (0, 1]")
+    args.out = os.path.abspath(args.out)
+    jobs = args.jobs or max(1, (os.cpu_count() or 1) // args.np_per_case)
+    soils = sorted({s for _, s in cases})
+    with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
+        list(pool.map(lambda s: build_bin(args, s), soils))
+        results = dict(pool.map(lambda c: run_case(args, *c), cases))
+    if not args.no_report:
+        from tillage_report import write_report
+        path = write_report(args.out, results, args.scale)
+        print(f"report: {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
