@@ -59,9 +59,9 @@ def main():
     ax.set_title("Load past the elastic limit, unload, pull apart, re-contact\n"
                  "R = 5 mm, E = 5 MPa, ε_e = 0.1 %, c = 10 kPa, ε_b = 0.05 %")
     ax.annotate("plastic loading (k_p - k_c)", (12, 0.62), fontsize=8)
-    ax.annotate("elastic unloading (k_n - k_c)", (22, 0.1), fontsize=8)
-    ax.annotate("bond in tension, breaks at δ_b", (-30, -0.1), fontsize=8)
-    ax.annotate("separated: no force; re-contact starts a\nfresh, unbonded contact on the virgin line",
+    ax.annotate("elastic unloading (k_n),\nattraction k_c δ_max held", (22, 0.07), fontsize=8)
+    ax.annotate("bond in tension (k_c δ_max kept), breaks at δ_b", (-39, -0.1), fontsize=8)
+    ax.annotate("separated: no force; re-contact starts a fresh\ncontact on the virgin line (bonds again past δ_b)",
                 (-39, 0.2), fontsize=8)
     ax.legend(loc="upper left", fontsize=8)
     fig.tight_layout()

@@ -46,6 +46,8 @@ def mpirun(np_, args, cwd, log):
     if np_ > 1:
         cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(np_)] + cmd
     with open(log, "a") as out:
+        out.write("# cd " + cwd + " && " + " ".join(cmd) + "\n")  # to resubmit by hand
+        out.flush()
         p = subprocess.run(cmd, cwd=cwd, env=ENV, stdout=out, stderr=subprocess.STDOUT)
     return p.returncode
 

@@ -1,25 +1,24 @@
 #!/bin/sh
-# README command 1: install what is missing, build, and run the demo: a
-# cohesive clay column that stands where the same soil without cohesion
-# slumps (input/demo/column.liggghts, friable soil state), on 2 MPI ranks.
-# Writes out/demo/{cohesive,cohesionless}/ (VTK dumps, column.csv) and out/demo/column.png.
+# README command 1: install what is missing, build, and run the main job on a
+# small default case: a chisel subsoiler pulled 100 mm at 2 m/min through a
+# hard-dry clay soil bin at 0.4 scale (about 3,000 particles, 2 MPI ranks,
+# several minutes), with its forces, metrics, analytical drafts and report.
+# Set DEMO=column for the cohesive-column demo instead.
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
 "$here/scripts/install-deps.sh"
 "$here/scripts/build.sh"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-np=${NP:-2}
+if [ "${DEMO:-tillage}" = column ]; then
+  exec "$here/scripts/demo-column.sh"
+fi
 out=$here/out/demo
-for case in cohesive cohesionless; do
-  mkdir -p "$out/$case"
-  c=1; [ $case = cohesionless ] && c=0
-  echo "== column, $case, $np MPI ranks (about a minute)"
-  (cd "$here/input/demo" && mpirun --allow-run-as-root -np "$np" "$here/build/liggghts-clay" \
-      -in column.liggghts -var cohesive $c -var out "$out/$case" -log "$out/$case/log.lammps" \
-      | grep -E "^ +[0-9]+ +[0-9]+ |RESULT|settled|ERROR")
-done
-/usr/bin/python3 "$here/postprocess/plot_column.py" "$out/cohesive" "$out/cohesionless" "$out/column.png"
+/usr/bin/python3 "$here/postprocess/tillage_runner.py" --out "$out" --cases chisel:hard-dry \
+  --scale 0.4 --travel 0.25 --np-per-case 2 --jobs 1 --dx-dump 0.025
+case=$out/cases/chisel-hard-dry
 echo
-echo "plot:       $out/column.png"
-echo "CSV:        $out/cohesive/column.csv  $out/cohesionless/column.csv"
-echo "VTK (open in ParaView): $out/cohesive/column_*.vtk  $out/cohesionless/column_*.vtk"
+echo "report:     $out/report.md"
+echo "CSV:        $case/forces.csv"
+echo "plots:      $case/forces.png $case/loosening.png $out/drafts.png"
+echo "VTK (open in ParaView): $case/particles_*.vtk $case/tool_*.vtk"
+echo "            or: pvpython postprocess/paraview_case.py $case"

@@ -20,9 +20,13 @@ sys.path.insert(0, os.path.join(ROOT, "postprocess"))
 import calibrate  # noqa: E402
 from ucs_data import read_curve  # noqa: E402
 
-TRUTH = {"clayElasticLimit": 0.004, "clayCohesionK3": 0.0015}
-RANGES = {"clayElasticLimit": "0.001:0.012:log", "clayCohesionK3": "0.0008:0.008:log"}
-START = {"clayElasticLimit": 0.0015, "clayCohesionK3": 0.005}
+# clayCohesionK3 sets the bond strength and so the curve; the elastic limit
+# hardly shows in a 1.5 % curve of so coarse a specimen (a two-parameter run
+# recovered k3 within 2 % but the elastic limit 73 % off at a misfit of 4e-4:
+# not identifiable here, docs/unconfined-compression.md), so it is not fitted.
+TRUTH = {"clayCohesionK3": 0.0015}
+RANGES = {"clayCohesionK3": "0.0008:0.008:log"}
+START = {"clayCohesionK3": 0.005}
 TOLERANCE = 0.10
 COMMON = ["--radius", "0.004", "--dstrain", "0.0005", "--soil",
           os.path.join(ROOT, "input", "soils", "hard-dry.liggghts")]
@@ -53,7 +57,7 @@ def main():
     print(f"measured curve: {len(strain)} points, peak {max(stress):.1f} kPa")
     # 2. calibrate from a start away from the truth
     cmd = [sys.executable, os.path.join(ROOT, "postprocess", "calibrate.py"), "--experiment", exp,
-           "--run-dir", run_dir, "--exe", exe, "--rounds", "8", "--batch", "6", "--jobs", "2"] + COMMON
+           "--run-dir", run_dir, "--exe", exe, "--rounds", "6", "--batch", "4", "--jobs", "2"] + COMMON
     for k, v in RANGES.items():
         cmd += ["--param", f"{k}={v}", "--start", f"{k}={START[k]}"]
     subprocess.run(cmd, check=True)

@@ -1,0 +1,113 @@
+#!/usr/bin/python3
+"""Tier 3, issue 5: a tiny soil bin (scale 0.3, about 1,300 particles) and
+short chisel pulls (36 mm at 0.1 m/s, a test-only speed). Checks the CSV
+and the metrics for physical sense (draft positive, rising with depth and
+with cohesion), and that a case killed after a checkpoint resumes, when the
+runner is started again, to a CSV equal to the uninterrupted run's.
+
+usage: tillage_small.py path/to/liggghts-clay
+"""
+import csv
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+RUNNER = os.path.join(ROOT, "postprocess", "tillage_runner.py")
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+COMMON = ["--cases", "chisel:hard-dry", "--scale", "0.3", "--travel", "0.12", "--speed", "0.1",
+          "--dx-checkpoint", "0.04", "--dx-dump", "0.04", "--jobs", "1", "--no-report"]
+fails = []
+
+
+def check(ok, what):
+    print(("ok   " if ok else "FAIL ") + what, flush=True)
+    if not ok:
+        fails.append(what)
+
+
+def drafts(path, start):
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    return [float(r["draft_N"]) for r in rows if float(r["displacement_m"]) >= start]
+
+
+def pull(exe, bin_dir, out, extra):
+    os.makedirs(out, exist_ok=True)
+    cmd = [exe, "-in", "input/tillage/pull.liggghts", "-echo", "none", "-log", os.path.join(out, "log.lammps"),
+           "-var", "bin", bin_dir, "-var", "tool", "chisel", "-var", "out", out, "-var", "travel", "0.12",
+           "-var", "speed", "0.1", "-var", "dxDump", "0", "-var", "dxCheckpoint", "0",
+           "-var", "dxOut", "0.0006"] + extra
+    subprocess.run(cmd, cwd=ROOT, env=ENV, check=True, stdout=subprocess.DEVNULL)
+    return sum(drafts(os.path.join(out, "forces_part0.csv"), 0.018)) / len(drafts(os.path.join(out, "forces_part0.csv"), 0.018))
+
+
+def main():
+    exe = os.path.abspath(sys.argv[1])
+    work = tempfile.mkdtemp(prefix="clay-tillage-")
+    a = os.path.join(work, "a")
+    subprocess.run([sys.executable, RUNNER, "--out", a] + COMMON, check=True, env=ENV)
+    case = os.path.join(a, "cases", "chisel-hard-dry")
+    with open(os.path.join(case, "forces.csv")) as f:
+        header = f.readline().strip()
+    check(header == "step,time_s,displacement_m,draft_N,vertical_N,lateral_N", "CSV header names columns and units")
+    s = json.load(open(os.path.join(case, "summary.json")))
+    check(s["draft_mean_N"] > 0, f"mean draft in the steady window is positive ({s['draft_mean_N']:.3g} N)")
+    check(s["work_J"] > 0, f"work done is positive ({s['work_J']:.3g} J)")
+    check(s["disturbed_area_m2"] > 0, f"a disturbed cross-section is found ({s['disturbed_area_m2'] * 1e4:.3g} cm^2)")
+    check(s["analytical"]["mckyes_ali_N"] > 0, "the McKyes-Ali draft is computed")
+    for png in ("forces.png", "loosening.png"):
+        check(os.path.exists(os.path.join(case, png)), f"{png} is drawn")
+
+    # physical sense: draft rises with depth and with cohesion (same bin)
+    bin_dir = os.path.join(a, "bins", "hard-dry-s0.3")
+    deep = pull(exe, bin_dir, os.path.join(work, "deep"), [])
+    shallow = pull(exe, bin_dir, os.path.join(work, "shallow"), ["-var", "depth", str(0.5 * 0.18 * 0.3)])
+    nocoh = os.path.join(work, "nocohesion.liggghts")
+    open(nocoh, "w").write("unfix clay_clayCohesion\nfix test_c all property/global clayCohesion "
+                           "peratomtypepair 3 0 0 3100 0 0 3100 3100 3100 3100\n")
+    loose = pull(exe, bin_dir, os.path.join(work, "nocoh"), ["-var", "params", nocoh])
+    check(deep > shallow, f"draft rises with depth: {shallow:.3g} N at half depth, {deep:.3g} N at full depth")
+    check(deep > loose, f"draft rises with cohesion: {loose:.3g} N without, {deep:.3g} N with cohesion")
+
+    # kill after the first checkpoint, start the runner again: same CSV
+    b = os.path.join(work, "b")
+    os.makedirs(b)
+    os.symlink(os.path.join(a, "bins"), os.path.join(b, "bins"))
+    caseb = os.path.join(b, "cases", "chisel-hard-dry")
+    p = subprocess.Popen([sys.executable, RUNNER, "--out", b] + COMMON, env=ENV, start_new_session=True,
+                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    killed = False
+    for _ in range(6000):
+        time.sleep(0.1)
+        ck = [f for f in os.listdir(caseb) if f.startswith("checkpoint.")] if os.path.isdir(caseb) else []
+        if ck:
+            time.sleep(2.0)  # let it go on past the checkpoint, then kill it
+            os.killpg(p.pid, signal.SIGKILL)
+            killed = True
+            break
+        if p.poll() is not None:
+            break
+    p.wait()
+    check(killed and not os.path.exists(os.path.join(caseb, "done")), "the case was killed after a checkpoint")
+    subprocess.run([sys.executable, RUNNER, "--out", b] + COMMON, check=True, env=ENV,
+                   stdout=subprocess.DEVNULL)
+    ref = open(os.path.join(case, "forces.csv")).read()
+    got = open(os.path.join(caseb, "forces.csv")).read()
+    check(os.path.exists(os.path.join(caseb, "resumes.json")), "the second start resumed from the checkpoint")
+    check(got == ref, f"the resumed CSV equals the uninterrupted one ({len(got.splitlines())} vs "
+          f"{len(ref.splitlines())} lines)")
+    if fails:
+        print("kept", work)
+        return 1
+    shutil.rmtree(work, ignore_errors=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
