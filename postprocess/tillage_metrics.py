@@ -40,14 +40,11 @@ def read_forces(folder):
 
 
 def bin_info(folder):
-    """soilbin_info.liggghts variables of the case's bin (from its log's include)."""
+    """soilbin_info.liggghts variables of the case's bin (its folder is in bin.txt)."""
     info = {}
-    log = os.path.join(folder, "log.lammps")
     path = None
-    for line in open(log, errors="replace"):
-        if "soilbin_info.liggghts" in line and line.startswith("include"):
-            path = line.split()[1]
-            break
+    if os.path.exists(os.path.join(folder, "bin.txt")):  # written by pull.liggghts
+        path = os.path.join(open(os.path.join(folder, "bin.txt")).read().strip(), "soilbin_info.liggghts")
     if path and os.path.exists(path):
         for line in open(path):
             w = line.split()

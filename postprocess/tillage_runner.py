@@ -78,25 +78,24 @@ def checkpoints(folder):
 
 
 def parts(folder):
-    files = glob.glob(os.path.join(folder, "forces_part*.csv"))
-    return sorted(files, key=lambda f: int(re.findall(r"forces_part(\d+)\.csv$", f)[0]))
+    """The segments' CSV files, forces_from<first step>.csv, in step order."""
+    files = glob.glob(os.path.join(folder, "forces_from*.csv"))
+    return sorted(files, key=lambda f: int(re.findall(r"forces_from(\d+)\.csv$", f)[0]))
+
+
+def step_of(checkpoint):
+    return int(re.findall(r"checkpoint\.(\d+)\.restart$", checkpoint)[0])
 
 
 def merge_parts(folder):
-    """forces.csv from the parts: where part k+1 resumed at step s, the rows
-    of the earlier parts after s are dropped (they were redone)."""
+    """forces.csv from the segments' parts, in step order (a row printed twice
+    at a segment boundary is kept once)."""
     rows, header = {}, None
-    starts = {}
-    if os.path.exists(os.path.join(folder, "resumes.json")):
-        starts = {int(k): v for k, v in json.load(open(os.path.join(folder, "resumes.json"))).items()}
     for path in parts(folder):
-        k = int(re.findall(r"forces_part(\d+)\.csv$", path)[0])
         lines = open(path).read().splitlines()
         if not lines:
             continue
         header = lines[0]
-        if k in starts:
-            rows = {s: r for s, r in rows.items() if s <= starts[k]}
         for line in lines[1:]:
             if line.strip():
                 rows[int(line.split(",")[0])] = line
@@ -123,28 +122,31 @@ def run_case(args, tool, soil):
                   "-var", "dxDump", str(args.dx_dump * args.scale),
                   "-var", "dxCheckpoint", str(args.dx_checkpoint * args.scale),
                   "-var", "dxOut", str(args.dx_out * args.scale)]
-        ck = checkpoints(folder)
-        part = len(parts(folder))
-        if ck and part > 0:
-            step = int(re.findall(r"checkpoint\.(\d+)\.restart$", ck[-1])[0])
-            print(f"[case] {name}: resuming from the checkpoint at step {step}", flush=True)
-            resumes = {}
-            path = os.path.join(folder, "resumes.json")
-            if os.path.exists(path):
-                resumes = json.load(open(path))
-            resumes[str(part)] = step
-            json.dump(resumes, open(path, "w"))
-            common += ["-var", "resume", "1", "-var", "checkpoint", ck[-1], "-var", "part", str(part)]
-        else:
+        # one LIGGGHTS process per segment, from the bin or the last checkpoint
+        # (pull.liggghts); a killed case goes on from its last checkpoint
+        while not os.path.exists(os.path.join(folder, "done")):
+            ck = checkpoints(folder)
+            segment = list(common)
+            last = step_of(ck[-1]) if ck else -1
+            # parts of segments started after the newest checkpoint were cut short
             for f in parts(folder):
-                os.remove(f)
-            print(f"[case] {name}: pulling", flush=True)
-        rc = mpirun(args.np_per_case, common, ROOT, os.path.join(folder, "screen.txt"))
-        if rc != 0 or not os.path.exists(os.path.join(folder, "done")):
-            raise RuntimeError(f"case {name} failed: see {folder}/log.lammps")
+                if int(re.findall(r"forces_from(\d+)\.csv$", f)[0]) > last >= 0:
+                    os.remove(f)
+            if ck:
+                segment += ["-var", "resume", "1", "-var", "checkpoint", ck[-1]]
+                print(f"[case] {name}: from the checkpoint at step {last}", flush=True)
+            else:
+                for f in parts(folder):
+                    os.remove(f)
+                print(f"[case] {name}: pulling", flush=True)
+            rc = mpirun(args.np_per_case, segment, ROOT, os.path.join(folder, "screen.txt"))
+            now = checkpoints(folder)
+            moved_on = os.path.exists(os.path.join(folder, "done")) or (now and step_of(now[-1]) > last)
+            if rc != 0 or not moved_on:
+                raise RuntimeError(f"case {name} failed: see {folder}/log.lammps")
+            for old in now[:-1]:  # only the newest is needed to go on
+                os.remove(old)
         merge_parts(folder)
-        for f in checkpoints(folder)[:-1]:
-            os.remove(f)
     from tillage_metrics import case_metrics
     summary = case_metrics(folder, tool, soil, args.scale, args.travel)
     with open(os.path.join(folder, "summary.json"), "w") as f:

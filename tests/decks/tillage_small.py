@@ -44,7 +44,9 @@ def pull(exe, bin_dir, out, extra):
            "-var", "speed", "0.1", "-var", "dxDump", "0", "-var", "dxCheckpoint", "0",
            "-var", "dxOut", "0.0006"] + extra
     subprocess.run(cmd, cwd=ROOT, env=ENV, check=True, stdout=subprocess.DEVNULL)
-    return sum(drafts(os.path.join(out, "forces_part0.csv"), 0.018)) / len(drafts(os.path.join(out, "forces_part0.csv"), 0.018))
+    (part,) = [f for f in os.listdir(out) if f.startswith("forces_from")]  # one segment
+    d = drafts(os.path.join(out, part), 0.018)
+    return sum(d) / len(d)
 
 
 def main():
@@ -95,11 +97,11 @@ def main():
             break
     p.wait()
     check(killed and not os.path.exists(os.path.join(caseb, "done")), "the case was killed after a checkpoint")
-    subprocess.run([sys.executable, RUNNER, "--out", b] + COMMON, check=True, env=ENV,
-                   stdout=subprocess.DEVNULL)
+    second = subprocess.run([sys.executable, RUNNER, "--out", b] + COMMON, check=True, env=ENV,
+                            stdout=subprocess.PIPE, text=True).stdout
     ref = open(os.path.join(case, "forces.csv")).read()
     got = open(os.path.join(caseb, "forces.csv")).read()
-    check(os.path.exists(os.path.join(caseb, "resumes.json")), "the second start resumed from the checkpoint")
+    check("from the checkpoint" in second, "the second start resumed from the checkpoint")
     check(got == ref, f"the resumed CSV equals the uninterrupted one ({len(got.splitlines())} vs "
           f"{len(ref.splitlines())} lines)")
     if fails:
