@@ -9,8 +9,9 @@ usage: tillage_metrics.py CASE_DIR TOOL SOIL [--scale S] [--travel T]
 
 Steady window: the paper reads 200-500 mm of a 500 mm travel; here the
 window is the same fraction, 40-100 % of the travel. Disturbed soil: a
-particle whose displacement exceeds DISTURBED_FRACTION x the top layer's mean
-diameter (8.5 mm) when the pull ends (docs/tillage.md).
+particle whose displacement when the pull ends exceeds DISTURBED_FRACTION x
+the top layer's mean diameter (8.5 mm) and three times the background
+displacement away from the tool's path (docs/tillage.md).
 """
 import argparse
 import csv
@@ -65,14 +66,22 @@ def disturbed_section(folder, scale, tool_width, depth, surface, x_window):
     dsp = a["dsp"]
     x0, x1 = x_window
     slab = (p[:, 0] >= x0) & (p[:, 0] <= x1) & (p[:, 2] <= surface + 0.2 * scale)
-    threshold = DISTURBED_FRACTION * TOP_DIAMETER
+    # Soil far from the tool moves too (the open face the tool enters by
+    # sags, the bed creeps): a particle is disturbed by the tool when it moved
+    # more than half a top-layer diameter AND more than three times the median
+    # displacement of the slab's particles beyond 2.5 working widths (and
+    # 25 mm, scaled) to the side of the tool's path.
+    yc = 0.5 * (float(p[:, 1].min()) + float(p[:, 1].max())) if len(p) else 0.0
+    far = slab & (np.abs(p[:, 1] - yc) > max(2.5 * tool_width, 0.025 * scale))
+    background = float(np.median(dsp[far])) if far.any() else 0.0
+    threshold = max(DISTURBED_FRACTION * TOP_DIAMETER, 3.0 * background)
     dist = slab & (dsp > threshold)
     below = slab & (p[:, 2] <= surface)
     width = float(np.ptp(p[:, 1])) + 2 * float(r.max()) if len(p) else 0.0
     solid = (4.0 / 3.0 * math.pi * r[below] ** 3).sum() / max((x1 - x0) * width * surface, 1e-12)
     area = (4.0 / 3.0 * math.pi * r[dist] ** 3).sum() / max((x1 - x0) * max(solid, 1e-3), 1e-12)
     return area, {"y": p[slab, 1], "z": p[slab, 2], "dsp": dsp[slab], "threshold": threshold,
-                  "solid_fraction": solid}
+                  "solid_fraction": solid, "background_m": background}
 
 
 def plot_forces(folder, d, name, window):
@@ -102,8 +111,8 @@ def plot_loosening(folder, section, name, ycentre):
         return
     fig, ax = plt.subplots(figsize=(6, 3.5))
     sc = ax.scatter((section["y"] - ycentre) * 1000, section["z"] * 1000, c=section["dsp"] * 1000,
-                    s=6, cmap="viridis", vmin=0, vmax=4 * section["threshold"] * 1000)
-    fig.colorbar(sc, ax=ax, label="displacement (mm)")
+                    s=6, cmap="viridis", vmin=0, vmax=2 * section["threshold"] * 1000)
+    fig.colorbar(sc, ax=ax, label=f"displacement (mm); disturbed > {section['threshold'] * 1000:.1f} mm")
     ax.set_aspect("equal")
     ax.set_xlabel("across travel, y (mm)")
     ax.set_ylabel("height, z (mm)")
@@ -131,6 +140,8 @@ def case_metrics(folder, tool, soil, scale, travel):
     x0 = -0.02 * scale
     area, section = disturbed_section(folder, scale, width, depth, surface,
                                       (x0 + window[0], x0 + window[1]))
+    threshold = section["threshold"] if section else float("nan")
+    background = section["background_m"] if section else float("nan")
     mean = float(draft[w].mean()) if w.any() else float("nan")
     std = float(draft[w].std()) if w.any() else float("nan")
     variables, _ = read_fragment(os.path.join(ROOT, "input", "soils", f"{soil}.liggghts"))
@@ -144,9 +155,9 @@ def case_metrics(folder, tool, soil, scale, travel):
         "lateral_mean_N": float(d["lateral_N"][w].mean()) if w.any() else float("nan"),
         "work_J": work, "disturbed_area_m2": area,
         "specific_draft_kPa": mean / area / 1000 if area and area > 0 else float("nan"),
-        "disturbed_threshold_m": DISTURBED_FRACTION * TOP_DIAMETER,
+        "disturbed_threshold_m": threshold, "background_displacement_m": background,
         "working_depth_m": depth, "working_width_m": width,
-        "particles": info.get("binParticles"), "analytical": analytic,
+        "particles": int(info["binParticles"]) if "binParticles" in info else None, "analytical": analytic,
     }
     plot_forces(folder, d, f"{tool} in {soil} (scale {scale:g})", window)
     plot_loosening(folder, section, f"{tool} in {soil}", info.get("binW", 0.4 * scale) / 2)

@@ -109,6 +109,6 @@ def write_report(out_dir, res, scale):
     for n in sorted(res):
         lines += [f"### {n}", "", f"![forces](cases/{n}/forces.png) ![loosening](cases/{n}/loosening.png)", ""]
     path = os.path.join(out_dir, "report.md")
-    with open(path, "w") as f:
+    with open(path, "w", encoding="utf-8") as f:
         f.write("\n".join(lines) + "\n")
     return path

@@ -1,6 +1,6 @@
 #!/bin/sh
 # README command 1: install what is missing, build, and run the main job on a
-# small default case: a chisel subsoiler pulled 100 mm at 2 m/min through a
+# small default case: a chisel subsoiler pulled 80 mm at 2 m/min through a
 # hard-dry clay soil bin at 0.4 scale (about 3,000 particles, 2 MPI ranks,
 # several minutes), with its forces, metrics, analytical drafts and report.
 # Set DEMO=column for the cohesive-column demo instead.
@@ -14,7 +14,7 @@ if [ "${DEMO:-tillage}" = column ]; then
 fi
 out=$here/out/demo
 /usr/bin/python3 "$here/postprocess/tillage_runner.py" --out "$out" --cases chisel:hard-dry \
-  --scale 0.4 --travel 0.25 --np-per-case 2 --jobs 1 --dx-dump 0.025
+  --scale 0.4 --travel 0.2 --np-per-case 2 --jobs 1 --dx-dump 0.025
 case=$out/cases/chisel-hard-dry
 echo
 echo "report:     $out/report.md"
