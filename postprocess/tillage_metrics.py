@@ -18,6 +18,7 @@ import csv
 import json
 import math
 import os
+import re
 import sys
 
 import numpy as np
@@ -54,23 +55,38 @@ def bin_info(folder):
     return info
 
 
-def disturbed_section(folder, scale, tool_width, depth, surface, x_window):
-    """Disturbed cross-section (m^2) from the last dump: the volume of the
-    disturbed particles in the window's slab over the slab length and the
-    bed's solid fraction; plus the points for the picture."""
+def tool_tip_x(step, start_step, x0, speed, dt):
+    return x0 + speed * dt * (step - start_step)
+
+
+def disturbed_section(folder, scale, tool_width, depth, surface, x_window, timing):
+    """Disturbed cross-section (m^2): the particles of the steady window's slab
+    that the tool moved, their volume over the slab length and the bed's solid
+    fraction; plus the points for the picture.
+
+    The displacement counted is the one while the tool passes: from the last
+    dump before the tool's tip reached the slab to the last dump (by particle
+    id), so that an early sag of the open face is not counted. A particle is
+    disturbed when that displacement exceeds half a top-layer diameter and
+    three times the median of the slab's particles beyond 2.5 working widths
+    (and 25 mm, scaled) to the side of the tool's path."""
     files = dump_files(folder, "particles")
     if not files:
         return float("nan"), None
     p, a = read_particles(files[-1])
+    ref_file = files[0]
+    start_step, x0, speed, dt = timing
+    for f in files:
+        step = int(re.findall(r"(\d+)\.vtk$", f)[0])
+        if tool_tip_x(step, start_step, x0, speed, dt) < x_window[0]:
+            ref_file = f
+    q, b = read_particles(ref_file)
+    ref = {int(i): q[k] for k, i in enumerate(b["id"])}
+    dsp = np.array([np.linalg.norm(p[k] - ref[int(i)]) if int(i) in ref else 0.0
+                    for k, i in enumerate(a["id"])])
     r = a["radius"]
-    dsp = a["dsp"]
-    x0, x1 = x_window
-    slab = (p[:, 0] >= x0) & (p[:, 0] <= x1) & (p[:, 2] <= surface + 0.2 * scale)
-    # Soil far from the tool moves too (the open face the tool enters by
-    # sags, the bed creeps): a particle is disturbed by the tool when it moved
-    # more than half a top-layer diameter AND more than three times the median
-    # displacement of the slab's particles beyond 2.5 working widths (and
-    # 25 mm, scaled) to the side of the tool's path.
+    x0w, x1w = x_window
+    slab = (p[:, 0] >= x0w) & (p[:, 0] <= x1w) & (p[:, 2] <= surface + 0.2 * scale)
     yc = 0.5 * (float(p[:, 1].min()) + float(p[:, 1].max())) if len(p) else 0.0
     far = slab & (np.abs(p[:, 1] - yc) > max(2.5 * tool_width, 0.025 * scale))
     background = float(np.median(dsp[far])) if far.any() else 0.0
@@ -78,10 +94,11 @@ def disturbed_section(folder, scale, tool_width, depth, surface, x_window):
     dist = slab & (dsp > threshold)
     below = slab & (p[:, 2] <= surface)
     width = float(np.ptp(p[:, 1])) + 2 * float(r.max()) if len(p) else 0.0
-    solid = (4.0 / 3.0 * math.pi * r[below] ** 3).sum() / max((x1 - x0) * width * surface, 1e-12)
-    area = (4.0 / 3.0 * math.pi * r[dist] ** 3).sum() / max((x1 - x0) * max(solid, 1e-3), 1e-12)
+    solid = (4.0 / 3.0 * math.pi * r[below] ** 3).sum() / max((x1w - x0w) * width * surface, 1e-12)
+    area = (4.0 / 3.0 * math.pi * r[dist] ** 3).sum() / max((x1w - x0w) * max(solid, 1e-3), 1e-12)
     return area, {"y": p[slab, 1], "z": p[slab, 2], "dsp": dsp[slab], "threshold": threshold,
-                  "solid_fraction": solid, "background_m": background}
+                  "solid_fraction": solid, "background_m": background,
+                  "reference_dump": os.path.basename(ref_file)}
 
 
 def plot_forces(folder, d, name, window):
@@ -138,8 +155,11 @@ def case_metrics(folder, tool, soil, scale, travel):
     width = t["working_width_m"] * scale
     surface = info.get("soilSurface", float("nan"))
     x0 = -0.02 * scale
+    start_step = int(open(os.path.join(folder, "pull_start.liggghts")).read().split()[-1])
+    speed = (x[-1] - x[0]) / (d["time_s"][-1] - d["time_s"][0]) if len(x) > 1 else 2.0 / 60.0
+    timing = (start_step, x0, speed, info.get("binDt", 3.16587e-6))
     area, section = disturbed_section(folder, scale, width, depth, surface,
-                                      (x0 + window[0], x0 + window[1]))
+                                      (x0 + window[0], x0 + window[1]), timing)
     threshold = section["threshold"] if section else float("nan")
     background = section["background_m"] if section else float("nan")
     mean = float(draft[w].mean()) if w.any() else float("nan")

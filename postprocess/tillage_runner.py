@@ -105,6 +105,22 @@ def merge_parts(folder):
             f.write(rows[s] + "\n")
 
 
+def write_front_wall(folder, bfolder, tool, scale):
+    """The bin's front wall with the slot for this tool (meshes/make_front_wall.py),
+    with the same numbers as input/tillage/pull.liggghts."""
+    info = {}
+    for line in open(os.path.join(bfolder, "soilbin_info.liggghts")):
+        w = line.split()
+        if len(w) == 4 and w[0] == "variable":
+            info[w[1]] = float(w[3])
+    t = tool_info()[tool]
+    half = 0.5 * t["working_width_m"] * scale + 0.01 * scale
+    W, surf, depth = info["binW"], info["soilSurface"], t["working_depth_m"] * scale
+    subprocess.run([sys.executable, os.path.join(ROOT, "meshes", "make_front_wall.py"),
+                    os.path.join(folder, "front_wall.stl"), str(W), str(surf + 0.1 * scale),
+                    str(W / 2 - half), str(W / 2 + half), str(surf - depth - 0.01 * scale)], check=True)
+
+
 def run_case(args, tool, soil):
     name = f"{tool}-{soil}"
     folder = os.path.join(args.out, "cases", name)
@@ -113,11 +129,14 @@ def run_case(args, tool, soil):
         print(f"[case] {name}: finished earlier, skipped", flush=True)
     else:
         bfolder = bin_dir(args.out, soil, args.scale)
+        write_front_wall(folder, bfolder, tool, args.scale)
         depth = tool_info()[tool]["working_depth_m"]
+        width = tool_info()[tool]["working_width_m"]
         common = ["-in", "input/tillage/pull.liggghts", "-echo", "none",
                   "-log", os.path.join(folder, "log.lammps"),
                   "-var", "bin", bfolder, "-var", "soil", f"input/soils/{soil}.liggghts",
                   "-var", "tool", tool, "-var", "out", folder, "-var", "toolDepth", str(depth),
+                  "-var", "toolWidth", str(width),
                   "-var", "travel", str(args.travel), "-var", "speed", str(args.speed),
                   "-var", "dxDump", str(args.dx_dump * args.scale),
                   "-var", "dxCheckpoint", str(args.dx_checkpoint * args.scale),

@@ -39,6 +39,9 @@ def drafts(path, start):
 
 def pull(exe, bin_dir, out, extra):
     os.makedirs(out, exist_ok=True)
+    sys.path.insert(0, os.path.join(ROOT, "postprocess"))
+    import tillage_runner
+    tillage_runner.write_front_wall(out, bin_dir, "chisel", 0.3)
     cmd = [exe, "-in", "input/tillage/pull.liggghts", "-echo", "none", "-log", os.path.join(out, "log.lammps"),
            "-var", "bin", bin_dir, "-var", "tool", "chisel", "-var", "out", out, "-var", "travel", "0.12",
            "-var", "speed", "0.1", "-var", "dxDump", "0", "-var", "dxCheckpoint", "0",
@@ -61,7 +64,8 @@ def main():
     s = json.load(open(os.path.join(case, "summary.json")))
     check(s["draft_mean_N"] > 0, f"mean draft in the steady window is positive ({s['draft_mean_N']:.3g} N)")
     check(s["work_J"] > 0, f"work done is positive ({s['work_J']:.3g} J)")
-    check(s["disturbed_area_m2"] > 0, f"a disturbed cross-section is found ({s['disturbed_area_m2'] * 1e4:.3g} cm^2)")
+    check(s["disturbed_area_m2"] > 0, f"a disturbed cross-section is found ({s['disturbed_area_m2'] * 1e4:.3g} cm^2, "
+          f"threshold {s['disturbed_threshold_m'] * 1000:.1f} mm)")
     check(s["analytical"]["mckyes_ali_N"] > 0, "the McKyes-Ali draft is computed")
     for png in ("forces.png", "loosening.png"):
         check(os.path.exists(os.path.join(case, png)), f"{png} is drawn")

@@ -1,0 +1,50 @@
+#!/bin/sh
+# Tillage speed (issue 5): particle-steps per second of the chisel pull in
+# hard-dry soil at bin scales 0.3, 0.4 and 0.5 (the particle count grows
+# with scale^3), on 1 and 2 MPI ranks, and the wall time extrapolated to the
+# full-scale scenario (scale 1, 500 mm at 2 m/min). Each pull is 20 mm of
+# travel (scaled) from the settled bin; the bins are built once.
+# usage: bench/tillage_scaling.sh   (SCALES="0.3 0.4 0.5" TRAVEL=0.04)
+set -eu
+here=$(cd "$(dirname "$0")/.." && pwd)
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+out=$here/out/bench-tillage
+mkdir -p "$out"
+results=$out/results.txt
+: > "$results"
+cd "$here"
+for s in ${SCALES:-0.3 0.4 0.5}; do
+  bin=$out/bin-s$s
+  if [ ! -e "$bin/soilbin.restart" ]; then
+    mkdir -p "$bin"
+    mpirun --allow-run-as-root -np 2 build/liggghts-clay -in input/soilbin/soilbin.liggghts -echo none \
+      -log "$bin/log.lammps" -var scale "$s" -var out "$bin" -var soil input/soils/hard-dry.liggghts > /dev/null
+  fi
+  for np in 1 2; do
+    case=$out/pull-s$s-np$np
+    rm -rf "$case"; mkdir -p "$case"
+    mpirun --allow-run-as-root -np $np build/liggghts-clay -in input/tillage/pull.liggghts -echo none \
+      -log "$case/log.lammps" -var bin "$bin" -var tool chisel -var out "$case" -var travel "${TRAVEL:-0.04}" \
+      -var dxDump 0 -var dxCheckpoint 0 > /dev/null
+    awk -v s="$s" -v np="$np" '/^Loop time of/ {t=$4; n=$9; a=$12} END {print s, np, a, n, t}' \
+      "$case/log.lammps" >> "$results"
+  done
+done
+/usr/bin/python3 - "$results" <<'PY'
+import sys
+rows = [l.split() for l in open(sys.argv[1])]
+print("| bin scale | particles | ranks | steps | wall s | Mparticle-steps/s |")
+print("|---|---|---|---|---|---|")
+rate = {}
+for s, np_, atoms, steps, t in rows:
+    r = int(atoms) * int(steps) / float(t) / 1e6
+    rate[(s, np_)] = (int(atoms), r)
+    print(f"| {s} | {atoms} | {np_} | {steps} | {float(t):.1f} | {r:.2f} |")
+big = max(rows, key=lambda r: float(r[0]))
+atoms_full = int(big[2]) / float(big[0]) ** 3
+steps_full = 0.5 / (2.0 / 60.0) / 3.16587e-6
+for np_ in ("1", "2"):
+    r = rate[(big[0], np_)][1]
+    print(f"full scale (about {atoms_full:,.0f} particles, {steps_full:,.0f} steps for 500 mm), {np_} rank(s): "
+          f"about {atoms_full * steps_full / (r * 1e6) / 3600:.1f} h per scenario at {r:.2f} Mparticle-steps/s")
+PY
