@@ -11,7 +11,6 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -fno-math-errno")
 
 find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(GTest REQUIRED)
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
 find_path(LIGGGHTS_INCLUDE_DIR lammps.h PATH_SUFFIXES liggghts REQUIRED)
 find_library(LIGGGHTS_LIBRARY liggghts REQUIRED)
 

@@ -27,8 +27,8 @@ namespace ContactModels {
 template <> class NormalModel<CLAY> : public NormalModelBase {
 public:
   NormalModel(LAMMPS *lmp, IContactHistorySetup *hsetup, class ContactModelBase *c)
-      : NormalModelBase(lmp, hsetup, c), cmb_(c) {
-    // history: plastic overlap, bond state, and the step of the last touch.
+      : NormalModelBase(lmp, hsetup, c) {
+    // history: plastic and maximum overlap, bond state, the step of the last touch.
     // LIGGGHTS keeps a pair's history while it stays in the neighbour list,
     // also after the bodies separate (surfacesClose is only called within
     // the contact distance factor); the step tells a continuing contact
@@ -123,7 +123,6 @@ public:
   void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
 
 protected:
-  ContactModelBase *cmb_;
   clay::PropertyTable table_;
   int historyOffset_ = -1;
   int shearOffset_ = -1;
