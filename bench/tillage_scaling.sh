@@ -23,6 +23,8 @@ for s in ${SCALES:-0.3 0.4 0.5}; do
   for np in 1 2; do
     case=$out/pull-s$s-np$np
     rm -rf "$case"; mkdir -p "$case"
+    /usr/bin/python3 -c "import sys; sys.path.insert(0, 'postprocess'); import tillage_runner; \
+tillage_runner.write_front_wall('$case', '$bin', 'chisel', $s)"
     mpirun --allow-run-as-root -np $np build/liggghts-clay -in input/tillage/pull.liggghts -echo none \
       -log "$case/log.lammps" -var bin "$bin" -var tool chisel -var out "$case" -var travel "${TRAVEL:-0.04}" \
       -var dxDump 0 -var dxCheckpoint 0 > /dev/null
