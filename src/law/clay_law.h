@@ -18,21 +18,21 @@ constexpr double kPi = 3.14159265358979323846;
 // Material parameters of one contact pair (type a against type b), as the
 // user gives them. Names in comments are the fix property/global names.
 struct ClayParameters {
-  double youngsA = 0.0;              // E_a, Pa            (youngsModulus)
-  double youngsB = 0.0;              // E_b, Pa            (youngsModulus)
-  double poissonA = 0.0;             // nu_a, -            (poissonsRatio)
-  double poissonB = 0.0;             // nu_b, -            (poissonsRatio)
-  double alphaK = 1.0;               // alpha_k of eqs. 2/4 (clayStiffnessAlpha)
-  double betaK = 1.0;                // beta_k of eq. 2     (clayStiffnessBeta)
-  double gammaK = 1.0;               // gamma_k of eq. 2    (clayStiffnessGamma)
-  double dampingRatio = 0.0;         // beta of eq. 5, -   (clayDampingRatio)
-  double friction = 0.0;             // mu = tan(phi_mu)   (coefficientFriction)
-  double cohesion = 0.0;             // c of eq. 6, Pa     (clayCohesion)
-  double cohesionK3 = 1.0;           // k3 of eq. 6, -     (clayCohesionK3)
-  double cohesionK4 = 1.0;           // k4 of eq. 6, -     (clayCohesionK4)
-  double elasticLimit = 0.5;         // eps_e = delta/D_eq (clayElasticLimit)
+  double youngsA = 0.0;               // E_a, Pa            (youngsModulus)
+  double youngsB = 0.0;               // E_b, Pa            (youngsModulus)
+  double poissonA = 0.0;              // nu_a, -            (poissonsRatio)
+  double poissonB = 0.0;              // nu_b, -            (poissonsRatio)
+  double alphaK = 1.0;                // alpha_k of eqs. 2/4 (clayStiffnessAlpha)
+  double betaK = 1.0;                 // beta_k of eq. 2     (clayStiffnessBeta)
+  double gammaK = 1.0;                // gamma_k of eq. 2    (clayStiffnessGamma)
+  double dampingRatio = 0.0;          // beta of eq. 5, -   (clayDampingRatio)
+  double friction = 0.0;              // mu = tan(phi_mu)   (coefficientFriction)
+  double cohesion = 0.0;              // c of eq. 6, Pa     (clayCohesion)
+  double cohesionK3 = 1.0;            // k3 of eq. 6, -     (clayCohesionK3)
+  double cohesionK4 = 1.0;            // k4 of eq. 6, -     (clayCohesionK4)
+  double elasticLimit = 0.5;          // eps_e = delta/D_eq (clayElasticLimit)
   double plasticStiffnessRatio = 0.5; // k_p/k_n, -        (clayPlasticStiffnessRatio)
-  double breakageLimit = 0.0;        // eps_b = delta/D_eq (clayBreakageLimit)
+  double breakageLimit = 0.0;         // eps_b = delta/D_eq (clayBreakageLimit)
 };
 
 // Radius-independent coefficients of a type pair, computed once per run.
@@ -45,19 +45,19 @@ struct PairCoefficients {
   double cohesionStress = 0.0;   // c (tan phi_mu)^k4 / k3, Pa (eq. 6)
   double elasticLimit = 0.0;     // eps_e
   double plasticStiffnessRatio = 0.0;
-  double breakageLimit = 0.0;    // eps_b
+  double breakageLimit = 0.0; // eps_b
 };
 
 // Constants of one contact, from the pair coefficients and the geometry.
 struct ContactConstants {
-  double kn = 0.0;            // normal spring, N/m (eq. 2)
-  double ks = 0.0;            // shear spring, N/m (eq. 4)
-  double kp = 0.0;            // plastic loading stiffness, N/m
-  double kc = 0.0;            // cohesion stiffness dF_coh/d delta, N/m (eq. 6)
-  double etaN = 0.0;          // normal damping, N s/m (eq. 5)
-  double etaS = 0.0;          // shear damping, N s/m (eq. 5)
-  double friction = 0.0;      // mu
-  double elasticOverlap = 0.0; // delta_e = eps_e D_eq, m
+  double kn = 0.0;              // normal spring, N/m (eq. 2)
+  double ks = 0.0;              // shear spring, N/m (eq. 4)
+  double kp = 0.0;              // plastic loading stiffness, N/m
+  double kc = 0.0;              // cohesion stiffness dF_coh/d delta, N/m (eq. 6)
+  double etaN = 0.0;            // normal damping, N s/m (eq. 5)
+  double etaS = 0.0;            // shear damping, N s/m (eq. 5)
+  double friction = 0.0;        // mu
+  double elasticOverlap = 0.0;  // delta_e = eps_e D_eq, m
   double breakageOverlap = 0.0; // delta_b = eps_b D_eq, m
 };
 
@@ -80,7 +80,9 @@ struct NormalForce {
 };
 
 // Equivalent Young's modulus of two elastic segments of equal length in series, Pa.
-inline double equivalentYoungs(double ea, double eb) { return 2.0 * ea * eb / (ea + eb); }
+inline double equivalentYoungs(double ea, double eb) {
+  return 2.0 * ea * eb / (ea + eb);
+}
 
 // Radius-independent coefficients of a pair. Assumes validated parameters
 // (see validateParameters in clay_parameters.h).
@@ -90,7 +92,8 @@ inline PairCoefficients pairCoefficients(const ClayParameters &p) {
   const double nu = 0.5 * (p.poissonA + p.poissonB);
   // Eq. 2, with Hentz et al. (2004)'s denominator b(1+nu)+g(1-a nu); the
   // paper prints g(1-a), which does not follow from Hentz's relations.
-  c.stiffnessModulus = e * (1.0 + p.alphaK) / (p.betaK * (1.0 + nu) + p.gammaK * (1.0 - p.alphaK * nu));
+  c.stiffnessModulus =
+      e * (1.0 + p.alphaK) / (p.betaK * (1.0 + nu) + p.gammaK * (1.0 - p.alphaK * nu));
   c.shearRatio = (1.0 - p.alphaK * nu) / (1.0 + nu); // eq. 4
   c.sqrtShearRatio = std::sqrt(c.shearRatio);
   c.dampingRatio = p.dampingRatio;

@@ -16,14 +16,14 @@ namespace clay {
 enum class Layout { PerType, PerTypePair, Scalar };
 
 struct ParameterSpec {
-  const char *name;     // fix property/global name (camelCase, LIGGGHTS style)
-  const char *symbol;   // symbol and equation of the paper
-  const char *unit;     // SI unit, "-" if dimensionless
+  const char *name;   // fix property/global name (camelCase, LIGGGHTS style)
+  const char *symbol; // symbol and equation of the paper
+  const char *unit;   // SI unit, "-" if dimensionless
   Layout layout;
-  bool required;        // false: 'fallback' is used when the fix is absent
+  bool required; // false: 'fallback' is used when the fix is absent
   double fallback;
-  double lo, hi;        // valid range
-  bool loOpen, hiOpen;  // true: the bound itself is excluded
+  double lo, hi;       // valid range
+  bool loOpen, hiOpen; // true: the bound itself is excluded
 };
 
 // clang-format off
@@ -81,8 +81,7 @@ inline std::string checkValue(const ParameterSpec &s, double v, const std::strin
   if (inRange(s, v))
     return "";
   return std::string("model clay: ") + s.name + " (" + s.symbol + ", unit " + s.unit +
-         ") = " + formatNumber(v) + " for " + where + " is outside its valid range " +
-         rangeText(s);
+         ") = " + formatNumber(v) + " for " + where + " is outside its valid range " + rangeText(s);
 }
 
 inline std::string missingMessage(const ParameterSpec &s) {
@@ -103,8 +102,9 @@ inline std::string checkPair(const ClayParameters &p, const std::string &where) 
            formatNumber(p.alphaK) + ", nu = " + formatNumber(nu) + " for " + where;
   if (!(p.breakageLimit < p.elasticLimit))
     return "model clay: clayBreakageLimit (eps_b, unit -) = " + formatNumber(p.breakageLimit) +
-           " for " + where + " must be smaller than clayElasticLimit = " +
-           formatNumber(p.elasticLimit) + " (valid range [0, clayElasticLimit))";
+           " for " + where +
+           " must be smaller than clayElasticLimit = " + formatNumber(p.elasticLimit) +
+           " (valid range [0, clayElasticLimit))";
   if (p.cohesion > 0.0) {
     // kc/kp for equal spheres (and for a sphere on a wall): attraction must
     // grow more slowly than plastic repulsion or loaded contacts collapse.

@@ -56,8 +56,9 @@ public:
       }
     if (!defaultsUsed_.empty() && lmp->comm->me == 0) {
       // defaults are never silent: say which ones are in effect
-      const std::string msg = std::string(caller) + ": parameters not set, defaults used: " +
-                              defaultsUsed_ + " (docs/contact-model.md)";
+      const std::string msg = std::string(caller) +
+                              ": parameters not set, defaults used: " + defaultsUsed_ +
+                              " (docs/contact-model.md)";
       lmp->error->message(FLERR, msg.c_str());
     }
     anyCohesion_ = false;
@@ -113,17 +114,28 @@ private:
   }
 
   static void assign(ClayParameters &p, const std::string &name, double v) {
-    if (name == "coefficientFriction") p.friction = v;
-    else if (name == "clayDampingRatio") p.dampingRatio = v;
-    else if (name == "clayCohesion") p.cohesion = v;
-    else if (name == "clayElasticLimit") p.elasticLimit = v;
-    else if (name == "clayCohesionK3") p.cohesionK3 = v;
-    else if (name == "clayCohesionK4") p.cohesionK4 = v;
-    else if (name == "clayPlasticStiffnessRatio") p.plasticStiffnessRatio = v;
-    else if (name == "clayBreakageLimit") p.breakageLimit = v;
-    else if (name == "clayStiffnessAlpha") p.alphaK = v;
-    else if (name == "clayStiffnessBeta") p.betaK = v;
-    else if (name == "clayStiffnessGamma") p.gammaK = v;
+    if (name == "coefficientFriction")
+      p.friction = v;
+    else if (name == "clayDampingRatio")
+      p.dampingRatio = v;
+    else if (name == "clayCohesion")
+      p.cohesion = v;
+    else if (name == "clayElasticLimit")
+      p.elasticLimit = v;
+    else if (name == "clayCohesionK3")
+      p.cohesionK3 = v;
+    else if (name == "clayCohesionK4")
+      p.cohesionK4 = v;
+    else if (name == "clayPlasticStiffnessRatio")
+      p.plasticStiffnessRatio = v;
+    else if (name == "clayBreakageLimit")
+      p.breakageLimit = v;
+    else if (name == "clayStiffnessAlpha")
+      p.alphaK = v;
+    else if (name == "clayStiffnessBeta")
+      p.betaK = v;
+    else if (name == "clayStiffnessGamma")
+      p.gammaK = v;
   }
 
   int ntypes_ = 0;

@@ -55,4 +55,6 @@ const ClayRegistration registration;
 } // namespace
 
 // Referenced by main() so that a static link keeps this object file.
-extern "C" int liggghts_clay_registered() { return CLAY; }
+extern "C" int liggghts_clay_registered() {
+  return CLAY;
+}

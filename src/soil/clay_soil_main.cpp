@@ -56,9 +56,9 @@ int main(int argc, char **argv) {
   bool json = false;
   std::string commandLine = "clay-soil";
   try {
-    const char *valued[] = {"--density", "--water", "--pan-density", "--pan-water", "--pan-top",
-                            "--name", "--coefficients", "--gs", "--packing-porosity",
-                            "--poisson", "--damping", "--liggghts"};
+    const char *valued[] = {"--density",          "--water",   "--pan-density",  "--pan-water",
+                            "--pan-top",          "--name",    "--coefficients", "--gs",
+                            "--packing-porosity", "--poisson", "--damping",      "--liggghts"};
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
       if (a == "--help" || a == "-h") {
@@ -82,8 +82,8 @@ int main(int argc, char **argv) {
     }
     if (!opt.count("--density") || !opt.count("--water"))
       throw std::invalid_argument("--density and --water are required");
-    const int panOptions = opt.count("--pan-density") + opt.count("--pan-water") +
-                           opt.count("--pan-top");
+    const int panOptions =
+        opt.count("--pan-density") + opt.count("--pan-water") + opt.count("--pan-top");
     if (panOptions != 0 && panOptions != 3)
       throw std::invalid_argument("a two-layer profile needs all of --pan-density, --pan-water "
                                   "and --pan-top");
@@ -113,8 +113,9 @@ int main(int argc, char **argv) {
     soil::SoilState upper{number("--density", opt["--density"].c_str()),
                           number("--water", opt["--water"].c_str())};
     profile.upper = soil::mapToModel(profile.table, upper, mo);
-    profile.name = opt.count("--name") ? opt["--name"] : "gamma " + opt["--density"] +
-                                                              " g/cm^3, w " + opt["--water"] + " %";
+    profile.name = opt.count("--name")
+                       ? opt["--name"]
+                       : "gamma " + opt["--density"] + " g/cm^3, w " + opt["--water"] + " %";
     if (panOptions == 3) {
       profile.layered = true;
       profile.panTop = number("--pan-top", opt["--pan-top"].c_str());

@@ -41,7 +41,8 @@ std::vector<std::string> applyCoefficientsText(const std::string &text, const st
       values.push_back(v);
     }
     if (values.size() < 2 || values.size() > 4)
-      throw std::runtime_error(where + "row '" + key + "' needs 2 to 4 coefficients (a b [c [d]]), got " +
+      throw std::runtime_error(where + "row '" + key +
+                               "' needs 2 to 4 coefficients (a b [c [d]]), got " +
                                std::to_string(values.size()));
     values.resize(4, 0.0);
     row->a = values[0];

@@ -9,7 +9,9 @@ namespace soil {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kWaterDensity = 1000.0; // kg/m^3
-double deg2rad(double d) { return d * kPi / 180.0; }
+double deg2rad(double d) {
+  return d * kPi / 180.0;
+}
 
 std::string num(double v) {
   std::ostringstream s;
@@ -26,8 +28,7 @@ bool ModelParameters::hasErrors() const {
   return false;
 }
 
-ModelParameters mapToModel(const Table2 &table, const SoilState &state,
-                           const MappingOptions &o) {
+ModelParameters mapToModel(const Table2 &table, const SoilState &state, const MappingOptions &o) {
   if (!std::isfinite(state.gamma) || state.gamma <= 0)
     throw std::invalid_argument("dry bulk density must be a number > 0 g/cm^3, got " +
                                 num(state.gamma));
@@ -50,17 +51,17 @@ ModelParameters mapToModel(const Table2 &table, const SoilState &state,
 
   // Non-physical results of the equations the model uses are errors.
   if (!(m.youngsModulusMPa > 0))
-    fail("Young's modulus equation (" + table.youngsModulus.equation + ") gives E = " +
-         num(m.youngsModulusMPa) + " MPa <= 0");
+    fail("Young's modulus equation (" + table.youngsModulus.equation +
+         ") gives E = " + num(m.youngsModulusMPa) + " MPa <= 0");
   if (!(m.cohesionKPa >= 0))
-    fail("soil cohesion equation (" + table.cohesion.equation + ") gives coh = " +
-         num(m.cohesionKPa) + " kPa < 0");
+    fail("soil cohesion equation (" + table.cohesion.equation +
+         ") gives coh = " + num(m.cohesionKPa) + " kPa < 0");
   if (!(m.soilFrictionDeg > 0 && m.soilFrictionDeg < 90))
-    fail("soil friction equation (" + table.soilFriction.equation + ") gives fs = " +
-         num(m.soilFrictionDeg) + " deg, outside (0, 90) deg");
+    fail("soil friction equation (" + table.soilFriction.equation +
+         ") gives fs = " + num(m.soilFrictionDeg) + " deg, outside (0, 90) deg");
   if (!(m.metalFrictionDeg > 0 && m.metalFrictionDeg < 90))
-    fail("metal friction equation (" + table.metalFriction.equation + ") gives fm = " +
-         num(m.metalFrictionDeg) + " deg, outside (0, 90) deg");
+    fail("metal friction equation (" + table.metalFriction.equation +
+         ") gives fm = " + num(m.metalFrictionDeg) + " deg, outside (0, 90) deg");
   // The shear-strength equation is reported, not used (the model takes c and phi).
   if (!(m.shearStrengthKPa > 0))
     warn("non-physical: shear strength equation (" + table.shearStrength.equation +
@@ -73,8 +74,8 @@ ModelParameters mapToModel(const Table2 &table, const SoilState &state,
   p.voidRatio = gs / g - 1.0;
   p.saturation = p.voidRatio > 0 ? (w / 100.0) * gs / p.voidRatio : HUGE_VAL;
   if (!(p.voidRatio > 0))
-    fail("dry bulk density " + num(g) + " g/cm^3 is not below the solid density Gs = " +
-         num(gs) + " g/cm^3: no pore space");
+    fail("dry bulk density " + num(g) + " g/cm^3 is not below the solid density Gs = " + num(gs) +
+         " g/cm^3: no pore space");
   else if (p.saturation > 1.0)
     fail("impossible state: degree of saturation S = w Gs / e = " + num(p.saturation) + " > 1");
   // The DEM packing of porosity n must carry the soil's wet bulk density.
@@ -86,15 +87,15 @@ ModelParameters mapToModel(const Table2 &table, const SoilState &state,
   p.frictionSoil = std::tan(deg2rad(m.soilFrictionDeg));
   p.cohesionSoilPa = m.cohesionKPa * 1e3;
   p.unconfinedStrengthKPa = 2.0 * m.cohesionKPa * std::tan(deg2rad(45.0 + m.soilFrictionDeg / 2));
-  p.elasticLimit = m.youngsModulusMPa > 0 ? p.unconfinedStrengthKPa / (m.youngsModulusMPa * 1e3)
-                                          : 0.0;
+  p.elasticLimit =
+      m.youngsModulusMPa > 0 ? p.unconfinedStrengthKPa / (m.youngsModulusMPa * 1e3) : 0.0;
   if (p.elasticLimit <= 0 || p.elasticLimit >= 1)
     fail("elastic limit q_u/E = " + num(p.elasticLimit) + " is outside (0, 1)");
   // k3 such that F_coh(delta_e) = kappa c A_int for equal spheres (docs):
   // (tan phi)^k4 / k3 = kappa / (2 eps_e)
   p.cohesionK4 = 1.0;
-  p.cohesionK3Soil = std::pow(p.frictionSoil, p.cohesionK4) * 2.0 * p.elasticLimit /
-                     o.cohesionAreaFraction;
+  p.cohesionK3Soil =
+      std::pow(p.frictionSoil, p.cohesionK4) * 2.0 * p.elasticLimit / o.cohesionAreaFraction;
   p.dampingRatio = o.dampingRatio;
   p.plasticStiffnessRatio = o.plasticStiffnessRatio;
   p.breakageLimit = 0.0;
@@ -119,11 +120,12 @@ ModelParameters mapToModel(const Table2 &table, const SoilState &state,
     p.adhesionToolPa = 0;
   } else if (adhesionFractionKPa > m.cohesionKPa && m.cohesionKPa >= 0) {
     warn("tool adhesion " + num(adhesionFractionKPa) + " kPa exceeds the cohesion " +
-         num(m.cohesionKPa) + " kPa; capped at the cohesion (the soil shears beside the tool first)");
+         num(m.cohesionKPa) +
+         " kPa; capped at the cohesion (the soil shears beside the tool first)");
     p.adhesionToolPa = m.cohesionKPa * 1e3;
   }
-  p.cohesionK3Tool = std::pow(p.frictionTool, p.cohesionK4) * 2.0 * p.elasticLimit /
-                     o.cohesionAreaFraction;
+  p.cohesionK3Tool =
+      std::pow(p.frictionTool, p.cohesionK4) * 2.0 * p.elasticLimit / o.cohesionAreaFraction;
   p.toolYoungsModulusPa = o.toolYoungsModulusPa;
   p.toolPoissonsRatio = o.toolPoissonsRatio;
   return p;

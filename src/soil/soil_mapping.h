@@ -19,13 +19,13 @@ struct SoilState {
 // Assumptions the paper does not fix; each can be set on the command line.
 struct MappingOptions {
   double specificGravity = meanSpecificGravity(); // Gs, - (Table 1 mean)
-  double packingPorosity = 0.40;       // porosity of the settled DEM packing, -
-  double poissonsRatio = 0.35;         // clay, not in Table 2
-  double dampingRatio = 0.30;          // beta of eq. 5
-  double plasticStiffnessRatio = 0.5;  // k_p/k_n
-  double cohesionAreaFraction = 0.5;   // kappa: F_coh at the elastic limit = kappa c A_int
-  double toolYoungsModulusPa = 200e9;  // steel
-  double toolPoissonsRatio = 0.30;     // steel
+  double packingPorosity = 0.40;                  // porosity of the settled DEM packing, -
+  double poissonsRatio = 0.35;                    // clay, not in Table 2
+  double dampingRatio = 0.30;                     // beta of eq. 5
+  double plasticStiffnessRatio = 0.5;             // k_p/k_n
+  double cohesionAreaFraction = 0.5;  // kappa: F_coh at the elastic limit = kappa c A_int
+  double toolYoungsModulusPa = 200e9; // steel
+  double toolPoissonsRatio = 0.30;    // steel
 };
 
 struct Finding {
@@ -44,10 +44,10 @@ struct ModelParameters {
   // model clay, soil-soil
   double youngsModulusPa = 0;
   double poissonsRatio = 0;
-  double frictionSoil = 0;   // tan(phi)
-  double cohesionSoilPa = 0; // c
+  double frictionSoil = 0;          // tan(phi)
+  double cohesionSoilPa = 0;        // c
   double unconfinedStrengthKPa = 0; // q_u = 2 c tan(45 + phi/2)
-  double elasticLimit = 0;   // q_u / E
+  double elasticLimit = 0;          // q_u / E
   double cohesionK3Soil = 0;
   double cohesionK4 = 1.0;
   double dampingRatio = 0;

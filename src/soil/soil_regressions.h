@@ -22,12 +22,12 @@ struct Regression {
 
 // The six rows of Table 2, in the order printed.
 struct Table2 {
-  Regression youngsModulus;  // E   = a + b*gamma + c*w^2 - d*w        [MPa]
-  Regression shearStrength;  // T   = a - b*w + c*gamma + d*w^2        [kPa]
-  Regression cohesion;       // coh = a + b*gamma + c*w^2 - d*w        [kPa]
-  Regression adhesion;       // adh = a + b*gamma + c*w                [kPa]
-  Regression soilFriction;   // fs  = a + b*w - c*gamma + d*gamma^2    [printed kPa; degrees]
-  Regression metalFriction;  // fm  = a + b*ln(w)                      [printed none; degrees]
+  Regression youngsModulus; // E   = a + b*gamma + c*w^2 - d*w        [MPa]
+  Regression shearStrength; // T   = a - b*w + c*gamma + d*w^2        [kPa]
+  Regression cohesion;      // coh = a + b*gamma + c*w^2 - d*w        [kPa]
+  Regression adhesion;      // adh = a + b*gamma + c*w                [kPa]
+  Regression soilFriction;  // fs  = a + b*w - c*gamma + d*gamma^2    [printed kPa; degrees]
+  Regression metalFriction; // fm  = a + b*ln(w)                      [printed none; degrees]
   std::vector<Regression *> rows();
   std::vector<const Regression *> rows() const;
 };
@@ -54,7 +54,7 @@ const std::vector<SoilLayerData> &table1();
 double meanSpecificGravity(); // mean Gs of Table 1
 
 // The range the regressions were fitted over (section 2.3).
-constexpr double kGammaMin = 1.0, kGammaMax = 1.4; // g/cm^3
+constexpr double kGammaMin = 1.0, kGammaMax = 1.4;   // g/cm^3
 constexpr double kWaterMin = 15.0, kWaterMax = 35.0; // %
 
 } // namespace soil

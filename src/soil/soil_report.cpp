@@ -42,8 +42,8 @@ void tableRows(std::ostringstream &o, const ModelParameters &m) {
     std::snprintf(line, sizeof line, "  %-34s %14s %-8s %s\n", name, fmt(v).c_str(), unit, src);
     o << line;
   };
-  o << "  Table 2 regressions at gamma = " << fmt(m.state.gamma) << " g/cm^3, w = "
-    << fmt(m.state.water) << " %\n";
+  o << "  Table 2 regressions at gamma = " << fmt(m.state.gamma)
+    << " g/cm^3, w = " << fmt(m.state.water) << " %\n";
   row("Young's modulus E", m.macro.youngsModulusMPa, "MPa", "Table 2");
   row("shear strength T (not used)", m.macro.shearStrengthKPa, "kPa", "Table 2");
   row("soil cohesion c", m.macro.cohesionKPa, "kPa", "Table 2");
@@ -175,10 +175,9 @@ std::string liggghtsFragment(const SoilProfile &p, const std::string &commandLin
     << "# Do not edit by hand: regenerate with the command above (docs/soil-properties.md).\n"
     << "# Atom types: 1 = upper soil, 2 = lower soil, 3 = tool. SI units.\n";
   if (p.layered)
-    o << "# Two-layer profile: type 1 from the surface to " << fmt(p.panTop)
-      << " m depth (gamma " << fmt(u.state.gamma) << " g/cm^3, w " << fmt(u.state.water)
-      << " %), type 2 below it (gamma " << fmt(l.state.gamma) << " g/cm^3, w "
-      << fmt(l.state.water) << " %).\n";
+    o << "# Two-layer profile: type 1 from the surface to " << fmt(p.panTop) << " m depth (gamma "
+      << fmt(u.state.gamma) << " g/cm^3, w " << fmt(u.state.water) << " %), type 2 below it (gamma "
+      << fmt(l.state.gamma) << " g/cm^3, w " << fmt(l.state.water) << " %).\n";
   else
     o << "# One soil state for types 1 and 2: gamma " << fmt(u.state.gamma) << " g/cm^3, w "
       << fmt(u.state.water) << " %.\n";
@@ -233,13 +232,18 @@ std::string liggghtsFragment(const SoilProfile &p, const std::string &commandLin
     << "fix clay_poissonsRatio all property/global poissonsRatio peratomtype "
     << fmt(u.poissonsRatio) << " " << fmt(l.poissonsRatio) << " " << fmt(u.toolPoissonsRatio)
     << "\n";
-  matrix("coefficientFriction", "mu, -: soil tan(phi), phi from Table 2 'soil friction' (deg); tool tan(delta), delta from 'metal friction' (deg)",
+  matrix("coefficientFriction",
+         "mu, -: soil tan(phi), phi from Table 2 'soil friction' (deg); tool tan(delta), delta "
+         "from 'metal friction' (deg)",
          &ModelParameters::frictionSoil, &ModelParameters::frictionTool);
-  matrix("clayCohesion", "c, Pa: soil cohesion (Table 2); tool: Table 2 soil adhesion with w as a fraction (docs/soil-properties.md)",
+  matrix("clayCohesion",
+         "c, Pa: soil cohesion (Table 2); tool: Table 2 soil adhesion with w as a fraction "
+         "(docs/soil-properties.md)",
          &ModelParameters::cohesionSoilPa, &ModelParameters::adhesionToolPa);
   matrix("clayElasticLimit", "eps_e, -: q_u/E with q_u = 2 c tan(45 + phi/2)",
          &ModelParameters::elasticLimit, &ModelParameters::elasticLimit);
-  matrix("clayCohesionK3", "k3, -: 2 eps_e tan(phi)^k4 / kappa (F_coh at the elastic limit = kappa c A_int)",
+  matrix("clayCohesionK3",
+         "k3, -: 2 eps_e tan(phi)^k4 / kappa (F_coh at the elastic limit = kappa c A_int)",
          &ModelParameters::cohesionK3Soil, &ModelParameters::cohesionK3Tool);
   matrix("clayCohesionK4", "k4, -: chosen 1", &ModelParameters::cohesionK4,
          &ModelParameters::cohesionK4);

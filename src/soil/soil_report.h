@@ -17,7 +17,7 @@ struct SoilProfile {
   ModelParameters upper;
   bool layered = false;
   ModelParameters pan;
-  double panTop = 0.0; // m
+  double panTop = 0.0;               // m
   std::vector<std::string> userRows; // Table 2 rows replaced from a coefficient file
   Table2 table;
 };

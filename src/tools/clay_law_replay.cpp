@@ -17,11 +17,11 @@
 
 int main(int argc, char **argv) {
   std::map<std::string, double> v = {
-      {"--youngs", -1},       {"--poisson", 0.3},        {"--friction", 0.5},
-      {"--damping", 0.0},     {"--cohesion", 0.0},       {"--elastic-limit", 0.5},
-      {"--k3", 1.0},          {"--k4", 1.0},             {"--plastic-ratio", 0.5},
-      {"--breakage-limit", 0}, {"--alpha", 1.0},         {"--beta", 1.0},
-      {"--gamma", 1.0},       {"--ra", -1},              {"--rb", 0.0},
+      {"--youngs", -1},        {"--poisson", 0.3},  {"--friction", 0.5},
+      {"--damping", 0.0},      {"--cohesion", 0.0}, {"--elastic-limit", 0.5},
+      {"--k3", 1.0},           {"--k4", 1.0},       {"--plastic-ratio", 0.5},
+      {"--breakage-limit", 0}, {"--alpha", 1.0},    {"--beta", 1.0},
+      {"--gamma", 1.0},        {"--ra", -1},        {"--rb", 0.0},
       {"--meff", -1}};
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!v.count(argv[i])) {
