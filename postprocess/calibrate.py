@@ -207,7 +207,7 @@ class Runner:
 
 
 # ------------------------------------------------------------ SLURM
-def slurm_script(runner, batch, restart, jobs_file):
+def slurm_script(runner, batch, jobs_file):
     lines = [
         "#!/bin/bash",
         f"#SBATCH --job-name=clay-calibrate",
@@ -237,7 +237,7 @@ def run_slurm(runner, batch, restart, exp, dry_run):
             folder, variables = runner.prepare_candidate(values, restart)
             f.write(folder + " " + " ".join(variables) + "\n")
             todo.append((folder, values))
-    script = slurm_script(runner, batch, restart, jobs_file)
+    script = slurm_script(runner, batch, jobs_file)
     path = os.path.join(runner.run_dir, "runs", "slurm-array.sh")
     open(path, "w").write(script)
     if dry_run:

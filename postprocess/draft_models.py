@@ -74,7 +74,7 @@ def soil_parameters(soil, depth, scale):
             "ca_kPa": ca, "pan_fraction": f_pan}
 
 
-def analytical_drafts(tool, t, soil, scale, args_speed_ms=None):
+def analytical_drafts(tool, t, soil, scale, speed_ms):
     p = t["parameters"]
     depth = t["working_depth_m"] * scale
     width = t["working_width_m"] * scale
@@ -84,7 +84,7 @@ def analytical_drafts(tool, t, soil, scale, args_speed_ms=None):
     h2, _ = mckyes(p["rake_angle"], width, depth, s["gamma_kNm3"], s["c_kPa"], s["phi_deg"],
                    s["delta_deg"], s["ca_kPa"], crescent=False)
     label, A, B, C = D497[tool]
-    speed_kmh = (args_speed_ms or 2.0 / 60.0) * 3.6
+    speed_kmh = speed_ms * 3.6
     depth_full_cm = p["depth"] * 3 * 100
     d497_full = 1.0 * (A + B * speed_kmh + C * speed_kmh ** 2) * 1 * depth_full_cm
     return {

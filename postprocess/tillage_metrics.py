@@ -27,7 +27,6 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 from draft_models import analytical_drafts  # noqa: E402
-from soil_fragment import read_fragment  # noqa: E402
 from vtk_particles import dump_files, read_particles  # noqa: E402
 
 STEADY = (0.4, 1.0)
@@ -59,7 +58,7 @@ def tool_tip_x(step, start_step, x0, speed, dt):
     return x0 + speed * dt * (step - start_step)
 
 
-def disturbed_section(folder, scale, tool_width, depth, surface, x_window, timing):
+def disturbed_section(folder, scale, tool_width, surface, x_window, timing):
     """Disturbed cross-section (m^2): the particles of the steady window's slab
     that the tool moved, their volume over the slab length and the bed's solid
     fraction; plus the points for the picture.
@@ -158,14 +157,13 @@ def case_metrics(folder, tool, soil, scale, travel):
     start_step = int(open(os.path.join(folder, "pull_start.liggghts")).read().split()[-1])
     speed = (x[-1] - x[0]) / (d["time_s"][-1] - d["time_s"][0]) if len(x) > 1 else 2.0 / 60.0
     timing = (start_step, x0, speed, info.get("binDt", 3.16587e-6))
-    area, section = disturbed_section(folder, scale, width, depth, surface,
+    area, section = disturbed_section(folder, scale, width, surface,
                                       (x0 + window[0], x0 + window[1]), timing)
     threshold = section["threshold"] if section else float("nan")
     background = section["background_m"] if section else float("nan")
     mean = float(draft[w].mean()) if w.any() else float("nan")
     std = float(draft[w].std()) if w.any() else float("nan")
-    variables, _ = read_fragment(os.path.join(ROOT, "input", "soils", f"{soil}.liggghts"))
-    analytic = analytical_drafts(tool, t, soil, scale, args_speed_ms=None)
+    analytic = analytical_drafts(tool, t, soil, scale, speed)
     summary = {
         "case": f"{tool}-{soil}", "tool": tool, "soil": soil, "scale": scale,
         "travel_m": travel_s, "steady_window_m": list(window), "rows": int(len(x)),

@@ -24,23 +24,26 @@ struct ParameterSpec {
   double fallback;
   double lo, hi;       // valid range
   bool loOpen, hiOpen; // true: the bound itself is excluded
+  // where the value goes; per type: fieldA for type a, fieldB for type b of the pair
+  double ClayParameters::*fieldA;
+  double ClayParameters::*fieldB;
 };
 
 // clang-format off
 inline const ParameterSpec kParameterSpecs[] = {
-  {"youngsModulus",             "E (eq. 2)",             "Pa", Layout::PerType,     true,  0.0, 0.0, HUGE_VAL, true,  true},
-  {"poissonsRatio",             "nu (eqs. 2, 4)",        "-",  Layout::PerType,     true,  0.0, 0.0, 0.5,      false, true},
-  {"coefficientFriction",       "mu = tan(phi_mu) (Coulomb, eq. 6)", "-", Layout::PerTypePair, true, 0.0, 0.0, HUGE_VAL, false, true},
-  {"clayDampingRatio",          "beta (eq. 5)",          "-",  Layout::PerTypePair, true,  0.0, 0.0, 1.0,      false, true},
-  {"clayCohesion",              "c (eq. 6)",             "Pa", Layout::PerTypePair, true,  0.0, 0.0, HUGE_VAL, false, true},
-  {"clayElasticLimit",          "eps_e = delta/D_eq",    "-",  Layout::PerTypePair, true,  0.0, 0.0, 1.0,      true,  false},
-  {"clayCohesionK3",            "k3 (eq. 6)",            "-",  Layout::PerTypePair, false, 1.0, 0.0, HUGE_VAL, true,  true},
-  {"clayCohesionK4",            "k4 (eq. 6)",            "-",  Layout::PerTypePair, false, 1.0, 0.0, HUGE_VAL, false, true},
-  {"clayPlasticStiffnessRatio", "k_p/k_n",               "-",  Layout::PerTypePair, false, 0.5, 0.0, 1.0,      true,  false},
-  {"clayBreakageLimit",         "eps_b = delta/D_eq",    "-",  Layout::PerTypePair, false, 0.0, 0.0, 1.0,      false, true},
-  {"clayStiffnessAlpha",        "alpha_k (eqs. 2, 4)",   "-",  Layout::Scalar,      false, 1.0, 0.0, HUGE_VAL, false, true},
-  {"clayStiffnessBeta",         "beta_k (eq. 2)",        "-",  Layout::Scalar,      false, 1.0, 0.0, HUGE_VAL, true,  true},
-  {"clayStiffnessGamma",        "gamma_k (eq. 2)",       "-",  Layout::Scalar,      false, 1.0, 0.0, HUGE_VAL, false, true},
+  {"youngsModulus",             "E (eq. 2)",             "Pa", Layout::PerType,     true,  0.0, 0.0, HUGE_VAL, true,  true, &ClayParameters::youngsA, &ClayParameters::youngsB},
+  {"poissonsRatio",             "nu (eqs. 2, 4)",        "-",  Layout::PerType,     true,  0.0, 0.0, 0.5,      false, true, &ClayParameters::poissonA, &ClayParameters::poissonB},
+  {"coefficientFriction",       "mu = tan(phi_mu) (Coulomb, eq. 6)", "-", Layout::PerTypePair, true, 0.0, 0.0, HUGE_VAL, false, true, &ClayParameters::friction, nullptr},
+  {"clayDampingRatio",          "beta (eq. 5)",          "-",  Layout::PerTypePair, true,  0.0, 0.0, 1.0,      false, true, &ClayParameters::dampingRatio, nullptr},
+  {"clayCohesion",              "c (eq. 6)",             "Pa", Layout::PerTypePair, true,  0.0, 0.0, HUGE_VAL, false, true, &ClayParameters::cohesion, nullptr},
+  {"clayElasticLimit",          "eps_e = delta/D_eq",    "-",  Layout::PerTypePair, true,  0.0, 0.0, 1.0,      true,  false, &ClayParameters::elasticLimit, nullptr},
+  {"clayCohesionK3",            "k3 (eq. 6)",            "-",  Layout::PerTypePair, false, 1.0, 0.0, HUGE_VAL, true,  true, &ClayParameters::cohesionK3, nullptr},
+  {"clayCohesionK4",            "k4 (eq. 6)",            "-",  Layout::PerTypePair, false, 1.0, 0.0, HUGE_VAL, false, true, &ClayParameters::cohesionK4, nullptr},
+  {"clayPlasticStiffnessRatio", "k_p/k_n",               "-",  Layout::PerTypePair, false, 0.5, 0.0, 1.0,      true,  false, &ClayParameters::plasticStiffnessRatio, nullptr},
+  {"clayBreakageLimit",         "eps_b = delta/D_eq",    "-",  Layout::PerTypePair, false, 0.0, 0.0, 1.0,      false, true, &ClayParameters::breakageLimit, nullptr},
+  {"clayStiffnessAlpha",        "alpha_k (eqs. 2, 4)",   "-",  Layout::Scalar,      false, 1.0, 0.0, HUGE_VAL, false, true, &ClayParameters::alphaK, nullptr},
+  {"clayStiffnessBeta",         "beta_k (eq. 2)",        "-",  Layout::Scalar,      false, 1.0, 0.0, HUGE_VAL, true,  true, &ClayParameters::betaK, nullptr},
+  {"clayStiffnessGamma",        "gamma_k (eq. 2)",       "-",  Layout::Scalar,      false, 1.0, 0.0, HUGE_VAL, false, true, &ClayParameters::gammaK, nullptr},
 };
 // clang-format on
 

@@ -32,17 +32,10 @@ public:
         for (int j = 1; j <= ntypes; ++j) {
           ClayParameters &p = params[i][j];
           if (spec.layout == Layout::PerType) {
-            const double a = value(lmp, spec, i, 0, caller);
-            const double b = value(lmp, spec, j, 0, caller);
-            if (std::string(spec.name) == "youngsModulus") {
-              p.youngsA = a;
-              p.youngsB = b;
-            } else {
-              p.poissonA = a;
-              p.poissonB = b;
-            }
+            p.*spec.fieldA = value(lmp, spec, i, 0, caller);
+            p.*spec.fieldB = value(lmp, spec, j, 0, caller);
           } else {
-            assign(p, spec.name, value(lmp, spec, i, j, caller));
+            p.*spec.fieldA = value(lmp, spec, i, j, caller);
           }
         }
     }
@@ -61,13 +54,9 @@ public:
                               " (docs/contact-model.md)";
       lmp->error->message(FLERR, msg.c_str());
     }
-    anyCohesion_ = false;
-    for (const PairCoefficients &c : coefficients_)
-      anyCohesion_ = anyCohesion_ || c.cohesionStress > 0.0;
   }
 
   const PairCoefficients &pair(int i, int j) const { return coefficients_[i * (ntypes_ + 1) + j]; }
-  bool anyCohesion() const { return anyCohesion_; }
 
 private:
   static std::string where(int i, int j) {
@@ -113,34 +102,8 @@ private:
     return v;
   }
 
-  static void assign(ClayParameters &p, const std::string &name, double v) {
-    if (name == "coefficientFriction")
-      p.friction = v;
-    else if (name == "clayDampingRatio")
-      p.dampingRatio = v;
-    else if (name == "clayCohesion")
-      p.cohesion = v;
-    else if (name == "clayElasticLimit")
-      p.elasticLimit = v;
-    else if (name == "clayCohesionK3")
-      p.cohesionK3 = v;
-    else if (name == "clayCohesionK4")
-      p.cohesionK4 = v;
-    else if (name == "clayPlasticStiffnessRatio")
-      p.plasticStiffnessRatio = v;
-    else if (name == "clayBreakageLimit")
-      p.breakageLimit = v;
-    else if (name == "clayStiffnessAlpha")
-      p.alphaK = v;
-    else if (name == "clayStiffnessBeta")
-      p.betaK = v;
-    else if (name == "clayStiffnessGamma")
-      p.gammaK = v;
-  }
-
   int ntypes_ = 0;
   std::string defaultsUsed_;
-  bool anyCohesion_ = false;
   std::vector<PairCoefficients> coefficients_;
 };
 

@@ -89,22 +89,21 @@ int main(int argc, char **argv) {
                                   "and --pan-top");
 
     soil::MappingOptions mo;
-    if (opt.count("--gs")) {
-      mo.specificGravity = number("--gs", opt["--gs"].c_str());
-      requireRange("--gs", mo.specificGravity, 1.0, 5.0, false);
-    }
-    if (opt.count("--packing-porosity")) {
-      mo.packingPorosity = number("--packing-porosity", opt["--packing-porosity"].c_str());
-      requireRange("--packing-porosity", mo.packingPorosity, 0.2, 0.6, false);
-    }
-    if (opt.count("--poisson")) {
-      mo.poissonsRatio = number("--poisson", opt["--poisson"].c_str());
-      requireRange("--poisson", mo.poissonsRatio, 0.0, 0.5, true);
-    }
-    if (opt.count("--damping")) {
-      mo.dampingRatio = number("--damping", opt["--damping"].c_str());
-      requireRange("--damping", mo.dampingRatio, 0.0, 1.0, true);
-    }
+    // optional assumptions: option, target, valid range [lo, hi] or [lo, hi)
+    const struct {
+      const char *name;
+      double *target;
+      double lo, hi;
+      bool hiOpen;
+    } optional[] = {{"--gs", &mo.specificGravity, 1.0, 5.0, false},
+                    {"--packing-porosity", &mo.packingPorosity, 0.2, 0.6, false},
+                    {"--poisson", &mo.poissonsRatio, 0.0, 0.5, true},
+                    {"--damping", &mo.dampingRatio, 0.0, 1.0, true}};
+    for (const auto &o : optional)
+      if (opt.count(o.name)) {
+        *o.target = number(o.name, opt[o.name].c_str());
+        requireRange(o.name, *o.target, o.lo, o.hi, o.hiOpen);
+      }
 
     soil::SoilProfile profile;
     profile.table = soil::publishedTable2();

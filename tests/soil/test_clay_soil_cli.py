@@ -33,7 +33,11 @@ expect(abs(j["youngs_modulus_MPa"] - 119.82) < 1e-9, "json E")
 expect(abs(j["cohesion_kPa"] - 163.0) < 1e-9, "json cohesion")
 expect(any("extrapolation" in w for w in j["warnings"]), "json warnings list extrapolation")
 expect(j["errors"] == [], "no errors for hard-dry")
-expect(all(k == k.lower() for k in j if k not in ()) or True, "keys")
+# snake_case keys, a unit (if any) as the suffix: youngs_modulus_MPa, cohesion_kPa, ...
+import re  # noqa: E402
+key = re.compile(r"^[a-z][a-z0-9]*(_[a-z0-9]+)*(_(MPa|kPa|Pa|g_cm3|kg_m3|m|deg|percent))?$")
+bad_keys = [k for k in j if not key.match(k)]
+expect(not bad_keys, f"JSON keys are snake_case with a unit suffix ({bad_keys})")
 for key in ("clay_cohesion_Pa", "youngs_modulus_Pa", "particle_density_kg_m3"):
     expect(key in j, "json has " + key)
 
