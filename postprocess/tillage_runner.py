@@ -52,20 +52,27 @@ def mpirun(np_, args, cwd, log):
     return p.returncode
 
 
-def bin_dir(out, soil, scale):
-    return os.path.join(out, "bins", f"{soil}-s{scale:g}")
+COMPACTION_FACTOR = 1.0  # the default of input/soilbin/soilbin.liggghts (docs/tillage.md)
+
+
+def bin_dir(out, soil, scale, compaction=COMPACTION_FACTOR):
+    """A bin per soil state, scale and compaction (the default compaction is not in the name)."""
+    tag = "" if compaction == COMPACTION_FACTOR else f"-c{compaction:g}"
+    return os.path.join(out, "bins", f"{soil}-s{scale:g}{tag}")
 
 
 def build_bin(args, soil):
-    folder = bin_dir(args.out, soil, args.scale)
+    folder = bin_dir(args.out, soil, args.scale, args.compaction)
     if os.path.exists(os.path.join(folder, "soilbin.restart")):
         return folder
     os.makedirs(folder, exist_ok=True)
-    print(f"[bin] {soil}, scale {args.scale:g}: filling and settling", flush=True)
+    print(f"[bin] {soil}, scale {args.scale:g}: filling, settling, compacting to {args.compaction:g} q_u",
+          flush=True)
     rc = mpirun(args.np_per_case, ["-in", "input/soilbin/soilbin.liggghts", "-echo", "none",
                                    "-log", os.path.join(folder, "log.lammps"),
                                    "-var", "soil", f"input/soils/{soil}.liggghts",
-                                   "-var", "scale", str(args.scale), "-var", "out", folder],
+                                   "-var", "scale", str(args.scale), "-var", "out", folder,
+                                   "-var", "compactionFactor", str(args.compaction)],
                 ROOT, os.path.join(folder, "screen.txt"))
     if rc != 0 or not os.path.exists(os.path.join(folder, "soilbin.restart")):
         raise RuntimeError(f"soil bin {soil} failed: see {folder}/log.lammps")
@@ -128,7 +135,7 @@ def run_case(args, tool, soil):
     if os.path.exists(os.path.join(folder, "done")):
         print(f"[case] {name}: finished earlier, skipped", flush=True)
     else:
-        bfolder = bin_dir(args.out, soil, args.scale)
+        bfolder = bin_dir(args.out, soil, args.scale, args.compaction)
         write_front_wall(folder, bfolder, tool, args.scale)
         depth = tool_info()[tool]["working_depth_m"]
         width = tool_info()[tool]["working_width_m"]
@@ -200,6 +207,9 @@ def main():
     ap.add_argument("--dx-out", type=float, default=0.002, help="m of travel between CSV rows (scaled)")
     ap.add_argument("--dx-dump", type=float, default=0.05, help="m between VTK dumps (scaled)")
     ap.add_argument("--dx-checkpoint", type=float, default=0.05, help="m between checkpoints (scaled)")
+    ap.add_argument("--compaction", type=float, default=COMPACTION_FACTOR,
+                    help="bin compaction stress as a multiple of each soil state's unconfined strength q_u "
+                         "(0: gravity-settled only; default %(default)g)")
     ap.add_argument("--jobs", type=int, default=None, help="cases side by side (default: cores / np-per-case)")
     ap.add_argument("--np-per-case", type=int, default=1, help="MPI ranks per case")
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "tillage"))
@@ -213,6 +223,8 @@ def main():
         return 0
     if not (0 < args.scale <= 1.0):
         raise SystemExit("tillage_runner: --scale must be in (0, 1]")
+    if not (0 <= args.compaction <= 50):
+        raise SystemExit("tillage_runner: --compaction (multiple of q_u, -) must be in [0, 50]")
     args.out = os.path.abspath(args.out)
     jobs = args.jobs or max(1, (os.cpu_count() or 1) // args.np_per_case)
     soils = sorted({s for _, s in cases})

@@ -1,14 +1,17 @@
 #!/usr/bin/python3
 """Tier 3, issue 5: a tiny soil bin (scale 0.3, about 1,300 particles) and
 short chisel pulls (36 mm at 0.1 m/s, a test-only speed). Checks the CSV
-and the metrics for physical sense (draft positive, rising with depth and
-with cohesion), and that a case killed after a checkpoint resumes, when the
-runner is started again, to a CSV equal to the uninterrupted run's.
+and the metrics for physical sense (draft positive, rising with depth, with
+cohesion and with the bin's compaction), the compaction stage itself (the
+stress it pressed at, a denser bed), and that a case killed after a
+checkpoint resumes, when the runner is started again, to a CSV equal to the
+uninterrupted run's.
 
 usage: tillage_small.py path/to/liggghts-clay
 """
 import csv
 import json
+import math
 import os
 import shutil
 import signal
@@ -35,6 +38,16 @@ def drafts(path, start):
     with open(path) as f:
         rows = list(csv.DictReader(f))
     return [float(r["draft_N"]) for r in rows if float(r["displacement_m"]) >= start]
+
+
+def bin_info(folder):
+    """The variables of a bin's soilbin_info.liggghts."""
+    out = {}
+    for line in open(os.path.join(folder, "soilbin_info.liggghts")):
+        w = line.split()
+        if len(w) == 4 and w[0] == "variable":
+            out[w[1]] = float(w[3])
+    return out
 
 
 def pull(exe, bin_dir, out, extra):
@@ -78,6 +91,24 @@ def main():
     open(nocoh, "w").write("unfix clay_clayCohesion\nfix test_c all property/global clayCohesion "
                            "peratomtypepair 3 0 0 3100 0 0 3100 3100 3100 3100\n")
     loose = pull(exe, bin_dir, os.path.join(work, "nocoh"), ["-var", "params", nocoh])
+    # the compaction stage: the default bin was pressed at 1 q_u of hard-dry
+    # soil (c 163 kPa, phi 6.744 deg); a gravity-settled bin is looser and weaker
+    info = bin_info(bin_dir)
+    qu = 2 * 163e3 * math.tan(math.radians(45 + 6.744 / 2))
+    check(abs(info["binCompactionUpper"] / qu - 1) < 1e-6,
+          f"the bin was compacted at q_u = {qu / 1e3:.1f} kPa ({info['binCompactionUpper'] / 1e3:.1f} kPa)")
+    loose_bin = os.path.join(work, "bin-gravity")
+    os.makedirs(loose_bin)
+    subprocess.run([exe, "-in", "input/soilbin/soilbin.liggghts", "-echo", "none",
+                    "-log", os.path.join(loose_bin, "log.lammps"), "-var", "soil", "input/soils/hard-dry.liggghts",
+                    "-var", "scale", "0.3", "-var", "out", loose_bin, "-var", "compactionFactor", "0"],
+                   cwd=ROOT, env=ENV, check=True, stdout=subprocess.DEVNULL)
+    linfo = bin_info(loose_bin)
+    check(info["soilSurface"] < linfo["soilSurface"] - 0.002,
+          f"compaction lowers the surface: {linfo['soilSurface'] * 1000:.1f} mm settled, "
+          f"{info['soilSurface'] * 1000:.1f} mm compacted")
+    settled = pull(exe, loose_bin, os.path.join(work, "settled"), [])
+    check(deep > 2 * settled, f"draft rises with compaction: {settled:.3g} N gravity-settled, {deep:.3g} N compacted")
     check(deep > shallow, f"draft rises with depth: {shallow:.3g} N at half depth, {deep:.3g} N at full depth")
     check(deep > loose, f"draft rises with cohesion: {loose:.3g} N without, {deep:.3g} N with cohesion")
 
