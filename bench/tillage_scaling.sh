@@ -3,7 +3,8 @@
 # hard-dry soil at bin scales 0.3, 0.4 and 0.5 (the particle count grows
 # with scale^3), on 1 and 2 MPI ranks, and the wall time extrapolated to the
 # full-scale scenario (scale 1, 500 mm at 2 m/min). Each pull is 20 mm of
-# travel (scaled) from the settled bin; the bins are built once.
+# travel (scaled) from the compacted bin; the bins are built once (their
+# build time on 2 ranks, settling and compaction, is listed too).
 # usage: bench/tillage_scaling.sh   (SCALES="0.3 0.4 0.5" TRAVEL=0.04)
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -12,13 +13,17 @@ out=$here/out/bench-tillage
 mkdir -p "$out"
 results=$out/results.txt
 : > "$results"
+bins=$out/bins.txt
+[ -e "$bins" ] || : > "$bins"
 cd "$here"
 for s in ${SCALES:-0.3 0.4 0.5}; do
   bin=$out/bin-s$s
   if [ ! -e "$bin/soilbin.restart" ]; then
     mkdir -p "$bin"
+    t0=$(date +%s)
     mpirun --allow-run-as-root -np 2 build/liggghts-clay -in input/soilbin/soilbin.liggghts -echo none \
       -log "$bin/log.lammps" -var scale "$s" -var out "$bin" -var soil input/soils/hard-dry.liggghts > /dev/null
+    echo "$s $(grep binParticles "$bin/soilbin_info.liggghts" | awk '{print $4}') $(( $(date +%s) - t0 ))" >> "$bins"
   fi
   for np in 1 2; do
     case=$out/pull-s$s-np$np
@@ -32,8 +37,10 @@ tillage_runner.write_front_wall('$case', '$bin', 'chisel', $s)"
       "$case/log.lammps" >> "$results"
   done
 done
-/usr/bin/python3 - "$results" <<'PY'
+/usr/bin/python3 - "$results" "$bins" <<'PY'
 import sys
+for s, atoms, t in (l.split() for l in open(sys.argv[2])):
+    print(f"bin at scale {s}: {atoms} particles, built (settled and compacted) in {t} s on 2 ranks")
 rows = [l.split() for l in open(sys.argv[1])]
 print("| bin scale | particles | ranks | steps | wall s | Mparticle-steps/s |")
 print("|---|---|---|---|---|---|")
