@@ -6,17 +6,20 @@
 # travel (scaled) from the compacted bin; the bins are built once (their
 # build time on 2 ranks, settling and compaction, is listed too).
 # usage: bench/tillage_scaling.sh   (SCALES="0.3 0.4 0.5" TRAVEL=0.04)
+#        SCALES=1 TRAVEL=0.01 bench/tillage_scaling.sh   # the full-scale bin and a 10 mm pull
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 out=$here/out/bench-tillage
 mkdir -p "$out"
-results=$out/results.txt
+scales=${SCALES:-0.3 0.4 0.5}
+tag=$(echo $scales | tr ' ' '_')
+results=$out/results-$tag.txt
 : > "$results"
 bins=$out/bins.txt
 [ -e "$bins" ] || : > "$bins"
 cd "$here"
-for s in ${SCALES:-0.3 0.4 0.5}; do
+for s in $scales; do
   bin=$out/bin-s$s
   if [ ! -e "$bin/soilbin.restart" ]; then
     mkdir -p "$bin"
@@ -28,8 +31,6 @@ for s in ${SCALES:-0.3 0.4 0.5}; do
   for np in 1 2; do
     case=$out/pull-s$s-np$np
     rm -rf "$case"; mkdir -p "$case"
-    /usr/bin/python3 -c "import sys; sys.path.insert(0, 'postprocess'); import tillage_runner; \
-tillage_runner.write_front_wall('$case', '$bin', 'chisel', $s)"
     mpirun --allow-run-as-root -np $np build/liggghts-clay -in input/tillage/pull.liggghts -echo none \
       -log "$case/log.lammps" -var bin "$bin" -var tool chisel -var out "$case" -var travel "${TRAVEL:-0.04}" \
       -var dxDump 0 -var dxCheckpoint 0 > /dev/null
@@ -39,8 +40,10 @@ tillage_runner.write_front_wall('$case', '$bin', 'chisel', $s)"
 done
 /usr/bin/python3 - "$results" "$bins" <<'PY'
 import sys
+measured = {r.split()[0] for r in open(sys.argv[1])}
 for s, atoms, t in (l.split() for l in open(sys.argv[2])):
-    print(f"bin at scale {s}: {atoms} particles, built (settled and compacted) in {t} s on 2 ranks")
+    if s in measured:
+        print(f"bin at scale {s}: {atoms} particles, built (settled and compacted) in {t} s on 2 ranks")
 rows = [l.split() for l in open(sys.argv[1])]
 print("| bin scale | particles | ranks | steps | wall s | Mparticle-steps/s |")
 print("|---|---|---|---|---|---|")

@@ -112,22 +112,6 @@ def merge_parts(folder):
             f.write(rows[s] + "\n")
 
 
-def write_front_wall(folder, bfolder, tool, scale):
-    """The bin's front wall with the slot for this tool (meshes/make_front_wall.py),
-    with the same numbers as input/tillage/pull.liggghts."""
-    info = {}
-    for line in open(os.path.join(bfolder, "soilbin_info.liggghts")):
-        w = line.split()
-        if len(w) == 4 and w[0] == "variable":
-            info[w[1]] = float(w[3])
-    t = tool_info()[tool]
-    half = 0.5 * t["working_width_m"] * scale + 0.01 * scale
-    W, surf, depth = info["binW"], info["soilSurface"], t["working_depth_m"] * scale
-    subprocess.run([sys.executable, os.path.join(ROOT, "meshes", "make_front_wall.py"),
-                    os.path.join(folder, "front_wall.stl"), str(W), str(surf + 0.1 * scale),
-                    str(W / 2 - half), str(W / 2 + half), str(surf - depth - 0.01 * scale)], check=True)
-
-
 def run_case(args, tool, soil):
     name = f"{tool}-{soil}"
     folder = os.path.join(args.out, "cases", name)
@@ -136,7 +120,6 @@ def run_case(args, tool, soil):
         print(f"[case] {name}: finished earlier, skipped", flush=True)
     else:
         bfolder = bin_dir(args.out, soil, args.scale, args.compaction)
-        write_front_wall(folder, bfolder, tool, args.scale)
         depth = tool_info()[tool]["working_depth_m"]
         width = tool_info()[tool]["working_width_m"]
         common = ["-in", "input/tillage/pull.liggghts", "-echo", "none",
@@ -215,6 +198,11 @@ def main():
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "tillage"))
     ap.add_argument("--list", action="store_true", help="print the matrix and exit")
     ap.add_argument("--no-report", action="store_true")
+    ap.add_argument("--bins-only", action="store_true", help="build the cases' soil bins and stop")
+    ap.add_argument("--slurm", action="store_true",
+                    help="write SLURM job arrays (bins, pulls, report) to OUT/slurm/ and submit them")
+    ap.add_argument("--slurm-time", default="24:00:00", help="time limit of each SLURM task")
+    ap.add_argument("--dry-run", action="store_true", help="with --slurm: write and print the scripts, submit nothing")
     args = ap.parse_args()
     cases = parse_cases(args.cases)
     if args.list:
@@ -228,8 +216,19 @@ def main():
     args.out = os.path.abspath(args.out)
     jobs = args.jobs or max(1, (os.cpu_count() or 1) // args.np_per_case)
     soils = sorted({s for _, s in cases})
+    if args.slurm:
+        from tillage_slurm import write_slurm
+        submit = write_slurm(args, cases, soils)
+        folder = os.path.dirname(submit)
+        if args.dry_run:
+            for name in ("bins", "cases", "report", "submit"):
+                print(f"==> {folder}/{name}.sh\n" + open(os.path.join(folder, f"{name}.sh")).read())
+            return 0
+        return subprocess.run(["sh", submit], check=False).returncode
     with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
         list(pool.map(lambda s: build_bin(args, s), soils))
+        if args.bins_only:
+            return 0
         results = dict(pool.map(lambda c: run_case(args, *c), cases))
     if not args.no_report:
         from tillage_report import write_report

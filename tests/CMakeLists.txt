@@ -40,5 +40,6 @@ add_test(NAME calibration.slurm_dry_run COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR
 
 # --- issue 5: tool meshes; a tiny bin and short pulls (physical sense, resume)
 add_test(NAME tillage.tool_meshes COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/tools_meshes.py $<TARGET_FILE:liggghts-clay>)
+add_test(NAME tillage.slurm_dry_run COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/tillage_slurm_dry_run.py)
 add_test(NAME tillage.small_bin_pulls_and_resume
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/tillage_small.py $<TARGET_FILE:liggghts-clay>)

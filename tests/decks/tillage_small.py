@@ -52,9 +52,6 @@ def bin_info(folder):
 
 def pull(exe, bin_dir, out, extra):
     os.makedirs(out, exist_ok=True)
-    sys.path.insert(0, os.path.join(ROOT, "postprocess"))
-    import tillage_runner
-    tillage_runner.write_front_wall(out, bin_dir, "chisel", 0.3)
     cmd = [exe, "-in", "input/tillage/pull.liggghts", "-echo", "none", "-log", os.path.join(out, "log.lammps"),
            "-var", "bin", bin_dir, "-var", "tool", "chisel", "-var", "out", out, "-var", "travel", "0.12",
            "-var", "speed", "0.1", "-var", "dxDump", "0", "-var", "dxCheckpoint", "0",

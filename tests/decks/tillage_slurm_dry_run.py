@@ -1,0 +1,34 @@
+#!/usr/bin/python3
+"""tillage_runner.py --slurm --dry-run writes and prints the SLURM job arrays
+for the paper's matrix (bins, pulls, report, chained by dependencies) and runs
+nothing."""
+import os
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+out = os.path.join(tempfile.mkdtemp(prefix="clay-tillage-slurm-"), "m")
+p = subprocess.run([sys.executable, os.path.join(ROOT, "postprocess", "tillage_runner.py"), "--slurm", "--dry-run",
+                    "--out", out, "--np-per-case", "4", "--scale", "0.5", "--speed", str(2.0 / 60.0)],
+                   capture_output=True, text=True)
+print(p.stdout, p.stderr)
+d = os.path.join(out, "slurm")
+text = {n: open(os.path.join(d, f"{n}.sh")).read() if os.path.exists(os.path.join(d, f"{n}.sh")) else ""
+        for n in ("bins", "cases", "report", "submit")}
+checks = [
+    (p.returncode == 0, "exit status 0"),
+    ("#SBATCH --array=0-3" in text["bins"], "one bin task per soil state (4)"),
+    (text["bins"].count("--bins-only") == 4, "the bin tasks only build bins"),
+    ("#SBATCH --array=0-6" in text["cases"], "one pull task per case of the matrix (7)"),
+    ("--cases combined:hardpan --no-report" in text["cases"], "a task per case, e.g. combined:hardpan"),
+    ("#SBATCH --ntasks=4" in text["cases"], "each case gets --np-per-case ranks"),
+    (f"--speed {2.0 / 60.0!r}" in text["cases"], "the speed goes to the tasks unrounded"),
+    ("--scale 0.5" in text["cases"] and "--compaction 1.0" in text["cases"], "the scale and compaction go too"),
+    ("--dependency=afterok:$bins" in text["submit"], "the pulls wait for the bins"),
+    ("--dependency=afterok:$pulls" in text["submit"], "the report waits for the pulls"),
+    (not os.path.exists(os.path.join(out, "bins")), "nothing ran"),
+]
+for ok, w in checks:
+    print(("ok   " if ok else "FAIL ") + w)
+sys.exit(1 if any(not ok for ok, _ in checks) else 0)
