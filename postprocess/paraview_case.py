@@ -5,9 +5,10 @@ tool dumps, as time series. Run with ParaView's pvpython:
 
   pvpython postprocess/paraview_case.py out/tillage/cases/chisel-hard-dry [--screenshot view.png]
 
-or from ParaView's Python shell (Tools > Python Shell > Run Script). Debian's
-paraview package provides pvpython (it conflicts with python3-vtk9, which the
-rest of postprocess/ uses; install one or the other).
+or from ParaView's Python shell (Tools > Python Shell > Run Script). On a
+Debian machine with python3-vtk9 (which the rest of postprocess/ uses, and
+which Debian's python3-paraview conflicts with), scripts/pvpython-debian.sh
+runs it: scripts/pvpython-debian.sh postprocess/paraview_case.py CASE.
 """
 import glob
 import os
@@ -48,6 +49,14 @@ def main(argv):
     if tool:
         Show(LegacyVTKReader(FileNames=tool), view)
     GetAnimationScene().UpdateAnimationUsingDataTimeSteps()
+    # an oblique view from the side the tool came in by, z up: the furrow and
+    # the heave in front of the tool are both in sight
+    x0, x1, y0, y1, z0, z1 = reader.GetDataInformation().GetBounds()
+    c = [(x0 + x1) / 2, (y0 + y1) / 2, (z0 + z1) / 2]
+    size = max(x1 - x0, y1 - y0, z1 - z0)
+    view.CameraFocalPoint = c
+    view.CameraPosition = [c[0] - 1.2 * size, c[1] - 1.6 * size, c[2] + 1.4 * size]
+    view.CameraViewUp = [0.0, 0.0, 1.0]
     ResetCamera()
     Render()
     if shot:
