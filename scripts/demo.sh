@@ -1,8 +1,8 @@
 #!/bin/sh
 # README command 1: install what is missing, build, and run the main job on a
-# small default case: a chisel subsoiler pulled 80 mm at 2 m/min through a
-# hard-dry clay soil bin at 0.4 scale (about 3,000 particles, 2 MPI ranks,
-# several minutes), with its forces, metrics, analytical drafts and report.
+# small default case: a chisel subsoiler pulled 48 mm at 2 m/min through a
+# hard-dry clay soil bin at 0.4 scale (about 3,200 particles, compacted, 2 MPI ranks,
+# about 8 minutes), with its forces, metrics, analytical drafts and report.
 # Set DEMO=column for the cohesive-column demo instead.
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -14,7 +14,7 @@ if [ "${DEMO:-tillage}" = column ]; then
 fi
 out=$here/out/demo
 /usr/bin/python3 "$here/postprocess/tillage_runner.py" --out "$out" --cases chisel:hard-dry \
-  --scale 0.4 --travel 0.2 --np-per-case 2 --jobs 1 --dx-dump 0.025
+  --scale 0.4 --travel 0.12 --np-per-case 2 --jobs 1 --dx-dump 0.025
 case=$out/cases/chisel-hard-dry
 echo
 echo "report:     $out/report.md"
