@@ -5,6 +5,7 @@ each soil state, the tool pulls, their metrics, and the report.
   postprocess/tillage_runner.py                       # the whole matrix, full scale
   postprocess/tillage_runner.py --scale 0.4 --travel 0.2 --cases chisel:hard-dry
   postprocess/tillage_runner.py --list
+  postprocess/tillage_runner.py --slurm --np-per-case 4 [--dry-run]   # as SLURM job arrays
 
 Independent cases run side by side (--jobs processes, each case under
 `mpirun -np --np-per-case`). Soil bins are built once per (soil, scale) and
