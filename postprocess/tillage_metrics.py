@@ -40,13 +40,11 @@ def read_forces(folder):
     return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
 
 
-def bin_info(folder):
-    """soilbin_info.liggghts variables of the case's bin (its folder is in bin.txt)."""
+def read_bin_info(bin_folder):
+    """The variables of a bin's soilbin_info.liggghts (input/soilbin/soilbin.liggghts writes it)."""
     info = {}
-    path = None
-    if os.path.exists(os.path.join(folder, "bin.txt")):  # written by pull.liggghts
-        path = os.path.join(open(os.path.join(folder, "bin.txt")).read().strip(), "soilbin_info.liggghts")
-    if path and os.path.exists(path):
+    path = os.path.join(bin_folder, "soilbin_info.liggghts")
+    if os.path.exists(path):
         for line in open(path):
             w = line.split()
             if len(w) == 4 and w[0] == "variable":
@@ -140,7 +138,7 @@ def plot_loosening(folder, section, name, ycentre):
 
 def case_metrics(folder, tool, soil, scale, travel):
     d = read_forces(folder)
-    info = bin_info(folder)
+    info = read_bin_info(open(os.path.join(folder, "bin.txt")).read().strip())  # bin.txt: from pull.liggghts
     x = d["displacement_m"]
     travel_s = travel * scale
     window = (STEADY[0] * travel_s, STEADY[1] * travel_s)

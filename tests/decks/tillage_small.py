@@ -22,6 +22,8 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 RUNNER = os.path.join(ROOT, "postprocess", "tillage_runner.py")
+sys.path.insert(0, os.path.join(ROOT, "postprocess"))
+from tillage_metrics import read_bin_info  # noqa: E402
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 COMMON = ["--cases", "chisel:hard-dry", "--scale", "0.3", "--travel", "0.12", "--speed", "0.1",
           "--dx-checkpoint", "0.04", "--dx-dump", "0.04", "--jobs", "1", "--no-report"]
@@ -38,16 +40,6 @@ def drafts(path, start):
     with open(path) as f:
         rows = list(csv.DictReader(f))
     return [float(r["draft_N"]) for r in rows if float(r["displacement_m"]) >= start]
-
-
-def bin_info(folder):
-    """The variables of a bin's soilbin_info.liggghts."""
-    out = {}
-    for line in open(os.path.join(folder, "soilbin_info.liggghts")):
-        w = line.split()
-        if len(w) == 4 and w[0] == "variable":
-            out[w[1]] = float(w[3])
-    return out
 
 
 def pull(exe, bin_dir, out, extra):
@@ -90,7 +82,7 @@ def main():
     loose = pull(exe, bin_dir, os.path.join(work, "nocoh"), ["-var", "params", nocoh])
     # the compaction stage: the default bin was pressed at 1 q_u of hard-dry
     # soil (c 163 kPa, phi 6.744 deg); a gravity-settled bin is looser and weaker
-    info = bin_info(bin_dir)
+    info = read_bin_info(bin_dir)
     qu = 2 * 163e3 * math.tan(math.radians(45 + 6.744 / 2))
     check(abs(info["binCompactionUpper"] / qu - 1) < 1e-6,
           f"the bin was compacted at q_u = {qu / 1e3:.1f} kPa ({info['binCompactionUpper'] / 1e3:.1f} kPa)")
@@ -100,7 +92,7 @@ def main():
                     "-log", os.path.join(loose_bin, "log.lammps"), "-var", "soil", "input/soils/hard-dry.liggghts",
                     "-var", "scale", "0.3", "-var", "out", loose_bin, "-var", "compactionFactor", "0"],
                    cwd=ROOT, env=ENV, check=True, stdout=subprocess.DEVNULL)
-    linfo = bin_info(loose_bin)
+    linfo = read_bin_info(loose_bin)
     check(info["soilSurface"] < linfo["soilSurface"] - 0.002,
           f"compaction lowers the surface: {linfo['soilSurface'] * 1000:.1f} mm settled, "
           f"{info['soilSurface'] * 1000:.1f} mm compacted")
