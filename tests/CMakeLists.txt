@@ -1,7 +1,7 @@
 include(GoogleTest)
 
 # --- tier 1: the pure law and the soil tool, without the engine
-add_executable(test_clay_law law/test_clay_law.cpp law/test_clay_parameters.cpp)
+add_executable(test_clay_law law/test_clay_law.cpp law/test_clay_parameters.cpp law/test_clay_timestep.cpp)
 target_link_libraries(test_clay_law PRIVATE clay_law GTest::gtest_main)
 target_compile_options(test_clay_law PRIVATE ${CLAY_WARNINGS})
 gtest_discover_tests(test_clay_law TEST_PREFIX "law.")
@@ -20,7 +20,7 @@ add_test(NAME soil.committed_states_are_current
 # --- tiers 2 and 3: liggghts-clay on tiny decks, compared with the pure law
 set(ENGINE ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/engine/engine_cases.py --exe $<TARGET_FILE:liggghts-clay>
     --replay $<TARGET_FILE:clay-law-replay>)
-foreach(case restitution rolling pull_apart wall restart bad_input defaults_only)
+foreach(case restitution rolling pull_apart wall restart bad_input timestep_limit defaults_only)
   add_test(NAME engine.${case} COMMAND ${ENGINE} ${case})
 endforeach()
 add_test(NAME engine.pull_apart_2ranks COMMAND ${ENGINE} pull_apart --np 2)

@@ -38,6 +38,7 @@ struct ClayParameters {
 // Radius-independent coefficients of a type pair, computed once per run.
 struct PairCoefficients {
   double stiffnessModulus = 0.0; // E_ab (1+a)/(b(1+nu)+g(1-a nu)), Pa: kn = this * A_int / D_eq
+  double wallStiffnessModulus = 0.0; // the same with the series modulus E_a E_b/(E_a+E_b), Pa
   double shearRatio = 0.0;       // ks/kn of eq. 4, -
   double sqrtShearRatio = 0.0;   // sqrt(ks/kn), so eta_s = eta_n sqrt(ks/kn) (eq. 5)
   double dampingRatio = 0.0;     // beta of eq. 5
@@ -79,9 +80,18 @@ struct NormalForce {
   double damping = 0.0;   // eta_n * approach rate (eq. 1)
 };
 
-// Equivalent Young's modulus of two elastic segments of equal length in series, Pa.
+// Equivalent Young's modulus of two elastic segments of equal length in series, Pa:
+// the E_ab of eq. 2 for two spheres, whose contact spans both (D_eq = R_a + R_b).
 inline double equivalentYoungs(double ea, double eb) {
   return 2.0 * ea * eb / (ea + eb);
+}
+
+// Modulus of a sphere's segment (length R_a, E_a) in series with the wall's
+// segment of the same length (E_b), per unit length R_a: E_a E_b/(E_a + E_b), Pa.
+// A rigid wall (E_b -> inf) gives E_a, the sphere's own bar stiffness; a wall
+// of the sphere's own modulus gives E_a/2 (docs/contact-model.md, walls).
+inline double wallSeriesYoungs(double ea, double eb) {
+  return ea * eb / (ea + eb);
 }
 
 // Radius-independent coefficients of a pair. Assumes validated parameters
@@ -92,8 +102,9 @@ inline PairCoefficients pairCoefficients(const ClayParameters &p) {
   const double nu = 0.5 * (p.poissonA + p.poissonB);
   // Eq. 2, with Hentz et al. (2004)'s denominator b(1+nu)+g(1-a nu); the
   // paper prints g(1-a), which does not follow from Hentz's relations.
-  c.stiffnessModulus =
-      e * (1.0 + p.alphaK) / (p.betaK * (1.0 + nu) + p.gammaK * (1.0 - p.alphaK * nu));
+  const double bracket = (1.0 + p.alphaK) / (p.betaK * (1.0 + nu) + p.gammaK * (1.0 - p.alphaK * nu));
+  c.stiffnessModulus = e * bracket;
+  c.wallStiffnessModulus = wallSeriesYoungs(p.youngsA, p.youngsB) * bracket;
   c.shearRatio = (1.0 - p.alphaK * nu) / (1.0 + nu); // eq. 4
   c.sqrtShearRatio = std::sqrt(c.shearRatio);
   c.dampingRatio = p.dampingRatio;
@@ -108,18 +119,29 @@ inline PairCoefficients pairCoefficients(const ClayParameters &p) {
 
 // Contact constants for spheres of radii ra, rb (m), or a sphere of radius ra
 // on a flat wall when rb <= 0, with effective mass meff (kg).
-//   Sphere-sphere: D_eq = ra + rb, A_int = pi min(ra,rb)^2, R* = ra rb/(ra+rb).
-//   Sphere-wall:   D_eq = ra,      A_int = pi ra^2,         R* = ra
-// (the wall is the mirror image of the sphere: same strain, same force).
+//   Sphere-sphere: D_eq = ra + rb, A_int = pi min(ra,rb)^2, R* = ra rb/(ra+rb),
+//                  kn = E_ab H A_int/D_eq (eq. 2, H its bracket).
+//   Sphere-wall:   D_eq = ra,      A_int = pi ra^2,         R* = ra,
+//                  kn = H A_int/(ra/E_a + ra/E_b) = E_a E_b/(E_a+E_b) H pi ra:
+//                  the sphere's segment in series with the wall's; a rigid
+//                  wall gives the sphere's own E_a H pi ra (not 2 E_a H pi ra).
+// Called once per contact and step (the hot path): one division, one sqrt.
 inline ContactConstants contactConstants(const PairCoefficients &c, double ra, double rb,
                                          double meff) {
-  const bool wall = rb <= 0.0;
-  const double dEq = wall ? ra : ra + rb;
-  const double rMin = wall ? ra : (ra < rb ? ra : rb);
-  const double rStar = wall ? ra : ra * rb / (ra + rb);
   ContactConstants k;
-  k.kn = c.stiffnessModulus * kPi * rMin * rMin / dEq; // eq. 2, N/m
-  k.ks = c.shearRatio * k.kn;                          // eq. 4, N/m
+  double dEq, rStar;
+  if (rb <= 0.0) {
+    dEq = ra;
+    rStar = ra;
+    k.kn = c.wallStiffnessModulus * kPi * ra; // pi ra^2 / ra, N/m
+  } else {
+    dEq = ra + rb;
+    const double inv = 1.0 / dEq;
+    const double rMin = ra < rb ? ra : rb;
+    rStar = ra * rb * inv;
+    k.kn = c.stiffnessModulus * kPi * rMin * rMin * inv; // eq. 2, N/m
+  }
+  k.ks = c.shearRatio * k.kn; // eq. 4, N/m
   k.kp = c.plasticStiffnessRatio * k.kn;
   // Eq. 6 made dimensionally consistent: F_coh = c (tan phi)^k4/k3 * A_c(delta),
   // A_c = 2 pi R* delta the geometric contact area of the overlapping spheres.
@@ -131,6 +153,18 @@ inline ContactConstants contactConstants(const PairCoefficients &c, double ra, d
   k.elasticOverlap = c.elasticLimit * dEq;
   k.breakageOverlap = c.breakageLimit * dEq;
   return k;
+}
+
+// Time scales of a linear spring-dashpot contact of stiffness kn (N/m),
+// effective mass meff (kg) and damping ratio beta, s.
+//   contact duration (undamped half period) t_c = pi sqrt(meff/kn);
+//   stability limit of the explicit (velocity Verlet) integration,
+//   dt_max = 2/omega (sqrt(1 + beta^2) - beta), omega = sqrt(kn/meff).
+inline double contactDuration(double kn, double meff) {
+  return kPi * std::sqrt(meff / kn);
+}
+inline double stabilityLimit(double kn, double meff, double beta) {
+  return 2.0 * std::sqrt(meff / kn) * (std::sqrt(1.0 + beta * beta) - beta);
 }
 
 // Normal force for overlap delta (m) and approach rate deltaDot (m/s, > 0 when
@@ -188,33 +222,41 @@ inline double shearStrength(const ContactConstants &k, const NormalForce &f) {
 inline bool shearForce(const ContactConstants &k, double strength, const double en[3],
                        const double vt[3], double dt, bool updateHistory, double spring[3],
                        double force[3]) {
-  double s[3] = {spring[0], spring[1], spring[2]};
+  // scalars, not a local array: the array form compiled to partial vector
+  // loads of stack copies that stalled on store forwarding (bench/README.md)
+  double sx = spring[0], sy = spring[1], sz = spring[2];
   if (updateHistory) {
-    for (int d = 0; d < 3; ++d)
-      s[d] += vt[d] * dt;
+    sx += vt[0] * dt;
+    sy += vt[1] * dt;
+    sz += vt[2] * dt;
     // keep the spring in the current tangent plane (the contact rotates)
-    const double sn = s[0] * en[0] + s[1] * en[1] + s[2] * en[2];
-    for (int d = 0; d < 3; ++d)
-      s[d] -= sn * en[d];
+    const double sn = sx * en[0] + sy * en[1] + sz * en[2];
+    sx -= sn * en[0];
+    sy -= sn * en[1];
+    sz -= sn * en[2];
   }
-  const double mag = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
-  const double springForce = k.ks * mag;
-  bool sliding = false;
-  if (springForce > strength) {
+  const double mag2 = sx * sx + sy * sy + sz * sz;
+  // |ks s| > strength, compared squared (strength >= 0): no sqrt while sticking
+  const bool sliding = k.ks * k.ks * mag2 > strength * strength;
+  if (sliding) {
     // sliding: the spring is cut back to the strength, no viscous part
-    sliding = true;
-    const double ratio = mag > 0.0 ? strength / springForce : 0.0;
-    for (int d = 0; d < 3; ++d) {
-      s[d] *= ratio;
-      force[d] = -k.ks * s[d];
-    }
+    const double ratio = strength / (k.ks * std::sqrt(mag2));
+    sx *= ratio;
+    sy *= ratio;
+    sz *= ratio;
+    force[0] = -k.ks * sx;
+    force[1] = -k.ks * sy;
+    force[2] = -k.ks * sz;
   } else {
-    for (int d = 0; d < 3; ++d)
-      force[d] = -k.ks * s[d] - k.etaS * vt[d];
+    force[0] = -k.ks * sx - k.etaS * vt[0];
+    force[1] = -k.ks * sy - k.etaS * vt[1];
+    force[2] = -k.ks * sz - k.etaS * vt[2];
   }
-  if (updateHistory)
-    for (int d = 0; d < 3; ++d)
-      spring[d] = s[d];
+  if (updateHistory) {
+    spring[0] = sx;
+    spring[1] = sy;
+    spring[2] = sz;
+  }
   return sliding;
 }
 

@@ -97,7 +97,10 @@ inline std::string missingMessage(const ParameterSpec &s) {
 }
 
 // Checks that involve more than one parameter of a pair; empty when fine.
-inline std::string checkPair(const ClayParameters &p, const std::string &where) {
+// wall: the pair is a sphere (type a) on a wall (type b), whose normal spring
+// is half as stiff for the same moduli (wallSeriesYoungs), so the cohesion
+// check is stricter there.
+inline std::string checkPair(const ClayParameters &p, const std::string &where, bool wall = false) {
   const double nu = 0.5 * (p.poissonA + p.poissonB);
   if (!(p.alphaK * nu < 1.0))
     return "model clay: clayStiffnessAlpha * poissonsRatio must be < 1 (eq. 4 gives a shear "
@@ -109,12 +112,15 @@ inline std::string checkPair(const ClayParameters &p, const std::string &where) 
            " must be smaller than clayElasticLimit = " + formatNumber(p.elasticLimit) +
            " (valid range [0, clayElasticLimit))";
   if (p.cohesion > 0.0) {
-    // kc/kp for equal spheres (and for a sphere on a wall): attraction must
+    // kc/kp for equal spheres, or for a sphere on a wall: attraction must
     // grow more slowly than plastic repulsion or loaded contacts collapse.
+    //   spheres: kc = 2 pi (R/2) s, kp = lp S pi R^2/(2R)  ->  2 s/(lp S)
+    //   wall:    kc = 2 pi R s,     kp = lp S_wall pi R    ->  2 s/(lp S_wall)
     const PairCoefficients c = pairCoefficients(p);
-    const double ratio = 2.0 * c.cohesionStress / (c.stiffnessModulus * p.plasticStiffnessRatio);
+    const double modulus = wall ? c.wallStiffnessModulus : c.stiffnessModulus;
+    const double ratio = 2.0 * c.cohesionStress / (modulus * p.plasticStiffnessRatio);
     if (!(ratio < 1.0))
-      return "model clay: cohesion too strong for " + where +
+      return "model clay: cohesion too strong for " + where + (wall ? " (sphere on wall)" : "") +
              ": the cohesive stiffness of eq. 6 reaches " + formatNumber(ratio) +
              " times the plastic stiffness (must be < 1); lower clayCohesion (Pa) or "
              "coefficientFriction^clayCohesionK4/clayCohesionK3, or raise youngsModulus or "

@@ -22,7 +22,10 @@ namespace clay {
 class PropertyTable {
 public:
   // Reads every parameter; stops the run with a LIGGGHTS error on bad input.
-  void read(LAMMPS_NS::LAMMPS *lmp, int ntypes, const char *caller) {
+  // For a wall model (wallTypeLo > 0) the pairs with a wall type in
+  // [wallTypeLo, wallTypeHi] are checked as sphere-on-wall contacts.
+  void read(LAMMPS_NS::LAMMPS *lmp, int ntypes, const char *caller, int wallTypeLo = 0,
+            int wallTypeHi = 0) {
     ntypes_ = ntypes;
     defaultsUsed_.clear();
     std::vector<std::vector<ClayParameters>> params(ntypes + 1,
@@ -42,7 +45,8 @@ public:
     coefficients_.assign((ntypes + 1) * (ntypes + 1), PairCoefficients());
     for (int i = 1; i <= ntypes; ++i)
       for (int j = 1; j <= ntypes; ++j) {
-        const std::string msg = checkPair(params[i][j], where(i, j));
+        const bool wall = wallTypeLo > 0 && j >= wallTypeLo && j <= wallTypeHi;
+        const std::string msg = checkPair(params[i][j], where(i, j), wall);
         if (!msg.empty())
           lmp->error->all(FLERR, msg.c_str());
         coefficients_[i * (ntypes + 1) + j] = pairCoefficients(params[i][j]);
@@ -57,6 +61,8 @@ public:
   }
 
   const PairCoefficients &pair(int i, int j) const { return coefficients_[i * (ntypes_ + 1) + j]; }
+  const std::vector<PairCoefficients> &all() const { return coefficients_; }
+  int ntypes() const { return ntypes_; }
 
 private:
   static std::string where(int i, int j) {

@@ -12,14 +12,21 @@ NORMAL_MODEL(CLAY, clay, 20)
 #define NORMAL_MODEL_CLAY_H_
 
 #include "atom.h"
+#include "comm.h"
 #include "contact_models.h"
 #include "error.h"
+#include "fix_wall_gran.h"
 #include "force.h"
 #include "normal_model_base.h"
 #include "update.h"
 
 #include "clay_law.h"
 #include "clay_property_table.h"
+#include "clay_timestep.h"
+
+#include <cstdio>
+#include <mpi.h>
+#include <vector>
 
 namespace LIGGGHTS {
 namespace ContactModels {
@@ -27,7 +34,7 @@ namespace ContactModels {
 template <> class NormalModel<CLAY> : public NormalModelBase {
 public:
   NormalModel(LAMMPS *lmp, IContactHistorySetup *hsetup, class ContactModelBase *c)
-      : NormalModelBase(lmp, hsetup, c) {
+      : NormalModelBase(lmp, hsetup, c), hsetup_(hsetup), isWall_(c->is_wall()) {
     // history: plastic and maximum overlap, bond state, the step of the last touch.
     // LIGGGHTS keeps a pair's history while it stays in the neighbour list,
     // also after the bodies separate (surfacesClose is only called within
@@ -47,7 +54,18 @@ public:
   }
 
   inline void connectToProperties(PropertyRegistry &registry) {
-    table_.read(lmp, registry.max_type(), "model clay");
+    // a wall's pairs are checked as sphere-on-wall contacts (stiffness in series)
+    int wallLo = 0, wallHi = 0;
+    if (isWall_) {
+      if (auto *fwg = dynamic_cast<LAMMPS_NS::FixWallGran *>(hsetup_)) {
+        wallLo = fwg->min_type();
+        wallHi = fwg->max_type();
+      } else {
+        wallLo = 1; // unknown wall type: check every pair as a wall (stricter)
+        wallHi = registry.max_type();
+      }
+    }
+    table_.read(lmp, registry.max_type(), "model clay", wallLo, wallHi);
     if (force->cg_active())
       error->cg(FLERR, "model clay");
   }
@@ -119,13 +137,72 @@ public:
     hist[0] = hist[1] = hist[2] = hist[3] = 0.0;
   }
 
-  void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
+  // Called once per step by pair gran (not by walls): at the start of every
+  // run, and when the particles or the time step change, the time step is
+  // checked against the stability limit of the stiffest contact the particles
+  // can make (LIGGGHTS' check/timestep/gran estimates Hertz and Rayleigh times
+  // from the Young's moduli, not the springs of eq. 2). Collective: every rank
+  // computes the pair forces each step.
+  void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) {
+    if (update->firststep == checkedRun_ && atom->natoms == checkedAtoms_ &&
+        update->dt == checkedDt_)
+      return;
+    checkedRun_ = update->firststep;
+    checkedAtoms_ = atom->natoms;
+    checkedDt_ = update->dt;
+    checkTimeStep();
+  }
   void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
 
 protected:
+  void checkTimeStep() {
+    const int n = table_.ntypes();
+    std::vector<double> local(n + 1, 0.0), radiusPerMass(n + 1, 0.0);
+    const double *radius = atom->radius;
+    const double *rmass = atom->rmass;
+    const int *type = atom->type;
+    for (int i = 0; i < atom->nlocal; ++i) {
+      const double m = rmass ? rmass[i] : atom->mass[type[i]];
+      if (m > 0.0 && radius[i] / m > local[type[i]])
+        local[type[i]] = radius[i] / m;
+    }
+    MPI_Allreduce(local.data(), radiusPerMass.data(), n + 1, MPI_DOUBLE, MPI_MAX, world);
+    const clay::StiffestContact s = clay::stiffestContact(table_.all(), radiusPerMass, n);
+    if (!(s.omega2 > 0.0))
+      return;
+    char what[160];
+    std::snprintf(what, sizeof what, "%s types %d-%d", s.wall ? "sphere-wall" : "sphere-sphere",
+                  s.typeA, s.typeB);
+    const double dt = update->dt;
+    if (dt > s.stabilityLimit) {
+      char msg[512];
+      std::snprintf(msg, sizeof msg,
+                    "model clay: timestep %g s exceeds the stability limit %g s of the stiffest "
+                    "contact the particles can make (%s, contact time t_c = %g s); use a "
+                    "timestep of at most %g s (t_c/10)",
+                    dt, s.stabilityLimit, what, s.contactDuration, s.contactDuration / 10.0);
+      error->all(FLERR, msg);
+    }
+    if (comm->me == 0 && dt != reportedDt_) {
+      reportedDt_ = dt;
+      char msg[256];
+      std::snprintf(msg, sizeof msg,
+                    "model clay: stiffest contact %s, t_c = %g s; timestep %g s = t_c/%.3g "
+                    "(stability limit %g s)",
+                    what, s.contactDuration, dt, s.contactDuration / dt, s.stabilityLimit);
+      error->message(FLERR, msg);
+    }
+  }
+
   clay::PropertyTable table_;
+  IContactHistorySetup *hsetup_ = nullptr;
+  bool isWall_ = false;
   int historyOffset_ = -1;
   int shearOffset_ = -1;
+  LAMMPS_NS::bigint checkedRun_ = -1;
+  LAMMPS_NS::bigint checkedAtoms_ = -1;
+  double checkedDt_ = -1.0;
+  double reportedDt_ = -1.0;
 };
 
 } // namespace ContactModels

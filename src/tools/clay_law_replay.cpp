@@ -3,7 +3,7 @@
 // line (m, m/s), and prints "F_total F_repulsive F_cohesive bond_state" per
 // line (N). Where delta <= 0 the contact ends and its history is cleared, as
 // LIGGGHTS does. Used by the engine tests and by docs/plot_contact_law.py.
-//   clay-law-replay --youngs 5e6 --poisson 0.3 --friction 0.5 --damping 0
+//   clay-law-replay --youngs 5e6 [--youngs-b E_b (body b or the wall; default --youngs)] --poisson 0.3 --friction 0.5 --damping 0
 //     --cohesion 1e5 --elastic-limit 0.002 [--k3 1 --k4 1 --plastic-ratio 0.5
 //     --breakage-limit 0 --alpha 1 --beta 1 --gamma 1] --ra R [--rb R] --meff M
 #include "clay_law.h"
@@ -17,7 +17,7 @@
 
 int main(int argc, char **argv) {
   std::map<std::string, double> v = {
-      {"--youngs", -1},        {"--poisson", 0.3},  {"--friction", 0.5},
+      {"--youngs", -1},        {"--youngs-b", -1},  {"--poisson", 0.3},  {"--friction", 0.5},
       {"--damping", 0.0},      {"--cohesion", 0.0}, {"--elastic-limit", 0.5},
       {"--k3", 1.0},           {"--k4", 1.0},       {"--plastic-ratio", 0.5},
       {"--breakage-limit", 0}, {"--alpha", 1.0},    {"--beta", 1.0},
@@ -35,7 +35,8 @@ int main(int argc, char **argv) {
     return 1;
   }
   clay::ClayParameters p;
-  p.youngsA = p.youngsB = v["--youngs"];
+  p.youngsA = v["--youngs"];
+  p.youngsB = v["--youngs-b"] > 0 ? v["--youngs-b"] : v["--youngs"]; // body b or the wall
   p.poissonA = p.poissonB = v["--poisson"];
   p.friction = v["--friction"];
   p.dampingRatio = v["--damping"];

@@ -153,32 +153,37 @@ def write_plane(path, z=-0.045, half=0.045):
 
 
 def case_wall(args, tmp):
+    """A sphere settles on a mesh of its own modulus (soft) and on a steel one
+    (rigid limit): every step's contact force matches the wall law, and the
+    rest overlap is m g / kn with kn = pi R E E_w/(E + E_w) (the sphere's
+    segment in series with the wall's)."""
     write_plane(os.path.join(tmp, "plane.stl"))
-    r, zplane = 0.005, -0.045
-    for c, k3 in ((0.0, 1.0), (1e4, 0.01)):
-        _, out = run_deck(args, tmp, "wall.liggghts", {"beta": 0.5, "c": c, "k3": k3})
-        res = result_line(out)
-        m = res["m"]
-        rows = []
-        for line in open(os.path.join(tmp, "wall.txt")):
-            z, vz, fz = (float(w) for w in line.split())
-            # velocity Verlet: the force was computed with the half-step velocity
-            v_half = vz - fz / m * 0.5e-6
-            rows.append((r - (z - zplane), -v_half, fz + m * 9.81))  # overlap, rate, contact force
-        law = replay(args, {"--youngs": 5e6, "--poisson": 0.3, "--friction": 0.5, "--damping": 0.5,
-                            "--cohesion": c, "--elastic-limit": 0.5, "--k3": k3, "--ra": r,
-                            "--rb": 0.0, "--meff": m}, [(d, v) for d, v, _ in rows])
-        fmax = max(abs(f) for *_, f in rows)
-        worst = max(abs(f - l[0]) for (_, _, f), l in zip(rows, law))
-        check(worst < 1e-6 * fmax + 1e-12,
-              f"sphere on a mesh, c={c}: contact force matches the wall law "
-              f"(worst {worst:.3g} N of {fmax:.3g} N)")
-        check(abs(res["vz"]) < 1e-5, f"sphere at rest on the mesh (vz {res['vz']:.2e})")
-        if c == 0:
-            overlap = r - (res["z"] - zplane)
-            kn = 5e6 * math.pi * r * r / r  # eq. 2, wall: D_eq = R, A_int = pi R^2
-            check(abs(overlap / (m * 9.81 / kn) - 1) < 0.01,
-                  f"rest overlap on the mesh {overlap:.4e} m vs m g/kn {m * 9.81 / kn:.4e} m")
+    r, zplane, e = 0.005, -0.045, 5e6
+    for ewall in (e, 2e11):
+        for c, k3 in ((0.0, 1.0), (1e4, 0.01)):
+            _, out = run_deck(args, tmp, "wall.liggghts", {"beta": 0.5, "c": c, "k3": k3, "Ewall": ewall})
+            res = result_line(out)
+            m = res["m"]
+            rows = []
+            for line in open(os.path.join(tmp, "wall.txt")):
+                z, vz, fz = (float(w) for w in line.split())
+                # velocity Verlet: the force was computed with the half-step velocity
+                v_half = vz - fz / m * 0.5e-6
+                rows.append((r - (z - zplane), -v_half, fz + m * 9.81))  # overlap, rate, contact force
+            law = replay(args, {"--youngs": e, "--youngs-b": ewall, "--poisson": 0.3, "--friction": 0.5,
+                                "--damping": 0.5, "--cohesion": c, "--elastic-limit": 0.5, "--k3": k3,
+                                "--ra": r, "--rb": 0.0, "--meff": m}, [(d, v) for d, v, _ in rows])
+            fmax = max(abs(f) for *_, f in rows)
+            worst = max(abs(f - l[0]) for (_, _, f), l in zip(rows, law))
+            check(worst < 1e-6 * fmax + 1e-12,
+                  f"sphere on a mesh, E_wall={ewall:g}, c={c}: contact force matches the wall law "
+                  f"(worst {worst:.3g} N of {fmax:.3g} N)")
+            check(abs(res["vz"]) < 1e-5, f"sphere at rest on the mesh (vz {res['vz']:.2e})")
+            if c == 0:
+                overlap = r - (res["z"] - zplane)
+                kn = math.pi * r * r / (r / e + r / ewall)  # eq. 2 on a wall: segments in series
+                check(abs(overlap / (m * 9.81 / kn) - 1) < 0.01,
+                      f"rest overlap on the mesh (E_wall={ewall:g}) {overlap:.4e} m vs m g/kn {m * 9.81 / kn:.4e} m")
 
 
 def case_restart(args, tmp):
@@ -217,6 +222,8 @@ BAD = [
     # the library's own parser rejects an unknown model keyword; its message
     # does not name the keyword (pair_gran_proxy.cpp), see docs/contact-model.md
     ("unknown model keyword", {"var": {"tangential": "clayy"}}, "Invalid model specified"),
+    # two 10 mm spheres, E 5 MPa: kn = E pi r^2/(2r), meff = m/2, limit 2 sqrt(meff/kn) = 2.31e-4 s
+    ("time step above the stability limit", {"timestep": "3e-4"}, "stability limit 0.00023"),
 ]
 
 
@@ -238,7 +245,8 @@ def case_bad_input(args, tmp):
             f.write(m + "\n")
         with open(os.path.join(work, "bad.liggghts"), "w") as f:
             f.write(base.replace("include materials.liggghts", "include materials_bad.liggghts")
-                    .replace("run 20000", "run 10"))
+                    .replace("run 20000", "run 10")
+                    .replace("timestep 1e-6", "timestep " + edit.get("timestep", "1e-6")))
         cmd = [args.exe, "-in", "bad.liggghts", "-echo", "none", "-log", "none"]
         for k, v in edit.get("var", {}).items():
             cmd += ["-var", k, str(v)]
@@ -249,6 +257,31 @@ def case_bad_input(args, tmp):
               f"bad input ({what}) stops with an error naming {name}: {err[0] if err else out[-300:]!r}")
         if name in {s for s in ("youngsModulus", "poissonsRatio", "clayDampingRatio", "clayCohesion")}:
             check("unit" in err[0] and "range" in err[0], f"  ... and gives unit and range")
+
+
+def case_timestep_limit(args, tmp):
+    """Just below the stability limit of the stiffest contact a deck runs and
+    reports t_c; just above it stops before the first step."""
+    r, m = 0.005, sphere_mass()
+    limit = 2 * math.sqrt((m / 2) / (5e6 * math.pi * r * r / (2 * r)))
+    base = open(os.path.join(DECKS, "collision.liggghts")).read()
+    for dt, ok in ((0.98 * limit, True), (1.02 * limit, False)):
+        work = tempfile.mkdtemp(dir=tmp)
+        for f in os.listdir(DECKS):
+            shutil.copy(os.path.join(DECKS, f), work)
+        with open(os.path.join(work, "dt.liggghts"), "w") as f:
+            f.write(base.replace("run 20000", "run 10").replace("timestep 1e-6", f"timestep {dt!r}"))
+        p = subprocess.run([args.exe, "-in", "dt.liggghts", "-echo", "none", "-log", "none"], cwd=work,
+                           capture_output=True, text=True, errors="replace", env=ENV, timeout=120)
+        out = p.stdout + p.stderr
+        if ok:
+            tc = [l for l in out.splitlines() if "model clay: stiffest contact" in l]
+            check(p.returncode == 0 and tc and "sphere-sphere types 1-1" in tc[0],
+                  f"dt = 0.98 x limit runs and reports the stiffest contact: {tc[0] if tc else out[-300:]!r}")
+        else:
+            err = [l for l in out.splitlines() if "ERROR" in l]
+            check(p.returncode != 0 and err and "stability limit" in err[0] and "Step" not in out,
+                  f"dt = 1.02 x limit stops before the first step: {err[0] if err else out[-300:]!r}")
 
 
 def case_defaults_only(args, tmp):

@@ -55,16 +55,64 @@ TEST(Stiffness, Eq4ShearRatio) {
   EXPECT_NEAR(k.ks / k.kn, (1 - 2.0 * 0.3) / 1.3, 1e-12);
 }
 
-TEST(Stiffness, UnequalSpheresAndWall) {
+TEST(Stiffness, UnequalSpheres) {
   const PairCoefficients c = pairCoefficients(soil());
   const ContactConstants pair = contactConstants(c, 0.002, 0.006, 1e-3);
   EXPECT_NEAR(pair.kn, 50e6 * M_PI * 0.002 * 0.002 / 0.008, 1e-6);
   EXPECT_NEAR(pair.elasticOverlap, 0.5 * 0.008, 1e-15);
-  // a sphere on a wall is the sphere against its mirror image: kn(wall) delta
-  // equals kn(mirror pair) * 2 delta
-  const ContactConstants wall = contactConstants(c, 0.004, 0.0, 1e-3);
-  const ContactConstants mirror = contactConstants(c, 0.004, 0.004, 1e-3);
-  EXPECT_NEAR(wall.kn * 1e-5, mirror.kn * 2e-5, 1e-12);
+}
+
+// A sphere on a wall: its segment (length R, E_a) in series with the wall's
+// (length R, E_b), k = pi R^2 / (R/E_a + R/E_b).
+TEST(StiffnessWall, RigidWallIsTheSpheresOwnBarStiffness) {
+  ClayParameters p = soil();
+  p.youngsB = 2e11; // steel
+  const double r = 0.005;
+  const ContactConstants k = contactConstants(pairCoefficients(p), r, 0.0, 1e-3);
+  const double series = M_PI * r * r / (r / 50e6 + r / 2e11);
+  EXPECT_NEAR(k.kn, series, 1e-9 * series);
+  // the rigid limit E_b -> inf is E_a pi R, half of what E_ab = 2 E_a E_b/(E_a+E_b)
+  // with D_eq = R would give
+  p.youngsB = 1e30;
+  const ContactConstants rigid = contactConstants(pairCoefficients(p), r, 0.0, 1e-3);
+  EXPECT_NEAR(rigid.kn, 50e6 * M_PI * r, 1e-9 * 50e6 * M_PI * r);
+  EXPECT_LT(rigid.kn, 0.51 * equivalentYoungs(50e6, 1e30) * M_PI * r);
+  EXPECT_NEAR(rigid.elasticOverlap, 0.5 * r, 1e-15); // D_eq = R: the sphere's strain
+}
+
+TEST(StiffnessWall, SoftWallOfTheSpheresModulusIsTheEqualSpherePair) {
+  // the same overlap into a wall of the sphere's own material and into an
+  // equal sphere gives the same force: each body takes half the overlap
+  const PairCoefficients c = pairCoefficients(soil());
+  const double r = 0.004;
+  const ContactConstants wall = contactConstants(c, r, 0.0, 1e-3);
+  const ContactConstants pair = contactConstants(c, r, r, 1e-3);
+  EXPECT_NEAR(wall.kn, pair.kn, 1e-12 * pair.kn);
+  EXPECT_NEAR(wall.kn, 0.5 * 50e6 * M_PI * r, 1e-9 * wall.kn);
+}
+
+TEST(StiffnessWall, DeformableWallLengthensTheContact) {
+  // a sphere of 5 mm, E 10 MPa, dropped undamped: on a rigid wall it touches
+  // for pi sqrt(m/(E pi R)); on a wall of its own modulus sqrt(2) longer
+  ClayParameters p = soil();
+  p.youngsA = 10e6;
+  const double r = 0.005, m = 2000 * 4.0 / 3.0 * M_PI * r * r * r;
+  p.youngsB = 1e30;
+  const double tRigid = contactDuration(contactConstants(pairCoefficients(p), r, 0.0, m).kn, m);
+  EXPECT_NEAR(tRigid, M_PI * std::sqrt(m / (10e6 * M_PI * r)), 1e-9 * tRigid);
+  p.youngsB = 10e6;
+  const double tSoft = contactDuration(contactConstants(pairCoefficients(p), r, 0.0, m).kn, m);
+  EXPECT_NEAR(tSoft / tRigid, std::sqrt(2.0), 1e-9);
+}
+
+TEST(TimeStep, ContactDurationAndStabilityLimit) {
+  const double kn = 4e5, m = 1e-3;
+  const double omega = std::sqrt(kn / m);
+  EXPECT_NEAR(contactDuration(kn, m), M_PI / omega, 1e-15);
+  EXPECT_NEAR(stabilityLimit(kn, m, 0.0), 2.0 / omega, 1e-15);
+  // damping lowers the limit: 2/omega (sqrt(1+b^2) - b)
+  EXPECT_NEAR(stabilityLimit(kn, m, 0.3), 2.0 / omega * (std::sqrt(1.09) - 0.3), 1e-15);
+  EXPECT_LT(stabilityLimit(kn, m, 0.3), stabilityLimit(kn, m, 0.0));
 }
 
 TEST(Stiffness, HarmonicEquivalentModulus) {
