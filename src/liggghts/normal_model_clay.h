@@ -35,15 +35,16 @@ template <> class NormalModel<CLAY> : public NormalModelBase {
 public:
   NormalModel(LAMMPS *lmp, IContactHistorySetup *hsetup, class ContactModelBase *c)
       : NormalModelBase(lmp, hsetup, c), hsetup_(hsetup), isWall_(c->is_wall()) {
-    // history: plastic and maximum overlap, bond state, the step of the last touch.
+    // history: plastic and maximum overlap, and one code for the bond state
+    // and the step of the last touch (4 step + state, exact in a double up to
+    // 2^51 steps): 6 doubles per contact with the shear spring (bench/).
     // LIGGGHTS keeps a pair's history while it stays in the neighbour list,
     // also after the bodies separate (surfacesClose is only called within
     // the contact distance factor); the step tells a continuing contact
     // from a new one.
     historyOffset_ = hsetup->add_history_value("clayPlasticOverlap", "0");
     hsetup->add_history_value("clayMaxOverlap", "0");
-    hsetup->add_history_value("clayBondState", "0");
-    hsetup->add_history_value("clayLastTouchStep", "0");
+    hsetup->add_history_value("clayTouchStepAndBond", "0");
     c->add_history_offset("clay_normal", historyOffset_);
   }
 
@@ -81,27 +82,29 @@ public:
     const clay::ContactConstants k = clay::contactConstants(pc, sidata.radi, rb, sidata.meff);
 
     double *const hist = &sidata.contact_history[historyOffset_];
-    const double step = static_cast<double>(update->ntimestep);
-    if (hist[3] < step - 1.0) { // not touching on the previous step: a new contact
-      hist[0] = hist[1] = hist[2] = 0.0;
+    const long long step = update->ntimestep;
+    const long long code = static_cast<long long>(hist[2]);
+    clay::NormalHistory h;
+    if ((code >> 2) < step - 1) { // not touching on the previous step: a new contact
+      hist[0] = hist[1] = 0.0;
+      h.bondState = clay::kUnbonded;
       if (shearOffset_ >= 0) {
         double *const spring = &sidata.contact_history[shearOffset_];
         spring[0] = spring[1] = spring[2] = 0.0;
       }
+    } else {
+      h.bondState = static_cast<double>(code & 3);
     }
-    hist[3] = step;
-    clay::NormalHistory h;
     h.plasticOverlap = hist[0];
     h.maxOverlap = hist[1];
-    h.bondState = hist[2];
     const bool updateHistory = sidata.computeflag && sidata.shearupdate;
     // LIGGGHTS' vn < 0 when approaching; the law's deltaDot > 0 when approaching
     const clay::NormalForce f = clay::normalForce(k, sidata.deltan, -sidata.vn, h, updateHistory);
     if (updateHistory) {
       hist[0] = h.plasticOverlap;
       hist[1] = h.maxOverlap;
-      hist[2] = h.bondState;
     }
+    hist[2] = static_cast<double>(4 * step + static_cast<long long>(h.bondState));
     // The Mohr-Coulomb shear strength goes to 'tangential clay' in sidata.Ft,
     // a field of LIGGGHTS' contact data that no stock model reads; keeping
     // it out of the history saves memory traffic per contact (bench/).
@@ -134,7 +137,7 @@ public:
     if (scdata.contact_flags)
       *scdata.contact_flags &= ~CONTACT_NORMAL_MODEL;
     double *const hist = &scdata.contact_history[historyOffset_];
-    hist[0] = hist[1] = hist[2] = hist[3] = 0.0;
+    hist[0] = hist[1] = hist[2] = 0.0;
   }
 
   // Called once per step by pair gran (not by walls): at the start of every
