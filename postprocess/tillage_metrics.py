@@ -40,16 +40,22 @@ def read_forces(folder):
     return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
 
 
+def read_deck_variables(path):
+    """The 'variable NAME equal VALUE' lines of a file a deck wrote; a missing
+    file is an error that names it."""
+    if not os.path.exists(path):
+        raise FileNotFoundError(f"{path}: missing (written by the deck that ran before)")
+    info = {}
+    for line in open(path):
+        w = line.split()
+        if len(w) == 4 and w[0] == "variable":
+            info[w[1]] = float(w[3])
+    return info
+
+
 def read_bin_info(bin_folder):
     """The variables of a bin's soilbin_info.liggghts (input/soilbin/soilbin.liggghts writes it)."""
-    info = {}
-    path = os.path.join(bin_folder, "soilbin_info.liggghts")
-    if os.path.exists(path):
-        for line in open(path):
-            w = line.split()
-            if len(w) == 4 and w[0] == "variable":
-                info[w[1]] = float(w[3])
-    return info
+    return read_deck_variables(os.path.join(bin_folder, "soilbin_info.liggghts"))
 
 
 def tool_tip_x(step, start_step, x0, speed, dt):
@@ -152,9 +158,10 @@ def case_metrics(folder, tool, soil, scale, travel):
     width = t["working_width_m"] * scale
     surface = info.get("soilSurface", float("nan"))
     x0 = -0.02 * scale
-    start_step = int(open(os.path.join(folder, "pull_start.liggghts")).read().split()[-1])
+    pull = read_deck_variables(os.path.join(folder, "pull_start.liggghts"))  # written by pull.liggghts
+    start_step = int(pull["pullStartStep"])
     speed = (x[-1] - x[0]) / (d["time_s"][-1] - d["time_s"][0]) if len(x) > 1 else 2.0 / 60.0
-    timing = (start_step, x0, speed, info.get("binDt", 3.16587e-6))
+    timing = (start_step, x0, speed, pull["pullDt"])
     area, section = disturbed_section(folder, scale, width, surface,
                                       (x0 + window[0], x0 + window[1]), timing)
     threshold = section["threshold"] if section else float("nan")

@@ -23,6 +23,7 @@ import os
 import re
 import subprocess
 import sys
+import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
@@ -56,14 +57,15 @@ def mpirun(np_, args, cwd, log):
 COMPACTION_FACTOR = 1.0  # the default of input/soilbin/soilbin.liggghts (docs/tillage.md)
 
 
-def bin_dir(out, soil, scale, compaction=COMPACTION_FACTOR):
-    """A bin per soil state, scale and compaction (the default compaction is not in the name)."""
+def bin_dir(out, soil, scale, compaction=COMPACTION_FACTOR, seed=0):
+    """A bin per soil state, scale, compaction and seed (defaults are not in the name)."""
     tag = "" if compaction == COMPACTION_FACTOR else f"-c{compaction:g}"
+    tag += "" if seed == 0 else f"-seed{seed}"
     return os.path.join(out, "bins", f"{soil}-s{scale:g}{tag}")
 
 
 def build_bin(args, soil):
-    folder = bin_dir(args.out, soil, args.scale, args.compaction)
+    folder = bin_dir(args.out, soil, args.scale, args.compaction, args.seed)
     if os.path.exists(os.path.join(folder, "soilbin.restart")):
         return folder
     os.makedirs(folder, exist_ok=True)
@@ -73,7 +75,8 @@ def build_bin(args, soil):
                                    "-log", os.path.join(folder, "log.lammps"),
                                    "-var", "soil", f"input/soils/{soil}.liggghts",
                                    "-var", "scale", str(args.scale), "-var", "out", folder,
-                                   "-var", "compactionFactor", str(args.compaction)],
+                                   "-var", "compactionFactor", str(args.compaction),
+                                   "-var", "seed", str(args.seed)],
                 ROOT, os.path.join(folder, "screen.txt"))
     if rc != 0 or not os.path.exists(os.path.join(folder, "soilbin.restart")):
         raise RuntimeError(f"soil bin {soil} failed: see {folder}/log.lammps")
@@ -120,7 +123,7 @@ def run_case(args, tool, soil):
     if os.path.exists(os.path.join(folder, "done")):
         print(f"[case] {name}: finished earlier, skipped", flush=True)
     else:
-        bfolder = bin_dir(args.out, soil, args.scale, args.compaction)
+        bfolder = bin_dir(args.out, soil, args.scale, args.compaction, args.seed)
         depth = tool_info()[tool]["working_depth_m"]
         width = tool_info()[tool]["working_width_m"]
         common = ["-in", "input/tillage/pull.liggghts", "-echo", "none",
@@ -132,6 +135,8 @@ def run_case(args, tool, soil):
                   "-var", "dxDump", str(args.dx_dump * args.scale),
                   "-var", "dxCheckpoint", str(args.dx_checkpoint * args.scale),
                   "-var", "dxOut", str(args.dx_out * args.scale)]
+        for name_value in args.pull_var:
+            common += ["-var"] + name_value.split("=", 1)
         # one LIGGGHTS process per segment, from the bin or the last checkpoint
         # (pull.liggghts); a killed case goes on from its last checkpoint
         while not os.path.exists(os.path.join(folder, "done")):
@@ -149,7 +154,11 @@ def run_case(args, tool, soil):
                 for f in parts(folder):
                     os.remove(f)
                 print(f"[case] {name}: pulling", flush=True)
+            t0 = time.time()
             rc = mpirun(args.np_per_case, segment, ROOT, os.path.join(folder, "screen.txt"))
+            # the pull's wall time, summed over its segments (kept across resumes)
+            with open(os.path.join(folder, "wall_s.txt"), "a") as f:
+                f.write(f"{time.time() - t0:.1f} {args.np_per_case}\n")
             now = checkpoints(folder)
             moved_on = os.path.exists(os.path.join(folder, "done")) or (now and step_of(now[-1]) > last)
             if rc != 0 or not moved_on:
@@ -159,6 +168,10 @@ def run_case(args, tool, soil):
         merge_parts(folder)
     from tillage_metrics import case_metrics
     summary = case_metrics(folder, tool, soil, args.scale, args.travel)
+    segments = [line.split() for line in open(os.path.join(folder, "wall_s.txt"))] \
+        if os.path.exists(os.path.join(folder, "wall_s.txt")) else []
+    summary["wall_s"] = round(sum(float(w) for w, _ in segments), 1) if segments else None
+    summary["ranks"] = sorted({int(n) for _, n in segments}) if segments else None
     with open(os.path.join(folder, "summary.json"), "w") as f:
         json.dump(summary, f, indent=1)
     print(f"[case] {name}: mean draft {summary['draft_mean_N']:.3g} N", flush=True)
@@ -194,6 +207,11 @@ def main():
     ap.add_argument("--compaction", type=float, default=COMPACTION_FACTOR,
                     help="bin compaction stress as a multiple of each soil state's unconfined strength q_u "
                          "(0: gravity-settled only; default %(default)g)")
+    ap.add_argument("--pull-var", action="append", default=[], metavar="NAME=VALUE",
+                    help="a variable of input/tillage/pull.liggghts for every pull (repeatable), "
+                         "e.g. stepsPerContact=10, skin=0.002, px=2")
+    ap.add_argument("--seed", type=int, default=0,
+                    help="bins with another random radius assignment (0: the default bins)")
     ap.add_argument("--jobs", type=int, default=None, help="cases side by side (default: cores / np-per-case)")
     ap.add_argument("--np-per-case", type=int, default=1, help="MPI ranks per case")
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "tillage"))
@@ -212,6 +230,9 @@ def main():
         return 0
     if not (0 < args.scale <= 1.0):
         raise SystemExit("tillage_runner: --scale must be in (0, 1]")
+    for name_value in args.pull_var:
+        if "=" not in name_value or not re.fullmatch(r"[A-Za-z_]\w*", name_value.split("=", 1)[0]):
+            raise SystemExit(f"tillage_runner: --pull-var '{name_value}' is not NAME=VALUE")
     if not (0 <= args.compaction <= 50):
         raise SystemExit("tillage_runner: --compaction (multiple of q_u, -) must be in [0, 50]")
     args.out = os.path.abspath(args.out)
