@@ -5,6 +5,8 @@
 # MPI ranks; each number the median of REPEAT runs. Ends with one line
 #   clay/hertz_sjkr=R1 clay/spring=R2 speedup_2ranks=S
 # usage: bench/contact_cost.sh [build-dir]   (N=35 STEPS=2000 REPEAT=5 MODELS=... to change)
+#   BEFORE=other-build-dir adds "clay_before": model clay of another build
+#   (an earlier commit), interleaved with the rest, for before/after records.
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 exe=${1:-$here/../build}/liggghts-clay
@@ -14,10 +16,12 @@ cd "$here"
 results=$(mktemp)
 # interleaved (repeat, model, ranks) so that drifts of the machine hit all models alike
 for r in $(seq "$REPEAT"); do
-  for model in ${MODELS:-clay clay_nohistory hertz_sjkr spring}; do
+  for model in ${MODELS:-clay clay_nohistory hertz_sjkr spring} ${BEFORE:+clay_before}; do
     for np in 1 2; do
-      t=$(mpirun --allow-run-as-root -np "$np" "$exe" -in contact_cost.liggghts -log none \
-            -var n "$N" -var steps "$STEPS" -var model "$model" |
+      e=$exe; m=$model
+      if [ "$model" = clay_before ]; then e=$BEFORE/liggghts-clay; m=clay; fi
+      t=$(mpirun --allow-run-as-root -np "$np" "$e" -in contact_cost.liggghts -log none \
+            -var n "$N" -var steps "$STEPS" -var model "$m" |
           awk '/^Loop time of/ {t=$4} END {print t}')
       echo "$model $np $t" >>"$results"
       echo "  $model, $np rank(s), run $r: $t s" >&2
