@@ -10,7 +10,8 @@ import tempfile
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 out = os.path.join(tempfile.mkdtemp(prefix="clay-tillage-slurm-"), "m")
 p = subprocess.run([sys.executable, os.path.join(ROOT, "postprocess", "tillage_runner.py"), "--slurm", "--dry-run",
-                    "--out", out, "--np-per-case", "4", "--scale", "0.5", "--speed", str(2.0 / 60.0)],
+                    "--out", out, "--np-per-case", "4", "--scale", "0.5", "--speed", str(2.0 / 60.0),
+                    "--pull-var", "stepsPerContact=10", "--seed", "2"],
                    capture_output=True, text=True)
 print(p.stdout, p.stderr)
 d = os.path.join(out, "slurm")
@@ -25,6 +26,8 @@ checks = [
     ("#SBATCH --ntasks=4" in text["cases"], "each case gets --np-per-case ranks"),
     (f"--speed {2.0 / 60.0!r}" in text["cases"], "the speed goes to the tasks unrounded"),
     ("--scale 0.5" in text["cases"] and "--compaction 1.0" in text["cases"], "the scale and compaction go too"),
+    ("--pull-var stepsPerContact=10" in text["cases"] and "--seed 2" in text["cases"],
+     "the pull variables and the bin seed go too"),
     ("--dependency=afterok:$bins" in text["submit"], "the pulls wait for the bins"),
     ("--dependency=afterok:$pulls" in text["submit"], "the report waits for the pulls"),
     (not os.path.exists(os.path.join(out, "bins")), "nothing ran"),
