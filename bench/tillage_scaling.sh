@@ -38,7 +38,7 @@ for s in $scales; do
       "$case/log.lammps" >> "$results"
   done
 done
-/usr/bin/python3 - "$results" "$bins" <<'PY'
+/usr/bin/python3 - "$results" "$bins" "$out/pull-s$(echo $scales | awk '{print $NF}')-np1/pull_start.liggghts" <<'PY'
 import sys
 measured = {r.split()[0] for r in open(sys.argv[1])}
 for s, atoms, t in (l.split() for l in open(sys.argv[2])):
@@ -54,7 +54,9 @@ for s, np_, atoms, steps, t in rows:
     print(f"| {s} | {atoms} | {np_} | {steps} | {float(t):.1f} | {r:.2f} |")
 big = max(rows, key=lambda r: float(r[0]))
 atoms_full = int(big[2]) / float(big[0]) ** 3
-steps_full = 0.5 / (2.0 / 60.0) / 3.16587e-6
+# the pulls' own time step (pull.liggghts writes it), not a copy of it
+dt = {l.split()[1]: float(l.split()[3]) for l in open(sys.argv[3]) if l.startswith("variable")}["pullDt"]
+steps_full = 0.5 / (2.0 / 60.0) / dt
 for np_ in ("1", "2"):
     r = rate[(big[0], np_)][1]
     print(f"full scale (about {atoms_full:,.0f} particles, {steps_full:,.0f} steps for 500 mm), {np_} rank(s): "
