@@ -1,5 +1,5 @@
 #!/bin/sh
-# Contact-cost benchmark (issue 2): the same settled bed of about 40,000
+# Contact-cost benchmark: the same settled bed of about 40,000
 # spheres timed with model clay (cohesion and plasticity active), LIGGGHTS'
 # hertz + history + sjkr, and hooke/stiffness as a bare spring, on 1 and 2
 # MPI ranks; each number the median of REPEAT runs. Ends with one line

@@ -1,5 +1,5 @@
 #!/bin/sh
-# Tillage speed (issue 5): particle-steps per second of the chisel pull in
+# Tillage speed: particle-steps per second of the chisel pull in
 # hard-dry soil at bin scales 0.3, 0.4 and 0.5 (the particle count grows
 # with scale^3), on 1 and 2 MPI ranks, and the wall time extrapolated to the
 # full-scale scenario (scale 1, 500 mm at 2 m/min). Each pull is 20 mm of

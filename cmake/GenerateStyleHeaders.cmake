@@ -1,5 +1,5 @@
-# The -dev package ships no generated style_*_model.h lists (see
-# ../shared/liggghts-notes.md); write them: one '#include' per model header
+# Debian's libliggghts-dev ships no generated style_*_model.h lists (the
+# LIGGGHTS build makes them from its model headers); write them: one '#include' per model header
 # that carries a NORMAL_MODEL(...)-style line, LIGGGHTS' own plus ours.
 function(clay_generate_style_headers out_dir liggghts_include_dir own_dir)
   file(MAKE_DIRECTORY ${out_dir})

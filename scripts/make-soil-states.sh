@@ -1,5 +1,5 @@
 #!/bin/sh
-# Writes the named soil states of input/soils/ with clay-soil (issue 3).
+# Writes the named soil states of input/soils/ with clay-soil.
 #   scripts/make-soil-states.sh [--check] [path/to/clay-soil]
 # --check: regenerate into a temporary folder and fail if a committed file differs.
 set -eu

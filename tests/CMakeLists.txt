@@ -32,13 +32,13 @@ add_test(NAME decks.column_1_and_2_ranks
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/column_check.py $<TARGET_FILE:liggghts-clay>)
 set_tests_properties(decks.column_1_and_2_ranks PROPERTIES PROCESSORS 2)
 
-# --- issue 4: calibration (identifiability on a coarse specimen) and its SLURM dry run
+# --- calibration (identifiability on a coarse specimen) and its SLURM dry run
 add_test(NAME calibration.identifiability
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/calibration_identifiability.py $<TARGET_FILE:liggghts-clay>)
 set_tests_properties(calibration.identifiability PROPERTIES PROCESSORS 2)
 add_test(NAME calibration.slurm_dry_run COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/calibration_slurm_dry_run.py)
 
-# --- issue 5: tool meshes; a tiny bin and short pulls (physical sense, resume)
+# --- tillage: tool meshes; a tiny bin and short pulls (physical sense, resume)
 add_test(NAME tillage.tool_meshes COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/tools_meshes.py $<TARGET_FILE:liggghts-clay>)
 add_test(NAME tillage.slurm_dry_run COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/tillage_slurm_dry_run.py)
 add_test(NAME tillage.small_bin_pulls_and_resume

@@ -1,7 +1,7 @@
 // Registers 'model clay' and 'tangential clay' with the stock LIGGGHTS
 // library at load time: model keywords in ContactModels::Factory, concrete
-// pair styles and walls in the PairStyles/Walls factories (see
-// ../shared/liggghts-notes.md). Runs before main(), so also before any
+// pair styles and walls in the PairStyles/Walls factories (docs/contact-model.md,
+// engine facts). Runs before main(), so also before any
 // read_restart re-creates a pair style from its stored hash.
 #include "contact_models.h"
 #include "fix_insert_stream.h" // must precede fix_insert_stream_predefined.h (pair_gran_base.h)

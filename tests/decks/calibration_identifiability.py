@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Identifiability of the calibration (issue 4), small and quick: a large
+"""Identifiability of the calibration, small and quick: a large
 radius and a short strain range. Makes a "measured" curve by running the
 virtual test with known parameters on a prepared specimen, starts
 postprocess/calibrate.py away from them on the same specimen, and requires

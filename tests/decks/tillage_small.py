@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Tier 3, issue 5: a tiny soil bin (scale 0.3, about 1,300 particles) and
+"""Tier 3: a tiny soil bin (scale 0.3, about 1,300 particles) and
 short chisel pulls (36 mm at 0.1 m/s, a test-only speed). Checks the CSV
 and the metrics for physical sense (draft positive, rising with depth, with
 cohesion and with the bin's compaction), the compaction stage itself (the
