@@ -320,7 +320,9 @@ def main():
     ap.add_argument("--start", action="append", default=[], help="NAME=VALUE initial guess (default: middle)")
     ap.add_argument("--soil", default=os.path.join(ROOT, "input", "soils", "hard-dry.liggghts"))
     ap.add_argument("--radius", type=float, default=0.0023, help="particle radius, m")
-    ap.add_argument("--strain-end", type=float, default=None, help="default: the experiment's last strain")
+    ap.add_argument("--strain-end", type=float, default=None,
+                    help="axial strain the virtual test runs to (default: the experiment's last strain "
+                         "x 1.25 + 0.002, since the curve starts where the platen first touches)")
     ap.add_argument("--dstrain", type=float, default=0.0005)
     ap.add_argument("--vplaten", type=float, default=1.0 / 60.0, help="m/s (1 m/min)")
     ap.add_argument("--specimen-height", type=float, default=None, help="m (default 0.1)")
@@ -338,7 +340,13 @@ def main():
     params = [Param(s) for s in args.param]
     exp = read_experiment(args.experiment)
     if args.strain_end is None:
-        args.strain_end = max(exp[0])
+        # the deck counts strain from the platen's start above the specimen's
+        # highest sphere; the curve is counted from the first touch, which the
+        # rough top puts a little later, by an amount that varies with the
+        # candidate (how the specimen relaxes). Without a margin a candidate's
+        # curve can end before the experiment's, and the missing points count
+        # as full misses (objective) whatever the parameters.
+        args.strain_end = 1.25 * max(exp[0]) + 0.002
     starts = dict(s.split("=", 1) for s in args.start)
     start = [p.to_unit(float(starts[p.name])) if p.name in starts else 0.5 for p in params]
     jobs = args.jobs or free_cores()

@@ -156,9 +156,11 @@ def run_case(args, tool, soil):
                 print(f"[case] {name}: pulling", flush=True)
             t0 = time.time()
             rc = mpirun(args.np_per_case, segment, ROOT, os.path.join(folder, "screen.txt"))
-            # the pull's wall time, summed over its segments (kept across resumes)
+            # the pull's wall time, summed over its segments (kept across resumes),
+            # with the machine's load average at the segment's end
             with open(os.path.join(folder, "wall_s.txt"), "a") as f:
-                f.write(f"{time.time() - t0:.1f} {args.np_per_case}\n")
+                load = open("/proc/loadavg").read().split()[:3] if os.path.exists("/proc/loadavg") else []
+                f.write(f"{time.time() - t0:.1f} {args.np_per_case} {' '.join(load)}\n")
             now = checkpoints(folder)
             moved_on = os.path.exists(os.path.join(folder, "done")) or (now and step_of(now[-1]) > last)
             if rc != 0 or not moved_on:
@@ -170,8 +172,8 @@ def run_case(args, tool, soil):
     summary = case_metrics(folder, tool, soil, args.scale, args.travel)
     segments = [line.split() for line in open(os.path.join(folder, "wall_s.txt"))] \
         if os.path.exists(os.path.join(folder, "wall_s.txt")) else []
-    summary["wall_s"] = round(sum(float(w) for w, _ in segments), 1) if segments else None
-    summary["ranks"] = sorted({int(n) for _, n in segments}) if segments else None
+    summary["wall_s"] = round(sum(float(w[0]) for w in segments), 1) if segments else None
+    summary["ranks"] = sorted({int(w[1]) for w in segments}) if segments else None
     with open(os.path.join(folder, "summary.json"), "w") as f:
         json.dump(summary, f, indent=1)
     print(f"[case] {name}: mean draft {summary['draft_mean_N']:.3g} N", flush=True)
