@@ -181,9 +181,10 @@ protected:
       char msg[512];
       std::snprintf(msg, sizeof msg,
                     "model clay: timestep %g s exceeds the stability limit %g s of the stiffest "
-                    "contact the particles can make (%s, contact time t_c = %g s); use a "
-                    "timestep of at most %g s (t_c/10)",
-                    dt, s.stabilityLimit, what, s.contactDuration, s.contactDuration / 10.0);
+                    "contact the particles can make (%s, contact time t_c = %g s); accurate "
+                    "runs need far less: the project's decks use t_c/15 = %g s "
+                    "(docs/contact-model.md, time step)",
+                    dt, s.stabilityLimit, what, s.contactDuration, s.contactDuration / 15.0);
       error->all(FLERR, msg);
     }
     if (comm->me == 0 && dt != reportedDt_) {
