@@ -1,8 +1,8 @@
 #!/bin/sh
 # README command 1: install what is missing, build, and run the main job on a
 # small default case: a chisel subsoiler pulled 48 mm at 2 m/min through a
-# hard-dry clay soil bin at 0.4 scale (about 3,200 particles, compacted, 2 MPI ranks,
-# about 8 minutes), with its forces, metrics, analytical drafts and report.
+# hard-dry clay soil bin at 0.4 scale (about 2,500 particles, compacted, 2 MPI ranks,
+# about 4 minutes with the build), with its forces, metrics, analytical drafts and report.
 # Set DEMO=column for the cohesive-column demo instead.
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
