@@ -95,7 +95,7 @@ inline double wallSeriesYoungs(double ea, double eb) {
 }
 
 // Radius-independent coefficients of a pair. Assumes validated parameters
-// (see validateParameters in clay_parameters.h).
+// (checkValue and checkPair in clay_parameters.h).
 inline PairCoefficients pairCoefficients(const ClayParameters &p) {
   PairCoefficients c;
   const double e = equivalentYoungs(p.youngsA, p.youngsB);
