@@ -14,8 +14,9 @@ out=$(mkdir -p "${1:-$here/out/fullscale}" && cd "${1:-$here/out/fullscale}" && 
 ranks=${RANKS:-2}
 pullvars=""
 for v in ${PULL_VARS:-}; do pullvars="$pullvars --pull-var $v"; done
+# checkpoints every 25 mm (about 17 min on 2 ranks): a working session loses at most that
 runner="/usr/bin/python3 $here/postprocess/tillage_runner.py --scale 1 --travel 0.5
-  --cases chisel:hard-dry --np-per-case $ranks --jobs 1 --out $out"
+  --cases chisel:hard-dry --np-per-case $ranks --jobs 1 --out $out --dx-checkpoint 0.025"
 bin=$out/bins/hard-dry-s1
 if [ ! -f "$bin/soilbin.restart" ]; then
   t0=$(date +%s)
