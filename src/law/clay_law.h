@@ -33,6 +33,7 @@ struct ClayParameters {
   double elasticLimit = 0.5;          // eps_e = delta/D_eq (clayElasticLimit)
   double plasticStiffnessRatio = 0.5; // k_p/k_n, -        (clayPlasticStiffnessRatio)
   double breakageLimit = 0.0;         // eps_b = delta/D_eq (clayBreakageLimit)
+  double brittleBond = 0.0;           // 1: a bond breaks when its contact slides (clayBrittleBond)
 };
 
 // Radius-independent coefficients of a type pair, computed once per run.
@@ -47,6 +48,7 @@ struct PairCoefficients {
   double elasticLimit = 0.0;     // eps_e
   double plasticStiffnessRatio = 0.0;
   double breakageLimit = 0.0; // eps_b
+  bool brittleBond = false;   // a sliding contact loses its bond for good
 };
 
 // Constants of one contact, from the pair coefficients and the geometry.
@@ -114,6 +116,7 @@ inline PairCoefficients pairCoefficients(const ClayParameters &p) {
   c.elasticLimit = p.elasticLimit;
   c.plasticStiffnessRatio = p.plasticStiffnessRatio;
   c.breakageLimit = p.breakageLimit;
+  c.brittleBond = p.brittleBond != 0.0;
   return c;
 }
 
@@ -167,6 +170,13 @@ inline double stabilityLimit(double kn, double meff, double beta) {
   return 2.0 * std::sqrt(meff / kn) * (std::sqrt(1.0 + beta * beta) - beta);
 }
 
+// Repulsive part of the normal force from the current overlap and the
+// permanent overlap of the history, N (the F_rep of normalForce).
+inline double repulsiveForce(const ContactConstants &k, double delta, double plasticOverlap) {
+  const double elastic = k.kn * (delta - plasticOverlap);
+  return elastic > 0.0 ? elastic : 0.0;
+}
+
 // Normal force for overlap delta (m) and approach rate deltaDot (m/s, > 0 when
 // the bodies approach). Updates the history when updateHistory is true.
 //
@@ -178,7 +188,8 @@ inline double stabilityLimit(double kn, double meff, double beta) {
 //     attraction then balance at delta_eq = delta_p + kc delta_max / kn and the
 //     contact carries tension below it (a bilateral bond). The bond forms when
 //     the overlap first exceeds delta_b and breaks, for good, when it falls
-//     below delta_b again; after that the contact is repulsive only.
+//     below delta_b again (or, with brittle bonds, when the contact slides:
+//     bondedShearForce); after that the contact is repulsive only.
 //   Damping (eqs. 1 and 5): F_damp = eta_n deltaDot.
 inline NormalForce normalForce(const ContactConstants &k, double delta, double deltaDot,
                                NormalHistory &h, bool updateHistory = true) {
@@ -196,8 +207,7 @@ inline NormalForce normalForce(const ContactConstants &k, double delta, double d
     state = kBroken;
 
   NormalForce f;
-  const double elastic = k.kn * (delta - deltaP);
-  f.repulsive = elastic > 0.0 ? elastic : 0.0;
+  f.repulsive = repulsiveForce(k, delta, deltaP);
   f.cohesive = state == kBonded ? k.kc * deltaMax : 0.0;
   f.damping = k.etaN * deltaDot;
   f.total = f.repulsive - f.cohesive + f.damping;
@@ -256,6 +266,35 @@ inline bool shearForce(const ContactConstants &k, double strength, const double 
     spring[0] = sx;
     spring[1] = sy;
     spring[2] = sz;
+  }
+  return sliding;
+}
+
+// Shear of one step with the bond rule of the pair (brittle: a bonded contact
+// that slides breaks for good). Without brittle bonds this is shearForce with
+// the Mohr-Coulomb strength S = mu F_rep + F_coh, the paper's law: the bond's
+// cohesion stays in S while the contact slides (ductile in shear). With
+// brittle bonds (an option, clayBrittleBond 1, as yade's 'fragile' cohesive
+// contacts), a bonded contact whose spring would exceed S breaks in that step:
+// h.bondState becomes kBroken, the spring is cut back to the friction alone,
+// S = mu F_rep, and the normal attraction is gone from the next step on (the
+// normal force of this step was evaluated before the shear). Returns true
+// when sliding; h changes only when updateHistory is true.
+inline bool bondedShearForce(const ContactConstants &k, const NormalForce &f, bool brittle,
+                             NormalHistory &h, const double en[3], const double vt[3], double dt,
+                             bool updateHistory, double spring[3], double force[3]) {
+  const double strength = shearStrength(k, f);
+  const bool sliding = shearForce(k, strength, en, vt, dt, updateHistory, spring, force);
+  if (!sliding || !brittle || h.bondState != kBonded || !(f.cohesive > 0.0))
+    return sliding;
+  // sliding force is -ks * spring cut to S/ks: cut it further to mu F_rep
+  const double ratio = k.friction * f.repulsive / strength;
+  for (int d = 0; d < 3; ++d)
+    force[d] *= ratio;
+  if (updateHistory) {
+    for (int d = 0; d < 3; ++d)
+      spring[d] *= ratio;
+    h.bondState = kBroken;
   }
   return sliding;
 }

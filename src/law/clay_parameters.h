@@ -41,6 +41,7 @@ inline const ParameterSpec kParameterSpecs[] = {
   {"clayCohesionK4",            "k4 (eq. 6)",            "-",  Layout::PerTypePair, false, 1.0, 0.0, HUGE_VAL, false, true, &ClayParameters::cohesionK4, nullptr},
   {"clayPlasticStiffnessRatio", "k_p/k_n",               "-",  Layout::PerTypePair, false, 0.5, 0.0, 1.0,      true,  false, &ClayParameters::plasticStiffnessRatio, nullptr},
   {"clayBreakageLimit",         "eps_b = delta/D_eq",    "-",  Layout::PerTypePair, false, 0.0, 0.0, 1.0,      false, true, &ClayParameters::breakageLimit, nullptr},
+  {"clayBrittleBond",           "brittle-bond switch, 0 or 1", "-", Layout::PerTypePair, false, 0.0, 0.0, 1.0, false, false, &ClayParameters::brittleBond, nullptr},
   {"clayStiffnessAlpha",        "alpha_k (eqs. 2, 4)",   "-",  Layout::Scalar,      false, 1.0, 0.0, HUGE_VAL, false, true, &ClayParameters::alphaK, nullptr},
   {"clayStiffnessBeta",         "beta_k (eq. 2)",        "-",  Layout::Scalar,      false, 1.0, 0.0, HUGE_VAL, true,  true, &ClayParameters::betaK, nullptr},
   {"clayStiffnessGamma",        "gamma_k (eq. 2)",       "-",  Layout::Scalar,      false, 1.0, 0.0, HUGE_VAL, false, true, &ClayParameters::gammaK, nullptr},
@@ -106,6 +107,10 @@ inline std::string checkPair(const ClayParameters &p, const std::string &where, 
     return "model clay: clayStiffnessAlpha * poissonsRatio must be < 1 (eq. 4 gives a shear "
            "spring ks = kn (1 - alpha_k nu)/(1 + nu) <= 0 otherwise); alpha_k = " +
            formatNumber(p.alphaK) + ", nu = " + formatNumber(nu) + " for " + where;
+  if (p.brittleBond != 0.0 && p.brittleBond != 1.0)
+    return "model clay: clayBrittleBond (brittle bond switch, unit -) = " +
+           formatNumber(p.brittleBond) + " for " + where +
+           " must be 0 (the bond survives sliding, the paper's law) or 1 (sliding breaks it)";
   if (!(p.breakageLimit < p.elasticLimit))
     return "model clay: clayBreakageLimit (eps_b, unit -) = " + formatNumber(p.breakageLimit) +
            " for " + where +

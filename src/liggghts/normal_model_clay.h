@@ -21,6 +21,7 @@ NORMAL_MODEL(CLAY, clay, 20)
 #include "update.h"
 
 #include "clay_law.h"
+#include "clay_model_link.h"
 #include "clay_property_table.h"
 #include "clay_timestep.h"
 
@@ -46,7 +47,11 @@ public:
     hsetup->add_history_value("clayMaxOverlap", "0");
     hsetup->add_history_value("clayTouchStepAndBond", "0");
     c->add_history_offset("clay_normal", historyOffset_);
+    // tangential clay reads the brittle-bond switch and mu from this table
+    clay::registerTable(c, &table_);
+    owner_ = c;
   }
+  ~NormalModel() { clay::unregisterTable(owner_, &table_); }
 
   inline void registerSettings(Settings &) {}
   inline void postSettings(IContactHistorySetup *, ContactModelBase *cmb) {
@@ -200,6 +205,7 @@ protected:
 
   clay::PropertyTable table_;
   IContactHistorySetup *hsetup_ = nullptr;
+  const void *owner_ = nullptr;
   bool isWall_ = false;
   int historyOffset_ = -1;
   int shearOffset_ = -1;

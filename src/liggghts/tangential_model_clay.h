@@ -1,6 +1,7 @@
 /* LIGGGHTS-Clay: 'tangential clay', the shear part of the clay law (eqs. 3-5)
    with a Mohr-Coulomb limit at the contact: friction on the repulsive force
-   plus the cohesive term of eq. 6 while the bond holds. LIGGGHTS' own
+   plus the cohesive term of eq. 6 while the bond holds; with the brittle-bond
+   option (clayBrittleBond 1) a bonded contact that slides breaks for good. LIGGGHTS' own
    'tangential history' limits by coeffFrict*|Fn| of the net normal force,
    which is near zero for a bonded contact at equilibrium; hence this model.
    Translation only: the law is clay::shearForce in src/law/clay_law.h. */
@@ -16,6 +17,8 @@ TANGENTIAL_MODEL(TANGENTIAL_CLAY, clay, 20)
 #include "update.h"
 
 #include "clay_law.h"
+#include "clay_model_link.h"
+#include "clay_property_table.h"
 
 namespace LIGGGHTS {
 namespace ContactModels {
@@ -36,12 +39,13 @@ public:
 
   inline void postSettings(IContactHistorySetup *, ContactModelBase *cmb) {
     normalOffset_ = cmb->get_history_offset("clay_normal");
-    if (normalOffset_ < 0)
+    table_ = clay::findTable(cmb);
+    if (normalOffset_ < 0 || !table_)
       error->all(FLERR, "tangential clay needs 'model clay' as its normal model");
   }
 
-  // coefficientFriction is read and checked by model clay, which hands over
-  // the strength it enters.
+  // coefficientFriction and clayBrittleBond are read and checked by model
+  // clay, which hands over the strength they enter and shares its table.
   inline void connectToProperties(PropertyRegistry &) {}
 
   inline void surfacesIntersect(const SurfacesIntersectData &sidata, ForceData &i_forces,
@@ -59,7 +63,28 @@ public:
     const double vt[3] = {sidata.vtr1, sidata.vtr2, sidata.vtr3};
     double ft[3];
     const bool updateHistory = sidata.computeflag && sidata.shearupdate;
-    clay::shearForce(k, strength, sidata.en, vt, update->dt, updateHistory, spring, ft);
+    const clay::PairCoefficients &pc = table_->pair(sidata.itype, sidata.jtype);
+    if (!pc.brittleBond) {
+      clay::shearForce(k, strength, sidata.en, vt, update->dt, updateHistory, spring, ft);
+    } else {
+      // the normal history as model clay left it this step: plastic overlap,
+      // and the bond state in the low bits of the last-touch code
+      double *const normal = &sidata.contact_history[normalOffset_];
+      const long long code = static_cast<long long>(normal[2]);
+      clay::NormalHistory h;
+      h.plasticOverlap = normal[0];
+      h.maxOverlap = normal[1];
+      h.bondState = static_cast<double>(code & 3);
+      k.kn = sidata.kn;
+      k.friction = pc.friction;
+      clay::NormalForce f;
+      f.repulsive = clay::repulsiveForce(k, sidata.deltan, h.plasticOverlap);
+      const double cohesive = strength - pc.friction * f.repulsive;
+      f.cohesive = cohesive > 0.0 ? cohesive : 0.0;
+      clay::bondedShearForce(k, f, true, h, sidata.en, vt, update->dt, updateHistory, spring, ft);
+      if (h.bondState == clay::kBroken && (code & 3) == clay::kBonded)
+        normal[2] = static_cast<double>((code & ~3LL) | clay::kBroken);
+    }
 
     // torque from the tangential force at the contact point (as tangential history)
     const double *en = sidata.en;
@@ -103,6 +128,7 @@ public:
 private:
   int springOffset_ = -1;
   int normalOffset_ = -1;
+  const clay::PropertyTable *table_ = nullptr;
 };
 
 } // namespace ContactModels

@@ -30,6 +30,8 @@ const char *kUsage =
     "  --packing-porosity N  porosity of the DEM packing, [0.2, 0.6] (default 0.40)\n"
     "  --poisson NU          Poisson's ratio of the soil, [0, 0.5) (default 0.35)\n"
     "  --damping BETA        damping ratio of eq. 5, [0, 1) (default 0.30)\n"
+    "  --brittle-bonds B     1: a bond breaks when its contact slides; 0: it survives\n"
+    "                        sliding, the paper's law (default 0)\n"
     "  --json                print one JSON object instead of the table\n"
     "  --liggghts FILE       also write a deck fragment of fix property/global lines\n"
     "  --help                this text\n";
@@ -58,7 +60,8 @@ int main(int argc, char **argv) {
   try {
     const char *valued[] = {"--density",          "--water",   "--pan-density",  "--pan-water",
                             "--pan-top",          "--name",    "--coefficients", "--gs",
-                            "--packing-porosity", "--poisson", "--damping",      "--liggghts"};
+                            "--packing-porosity", "--poisson", "--damping",      "--liggghts",
+                            "--brittle-bonds"};
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
       if (a == "--help" || a == "-h") {
@@ -98,12 +101,15 @@ int main(int argc, char **argv) {
     } optional[] = {{"--gs", &mo.specificGravity, 1.0, 5.0, false},
                     {"--packing-porosity", &mo.packingPorosity, 0.2, 0.6, false},
                     {"--poisson", &mo.poissonsRatio, 0.0, 0.5, true},
-                    {"--damping", &mo.dampingRatio, 0.0, 1.0, true}};
+                    {"--damping", &mo.dampingRatio, 0.0, 1.0, true},
+                    {"--brittle-bonds", &mo.brittleBonds, 0.0, 1.0, false}};
     for (const auto &o : optional)
       if (opt.count(o.name)) {
         *o.target = number(o.name, opt[o.name].c_str());
         requireRange(o.name, *o.target, o.lo, o.hi, o.hiOpen);
       }
+    if (mo.brittleBonds != 0.0 && mo.brittleBonds != 1.0)
+      throw std::invalid_argument("--brittle-bonds must be 0 or 1, got " + opt["--brittle-bonds"]);
 
     soil::SoilProfile profile;
     profile.table = soil::publishedTable2();

@@ -99,6 +99,7 @@ ModelParameters mapToModel(const Table2 &table, const SoilState &state, const Ma
   p.dampingRatio = o.dampingRatio;
   p.plasticStiffnessRatio = o.plasticStiffnessRatio;
   p.breakageLimit = 0.0;
+  p.brittleBond = o.brittleBonds;
 
   // model clay, soil-tool
   p.frictionTool = std::tan(deg2rad(m.metalFrictionDeg));

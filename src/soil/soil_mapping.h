@@ -26,6 +26,7 @@ struct MappingOptions {
   double cohesionAreaFraction = 0.5;  // kappa: F_coh at the elastic limit = kappa c A_int
   double toolYoungsModulusPa = 200e9; // steel
   double toolPoissonsRatio = 0.30;    // steel
+  double brittleBonds = 0.0;          // 1: sliding breaks a bond (clayBrittleBond); 0: the paper's law
 };
 
 struct Finding {
@@ -53,6 +54,7 @@ struct ModelParameters {
   double dampingRatio = 0;
   double plasticStiffnessRatio = 0;
   double breakageLimit = 0;
+  double brittleBond = 0; // clayBrittleBond, 0 or 1, soil-soil and soil-tool
   // model clay, soil-tool
   double frictionTool = 0;   // tan(delta)
   double adhesionToolPa = 0; // the value used: Table 2 adhesion, at most the cohesion

@@ -67,6 +67,7 @@ void tableRows(std::ostringstream &o, const ModelParameters &m) {
   row("clayDampingRatio", m.dampingRatio, "-", "assumed");
   row("clayPlasticStiffnessRatio", m.plasticStiffnessRatio, "-", "assumed");
   row("clayBreakageLimit", m.breakageLimit, "-", "default (bond holds to separation)");
+  row("clayBrittleBond", m.brittleBond, "-", "1: sliding breaks a bond, 0: the paper's law");
   o << "  model clay parameters (soil-tool)\n";
   row("coefficientFriction", m.frictionTool, "-", "tan(delta)");
   row("clayCohesion (adhesion)", m.adhesionToolPa, "Pa", "adhesion eq., w as fraction");
@@ -100,6 +101,7 @@ void jsonFields(std::ostringstream &o, const ModelParameters &m, const std::stri
       {"clay_damping_ratio", m.dampingRatio},
       {"clay_plastic_stiffness_ratio", m.plasticStiffnessRatio},
       {"clay_breakage_limit", m.breakageLimit},
+      {"clay_brittle_bond", m.brittleBond},
       {"coefficient_friction_tool", m.frictionTool},
       {"tool_adhesion_Pa", m.adhesionToolPa},
       {"clay_cohesion_k3_tool", m.cohesionK3Tool},
@@ -253,6 +255,10 @@ std::string liggghtsFragment(const SoilProfile &p, const std::string &commandLin
          &ModelParameters::plasticStiffnessRatio, &ModelParameters::plasticStiffnessRatio);
   matrix("clayBreakageLimit", "eps_b, -: bond holds until the particles separate",
          &ModelParameters::breakageLimit, &ModelParameters::breakageLimit);
+  matrix("clayBrittleBond",
+         "brittle bonds, 0 or 1: 0 a bond survives sliding (the paper's law), 1 sliding breaks it "
+         "for good (clay-soil --brittle-bonds 1; docs/contact-model.md)",
+         &ModelParameters::brittleBond, &ModelParameters::brittleBond);
   return o.str();
 }
 

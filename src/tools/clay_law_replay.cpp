@@ -3,9 +3,14 @@
 // line (m, m/s), and prints "F_total F_repulsive F_cohesive bond_state" per
 // line (N). Where delta <= 0 the contact ends and its history is cleared, as
 // LIGGGHTS does. Used by the engine tests and by docs/plot_contact_law.py.
+// With --shear-dt DT each line has a third column, the tangential relative
+// speed vt (m/s, along one fixed tangent), the shear spring is advanced by
+// vt DT per line and a fifth column gives the shear force on body a (N);
+// --brittle 1 applies the brittle-bond rule (bondedShearForce).
 //   clay-law-replay --youngs 5e6 [--youngs-b E_b (body b or the wall; default --youngs)] --poisson 0.3 --friction 0.5 --damping 0
 //     --cohesion 1e5 --elastic-limit 0.002 [--k3 1 --k4 1 --plastic-ratio 0.5
-//     --breakage-limit 0 --alpha 1 --beta 1 --gamma 1] --ra R [--rb R] --meff M
+//     --breakage-limit 0 --alpha 1 --beta 1 --gamma 1 --brittle 0 --shear-dt DT] --ra R
+//     [--rb R] --meff M
 #include "clay_law.h"
 #include "clay_parameters.h"
 
@@ -22,7 +27,7 @@ int main(int argc, char **argv) {
       {"--k3", 1.0},           {"--k4", 1.0},       {"--plastic-ratio", 0.5},
       {"--breakage-limit", 0}, {"--alpha", 1.0},    {"--beta", 1.0},
       {"--gamma", 1.0},        {"--ra", -1},        {"--rb", 0.0},
-      {"--meff", -1}};
+      {"--meff", -1},          {"--brittle", 0.0},  {"--shear-dt", 0.0}};
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!v.count(argv[i])) {
       std::cerr << "clay-law-replay: unknown option " << argv[i] << "\n";
@@ -49,6 +54,7 @@ int main(int argc, char **argv) {
   p.alphaK = v["--alpha"];
   p.betaK = v["--beta"];
   p.gammaK = v["--gamma"];
+  p.brittleBond = v["--brittle"];
   const std::string bad = clay::checkPair(p, "the replay");
   if (!bad.empty()) {
     std::cerr << "clay-law-replay: " << bad << "\n";
@@ -56,16 +62,29 @@ int main(int argc, char **argv) {
   }
   const clay::ContactConstants k =
       clay::contactConstants(clay::pairCoefficients(p), v["--ra"], v["--rb"], v["--meff"]);
+  const double shearDt = v["--shear-dt"];
+  const bool brittle = p.brittleBond != 0.0;
+  const double en[3] = {1.0, 0.0, 0.0};
+  double spring[3] = {0.0, 0.0, 0.0};
   clay::NormalHistory h;
-  double delta, rate;
-  while (std::cin >> delta >> rate) {
+  double delta, rate, vtSpeed = 0.0;
+  while (std::cin >> delta >> rate && (shearDt <= 0 || std::cin >> vtSpeed)) {
     if (delta <= 0) {
       h = clay::NormalHistory();
-      std::printf("0 0 0 0\n");
+      spring[0] = spring[1] = spring[2] = 0.0;
+      std::printf(shearDt > 0 ? "0 0 0 0 0\n" : "0 0 0 0\n");
       continue;
     }
     const clay::NormalForce f = clay::normalForce(k, delta, rate, h);
-    std::printf("%.12g %.12g %.12g %g\n", f.total, f.repulsive, f.cohesive, h.bondState);
+    if (shearDt <= 0) {
+      std::printf("%.12g %.12g %.12g %g\n", f.total, f.repulsive, f.cohesive, h.bondState);
+      continue;
+    }
+    const double vt[3] = {0.0, vtSpeed, 0.0};
+    double force[3];
+    clay::bondedShearForce(k, f, brittle, h, en, vt, shearDt, true, spring, force);
+    std::printf("%.12g %.12g %.12g %g %.12g\n", f.total, f.repulsive, f.cohesive, h.bondState,
+                force[1]);
   }
   return 0;
 }

@@ -56,7 +56,7 @@ def result_line(out):
 
 def replay(args, params, rows):
     cmd = [args.replay] + [str(x) for kv in params.items() for x in kv]
-    text = "".join(f"{d!r} {r!r}\n" for d, r in rows)
+    text = "".join(" ".join(repr(x) for x in row) + "\n" for row in rows)
     p = subprocess.run(cmd, input=text, capture_output=True, text=True, check=True)
     return [tuple(float(x) for x in line.split()) for line in p.stdout.splitlines()]
 
@@ -124,6 +124,43 @@ def case_pull_apart(args, tmp):
     first = rows.index(next(r for r in rows if r[0] < 0))
     recontact = [i for i in range(first, len(rows)) if rows[i][0] > 0]
     check(len(recontact) > 0, "the spheres re-contacted")
+
+
+def case_shear(args, tmp):
+    """A bonded contact sheared at constant overlap until it slides, with the
+    paper's ductile bond and with brittle bonds (clayBrittleBond 1): every
+    step's normal and shear force against the law."""
+    c, epsE, k3, delta0, r, dt = 1e4, 0.001, 0.01, 4e-5, 0.005, 1e-6
+    plateaus = {}
+    for brittle in (0, 1):
+        out = f"shear{brittle}.txt"
+        run_deck(args, tmp, "shear.liggghts", {"c": c, "epsE": epsE, "k3": k3, "brittle": brittle,
+                                               "delta0": delta0, "out": out})
+        rows = []
+        with open(os.path.join(tmp, out)) as f:
+            for line in f:
+                dx, wz, fx1, fy1 = (float(w) for w in line.split())
+                delta = 2 * r - dx
+                # LIGGGHTS' contact-point lever arm is r - delta/2
+                rows.append((delta, 0.0, wz * (r - delta / 2), fx1, fy1))
+        params = dict(pull_params(c, epsE, k3), **{"--brittle": brittle, "--shear-dt": dt})
+        law = replay(args, params, [(d, 0.0, v) for d, _, v, _, _ in rows])
+        label = "brittle" if brittle else "ductile (paper)"
+        fmax = max(abs(l[0]) for l in law) + max(abs(l[4]) for l in law)
+        worst_n = max(abs(-fx - l[0]) for (*_, fx, _), l in zip(rows, law))
+        worst_t = max(abs(abs(fy) - abs(l[4])) for (*_, fy), l in zip(rows, law))
+        check(worst_n < 1e-6 * fmax and worst_t < 1e-6 * fmax,
+              f"{label}: engine normal and shear force match the law every step "
+              f"(worst {worst_n:.2g} N, {worst_t:.2g} N of {fmax:.2g} N)")
+        check(law[-1][3] == (2 if brittle else 1),
+              f"{label}: bond state after sliding is {law[-1][3]:g}")
+        plateaus[brittle] = (abs(rows[-1][4]), -rows[-1][3], law[-1][1], law[2][2])
+    (s0, n0, rep, coh), (s1, n1, _, _) = plateaus[0], plateaus[1]
+    check(abs(s0 - (0.5 * rep + coh)) < 1e-6 * s0,
+          f"ductile: slides at mu F_rep + F_coh = {0.5 * rep + coh:.4g} N ({s0:.4g} N)")
+    check(abs(s1 - 0.5 * rep) < 1e-6 * s1 and abs(n1 - rep) < 1e-6 * rep,
+          f"brittle: slides at mu F_rep = {0.5 * rep:.4g} N ({s1:.4g} N), "
+          f"normal force lost its attraction ({n1:.4g} N = F_rep)")
 
 
 def case_ranks(args, tmp):
@@ -219,6 +256,10 @@ BAD = [
     ("elastic limit 0", {"var": {"epsE": 0.0}}, "clayElasticLimit"),
     ("k3 = 0", {"var": {"k3": 0.0, "c": 1e3}}, "clayCohesionK3"),
     ("breakage >= elastic", {"var": {"epsB": 0.6}}, "clayBreakageLimit"),
+    ("brittle bond switch 0.5", {"line": ("m_eb", "fix m_eb all property/global clayBreakageLimit "
+                                           "peratomtypepair 2 0 0 0 0\nfix m_br all property/global "
+                                           "clayBrittleBond peratomtypepair 2 0.5 0.5 0.5 0.5")},
+     "clayBrittleBond"),
     # the library's own parser rejects an unknown model keyword; its message
     # does not name the keyword (pair_gran_proxy.cpp), see docs/contact-model.md
     ("unknown model keyword", {"var": {"tangential": "clayy"}}, "Invalid model specified"),

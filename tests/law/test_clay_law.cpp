@@ -293,6 +293,82 @@ TEST_F(Cohesive, ShearStrengthIsMohrCoulomb) {
   EXPECT_NEAR(shearStrength(k, e), 0.5 * e.repulsive + k.kc * 4e-5, 1e-12);
 }
 
+// Brittle bonds (clayBrittleBond): a bonded contact that slides breaks for good.
+class Brittle : public Cohesive {
+protected:
+  // press the contact past its elastic limit (bonded, plastic), then shear it
+  // at constant normal overlap until it slides; returns the step that slid
+  int shearUntilSliding(bool brittle, NormalHistory &h, NormalForce &f, double force[3]) {
+    const double en[3] = {1, 0, 0};
+    const double vt[3] = {0, 1e-3, 0};
+    spring[0] = spring[1] = spring[2] = 0.0;
+    at(k, h, 4e-5);
+    for (int i = 0; i < 100000; ++i) {
+      f = at(k, h, 4e-5);
+      if (bondedShearForce(k, f, brittle, h, en, vt, 1e-6, true, spring, force))
+        return i;
+    }
+    return -1;
+  }
+  double spring[3] = {0, 0, 0};
+};
+
+TEST_F(Brittle, PaperLawKeepsTheCohesionWhileSliding) {
+  NormalHistory h;
+  NormalForce f;
+  double force[3];
+  ASSERT_GT(shearUntilSliding(false, h, f, force), 0);
+  EXPECT_EQ(h.bondState, kBonded);
+  const double s = k.friction * f.repulsive + f.cohesive; // Mohr-Coulomb with cohesion
+  EXPECT_NEAR(std::fabs(force[1]), s, 1e-9 * s);
+  EXPECT_GT(f.cohesive, 0.0);
+  EXPECT_GT(at(k, h, 4e-5).cohesive, 0.0); // still bonded on the next step
+}
+
+TEST_F(Brittle, SlidingBreaksTheBondForGood) {
+  NormalHistory h;
+  NormalForce f;
+  double force[3];
+  NormalHistory ductile;
+  NormalForce fd;
+  double forceDuctile[3];
+  const int stepDuctile = shearUntilSliding(false, ductile, fd, forceDuctile);
+  const int stepBrittle = shearUntilSliding(true, h, f, force); // leaves its spring
+  // it sticks exactly as long as the ductile bond: same strength until then
+  EXPECT_EQ(stepBrittle, stepDuctile);
+  EXPECT_EQ(h.bondState, kBroken);
+  // in the step that slid the spring is cut back to friction alone
+  EXPECT_NEAR(std::fabs(force[1]), k.friction * f.repulsive, 1e-9 * f.repulsive);
+  EXPECT_NEAR(k.ks * std::fabs(spring[1]), k.friction * f.repulsive, 1e-9 * f.repulsive);
+  // from the next step on: no attraction, friction-only strength, whatever the overlap
+  const NormalForce next = at(k, h, 4e-5);
+  EXPECT_EQ(next.cohesive, 0.0);
+  EXPECT_NEAR(next.total, next.repulsive, 1e-12);
+  const NormalForce harder = at(k, h, 8e-5);
+  EXPECT_EQ(h.bondState, kBroken);
+  EXPECT_EQ(harder.cohesive, 0.0);
+  EXPECT_NEAR(shearStrength(k, harder), k.friction * harder.repulsive, 1e-12);
+}
+
+TEST_F(Brittle, StickingBondIsUntouched) {
+  NormalHistory h;
+  at(k, h, 4e-5);
+  const NormalForce f = at(k, h, 4e-5);
+  const double en[3] = {1, 0, 0}, vt[3] = {0, 1e-3, 0};
+  double sp[3] = {0, 0, 0}, fb[3], fs[3], sp2[3] = {0, 0, 0};
+  NormalHistory h2 = h;
+  EXPECT_FALSE(bondedShearForce(k, f, true, h, en, vt, 1e-6, true, sp, fb));
+  EXPECT_FALSE(shearForce(k, shearStrength(k, f), en, vt, 1e-6, true, sp2, fs));
+  EXPECT_EQ(h.bondState, kBonded);
+  EXPECT_EQ(fb[1], fs[1]);
+  // without a history update nothing changes, even when it would slide
+  double big[3] = {0, 1.0, 0}, fo[3];
+  EXPECT_TRUE(bondedShearForce(k, f, true, h2, en, vt, 1e-6, false, big, fo));
+  EXPECT_EQ(h2.bondState, kBonded);
+  EXPECT_EQ(big[1], 1.0);
+  EXPECT_NEAR(std::fabs(fo[1]), k.friction * f.repulsive, 1e-9 * f.repulsive);
+}
+
 TEST(Shear, SpringThenCoulombSliding) {
   const ContactConstants k = contactConstants(pairCoefficients(soil()), 0.005, 0.005, 1e-3);
   const double en[3] = {1, 0, 0};

@@ -53,6 +53,13 @@ TEST(Parameters, PairChecks) {
   p.breakageLimit = 0.02;
   EXPECT_NE(checkPair(p, "types 1-1").find("clayBreakageLimit"), std::string::npos);
   p.breakageLimit = 0.0;
+  p.brittleBond = 0.5; // a switch, not a fraction
+  const std::string brittle = checkPair(p, "types 1-2");
+  EXPECT_NE(brittle.find("clayBrittleBond"), std::string::npos);
+  EXPECT_NE(brittle.find("types 1-2"), std::string::npos);
+  p.brittleBond = 1.0;
+  EXPECT_EQ(checkPair(p, "types 1-1"), "");
+  p.brittleBond = 0.0;
   p.cohesion = 100e6; // attraction outgrowing plastic repulsion
   p.cohesionK3 = 0.01;
   EXPECT_NE(checkPair(p, "types 1-1").find("cohesion too strong"), std::string::npos);
