@@ -45,3 +45,8 @@ add_test(NAME tillage.small_bin_pulls_and_resume
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/tillage_small.py $<TARGET_FILE:liggghts-clay>)
 add_test(NAME decks.timestep_fragment
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/timestep_fragment.py $<TARGET_FILE:liggghts-clay>)
+
+# --- lab tests: the direct shear box on a coarse specimen, serial and on 2 ranks
+add_test(NAME decks.shear_box_1_and_2_ranks
+         COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/shear_box_check.py $<TARGET_FILE:liggghts-clay>)
+set_tests_properties(decks.shear_box_1_and_2_ranks PROPERTIES PROCESSORS 2)

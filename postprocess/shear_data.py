@@ -1,0 +1,66 @@
+"""Direct shear box results (input/shearbox/): the curve of one run, its peak
+and residual shear stress, and the Mohr-Coulomb fit over several normal
+stresses. Pure functions, no plotting."""
+import csv
+import math
+import os
+
+
+def read_curve(folder):
+    """(displacement m, shear stress kPa, normal stress kPa, specimen top m) of
+    the run in folder; FileNotFoundError names the missing CSV."""
+    path = os.path.join(folder, "shear_raw.csv")
+    if not os.path.exists(path):
+        raise FileNotFoundError(f"no shear box curve: {path} is missing")
+    u, tau, sig, top = [], [], [], []
+    with open(path) as f:
+        for row in csv.DictReader(f):
+            u.append(float(row["shear_displacement_m"]))
+            tau.append(float(row["shear_stress_kPa"]))
+            sig.append(float(row["normal_stress_kPa"]))
+            top.append(float(row["specimen_top_m"]))
+    if len(u) < 5:
+        raise ValueError(f"{path}: {len(u)} rows, too few for a peak and a residual")
+    return u, tau, sig, top
+
+
+def summarize(u, tau, sig, top, residual_fraction=0.2):
+    """Peak shear stress (kPa) and the displacement at it, the residual shear
+    stress (the mean over the last residual_fraction of the displacement), the
+    mean normal stress (kPa) and the vertical displacement of the top at the
+    end (m, > 0: dilation)."""
+    i = max(range(len(tau)), key=lambda k: tau[k])
+    u_end = u[-1]
+    tail = [t for x, t in zip(u, tau) if x >= (1 - residual_fraction) * u_end]
+    return {"peak_kPa": tau[i], "displacement_at_peak_m": u[i],
+            "residual_kPa": sum(tail) / len(tail),
+            "normal_stress_kPa": sum(sig) / len(sig),
+            "dilation_m": top[-1] - top[0]}
+
+
+def fit_mohr_coulomb(sigma, tau):
+    """Least-squares line tau = c + sigma tan(phi) through (sigma, tau) in kPa.
+    Returns c (kPa), phi (deg) and their standard errors (nan with fewer than
+    three points), and R^2."""
+    n = len(sigma)
+    if n < 2 or n != len(tau):
+        raise ValueError(f"need at least two (sigma, tau) pairs, got {n} and {len(tau)}")
+    ms, mt = sum(sigma) / n, sum(tau) / n
+    sxx = sum((s - ms) ** 2 for s in sigma)
+    if sxx == 0:
+        raise ValueError("the normal stresses are all equal: no friction angle")
+    slope = sum((s - ms) * (t - mt) for s, t in zip(sigma, tau)) / sxx
+    c = mt - slope * ms
+    resid = [t - (c + slope * s) for s, t in zip(sigma, tau)]
+    sst = sum((t - mt) ** 2 for t in tau)
+    r2 = 1 - sum(r * r for r in resid) / sst if sst > 0 else 1.0
+    if n > 2:
+        s2 = sum(r * r for r in resid) / (n - 2)
+        se_slope = math.sqrt(s2 / sxx)
+        se_c = math.sqrt(s2 * (1.0 / n + ms * ms / sxx))
+        # phi = atan(slope): d phi / d slope = 1/(1 + slope^2)
+        se_phi = math.degrees(se_slope / (1 + slope * slope))
+    else:
+        se_c = se_phi = float("nan")
+    return {"c_kPa": c, "phi_deg": math.degrees(math.atan(slope)), "c_se_kPa": se_c,
+            "phi_se_deg": se_phi, "r2": r2}

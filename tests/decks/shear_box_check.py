@@ -1,0 +1,99 @@
+#!/usr/bin/python3
+"""Tier 3: the virtual direct shear box (input/shearbox/, postprocess/shear_box.py)
+on a coarse specimen (r = 4 mm, the mould 20 r = 10 diameters across): one
+specimen prepared by the shared preparation, sheared at two normal stresses
+serially and at one of them again on 2 MPI ranks, a short way (3 % of the box).
+Checks the CSV, that the servo holds the normal stress, that the shear stress
+rises from the start and is larger under the larger normal stress, that the
+2-rank run gives the same curve within the spread of a granular test, the
+fit's output, and the errors on a normal stress <= 0 and on a box narrower
+than 10 sphere diameters.
+
+usage: shear_box_check.py build/liggghts-clay
+"""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(ROOT, "postprocess"))
+from shear_data import read_curve, summarize  # noqa: E402
+
+exe = os.path.abspath(sys.argv[1])
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+failures = []
+
+
+def check(ok, what):
+    print(("ok   " if ok else "FAIL ") + what, flush=True)
+    if not ok:
+        failures.append(what)
+
+
+def deck(variables, np=1):
+    cmd = [exe, "-in", "input/shearbox/shearbox.liggghts", "-echo", "none", "-log", "none"]
+    for k, v in variables.items():
+        cmd += ["-var", k, str(v)]
+    if np > 1:
+        cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(np)] + cmd
+    return subprocess.run(cmd, cwd=ROOT, env=ENV, capture_output=True, text=True, errors="replace")
+
+
+tmp = tempfile.mkdtemp(prefix="clay-shear-")
+soil = os.path.join(ROOT, "input", "soils", "hard-dry.liggghts")
+common = ["--soil", soil, "--radius", "0.004", "--box", "0.08", "--shear-end", "0.03", "--exe", exe]
+
+# bad input first (cheap): the deck stops before any step
+for what, var, name in (("sigmaN = 0", {"sigmaN": 0}, "sigmaN"),
+                        ("a box of 8 diameters", {"sigmaN": 5e4, "L": 0.064}, "L = 0.064")):
+    p = deck(dict({"r": 0.004, "out": tmp}, **var))
+    err = [line for line in (p.stdout + p.stderr).splitlines() if "ERROR" in line]
+    check(p.returncode != 0 and err and name in err[0] and "Step" not in p.stdout,
+          f"{what} stops with an error naming it: {err[0] if err else (p.stdout + p.stderr)[-300:]!r}")
+
+# two normal stresses, serial, through the script (it prepares the specimen once)
+out = os.path.join(tmp, "serial")
+p = subprocess.run([sys.executable, os.path.join(ROOT, "postprocess", "shear_box.py"), *common,
+                    "--sigma", "50e3", "200e3", "--jobs", "2", "--out", out],
+                   cwd=ROOT, env=ENV, capture_output=True, text=True, errors="replace")
+print(p.stdout[-800:], p.stderr[-2000:])
+check(p.returncode == 0, "shear_box.py prepares, shears at 50 and 200 kPa and fits")
+if p.returncode == 0:
+    runs = {}
+    for s in (50, 200):
+        u, tau, sig, top = read_curve(os.path.join(out, f"sigma_{s}"))
+        runs[s] = summarize(u, tau, sig, top)
+        check(all(abs(x / s - 1) < 0.05 for x in sig[len(sig) // 4:]),
+              f"{s} kPa: the servo holds the normal stress within 5 % "
+              f"({min(sig):.1f}-{max(sig):.1f} kPa)")
+        check(tau[2] > tau[0] > 0, f"{s} kPa: the shear stress rises from the start "
+                                   f"({tau[0]:.1f}, {tau[2]:.1f} kPa)")
+    check(runs[200]["peak_kPa"] > runs[50]["peak_kPa"],
+          f"larger normal stress, larger peak ({runs[50]['peak_kPa']:.0f} and "
+          f"{runs[200]['peak_kPa']:.0f} kPa)")
+    summary = json.load(open(os.path.join(out, "summary.json")))
+    check(all(k in summary["peak_fit"] for k in ("c_kPa", "phi_deg", "c_se_kPa", "phi_se_deg")),
+          f"summary.json has the fit (c {summary['peak_fit']['c_kPa']:.0f} kPa, "
+          f"phi {summary['peak_fit']['phi_deg']:.1f} deg)")
+    check(os.path.getsize(os.path.join(out, "shear.png")) > 10000, "shear.png drawn")
+
+    # the same specimen at 200 kPa on 2 ranks
+    two = os.path.join(tmp, "two")
+    os.makedirs(two)
+    p2 = deck({"r": 0.004, "L": 0.08, "shearEnd": 0.03, "sigmaN": 200e3, "soil": soil, "out": two,
+               "prepare": 0, "specimen": os.path.join(out, "specimen", "specimen.restart")}, np=2)
+    check(p2.returncode == 0 and "shear box: done" in p2.stdout,
+          "the prepared specimen shears on 2 ranks" + ("" if p2.returncode == 0 else
+                                                      f": {(p2.stdout + p2.stderr)[-600:]}"))
+    if p2.returncode == 0:
+        s2 = summarize(*read_curve(two))
+        ratio = s2["peak_kPa"] / runs[200]["peak_kPa"]
+        check(0.8 < ratio < 1.25, f"2 ranks: peak {s2['peak_kPa']:.0f} kPa, serial "
+                                  f"{runs[200]['peak_kPa']:.0f} kPa (ratio {ratio:.3f})")
+
+if failures:
+    print(f"{len(failures)} check(s) failed")
+    sys.exit(1)
+print("shear box checks passed")
