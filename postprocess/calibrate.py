@@ -16,9 +16,14 @@ the same arguments. The best set is written as a deck fragment
       --soil input/soils/hard-dry.liggghts --radius 0.0023 --run-dir out/calib
 
 The experiment CSV has a header and two columns: axial strain (-) and axial
-stress (kPa). Free parameters are soil-soil entries of the fragment's
-peratomtypepair properties (the tool pairs keep their values); ':log' searches
-the range on a log scale. See docs/calibration.md.
+stress (kPa). Without a lab curve, --target-peak-kpa Q [--target-e50-mpa E]
+fits the virtual test's peak stress (and secant modulus E50) instead:
+misfit (peak/Q - 1)^2 + w (E50/E - 1)^2, w = --e50-weight. Free parameters are
+soil-soil entries of the fragment's peratomtypepair properties (the tool pairs
+keep their values); ':log' searches the range on a log scale. A run folder
+remembers the inputs that change a result (soil file, radius, specimen size,
+strain end, rates, target) in inputs.json and refuses other ones. See
+docs/calibration.md.
 """
 import argparse
 import concurrent.futures
@@ -32,7 +37,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from soil_fragment import property_line, read_fragment  # noqa: E402
-from ucs_data import read_curve  # noqa: E402
+from ucs_data import read_curve, summarize  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
@@ -104,8 +109,24 @@ def interpolate(x, xs, ys):
     return None  # beyond the simulated range
 
 
+def target_objective(target, sim, e50_weight):
+    """Squared relative misfit of the peak stress (and of E50 when a target is given)."""
+    xs, ys = sim
+    if len(xs) < 5:
+        return float("inf")
+    s = summarize(xs, ys)
+    peak_kpa, e50_mpa = target
+    obj = (s["peak_stress_kPa"] / peak_kpa - 1) ** 2
+    if e50_mpa:
+        obj += e50_weight * (s["secant_modulus_MPa"] / e50_mpa - 1) ** 2
+    return obj if math.isfinite(obj) else float("inf")
+
+
 def objective(exp, sim):
-    """Mean squared misfit over the experimental points, relative to the measured peak."""
+    """Mean squared misfit over the experimental points, relative to the measured peak;
+    exp = ('target', (peak kPa, E50 MPa or None), weight) for the target mode."""
+    if exp[0] == "target":
+        return target_objective(exp[1], sim, exp[2])
     es, ss = exp
     xs, ys = sim
     if len(xs) < 2:
@@ -134,11 +155,12 @@ class Runner:
                 raise SystemExit(f"calibrate: {p.name} is not a peratomtypepair property of {args.soil}")
         self.common = ["-var", "r", str(args.radius), "-var", "soil", self.soil,
                        "-var", "here", os.path.join(ROOT, "input", "ucs"),
-                       "-var", "platenMesh", os.path.join(ROOT, "meshes", "platen.stl"),
                        "-var", "strainEnd", str(args.strain_end), "-var", "dstrain", str(args.dstrain),
                        "-var", "vplaten", str(args.vplaten)]
         if args.specimen_height:
             self.common += ["-var", "H", str(args.specimen_height)]
+        if getattr(args, "diameter", None):
+            self.common += ["-var", "D", str(args.diameter)]
 
     def specimen(self):
         folder = os.path.join(self.run_dir, "specimen")
@@ -315,7 +337,13 @@ def quadratic_minimum(history, best, box):
 def main():
     ap = argparse.ArgumentParser(description="Calibrate model clay to an unconfined compression curve.",
                                  formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
-    ap.add_argument("--experiment", required=True, help="CSV: axial strain (-), axial stress (kPa)")
+    ap.add_argument("--experiment", help="CSV: axial strain (-), axial stress (kPa)")
+    ap.add_argument("--target-peak-kpa", type=float, help="fit the peak stress to this (no lab curve)")
+    ap.add_argument("--target-e50-mpa", type=float, help="and the secant modulus E50 to this")
+    ap.add_argument("--e50-weight", type=float, default=1.0, help="weight of the E50 misfit")
+    ap.add_argument("--strain-target", type=float, default=0.03,
+                    help="target mode: axial strain the virtual test runs to (default 0.03)")
+    ap.add_argument("--diameter", type=float, default=None, help="specimen diameter, m (default 0.05)")
     ap.add_argument("--param", action="append", required=True, help="NAME=LO:HI[:log], repeatable")
     ap.add_argument("--start", action="append", default=[], help="NAME=VALUE initial guess (default: middle)")
     ap.add_argument("--soil", default=os.path.join(ROOT, "input", "soils", "hard-dry.liggghts"))
@@ -338,7 +366,21 @@ def main():
     args = ap.parse_args()
 
     params = [Param(s) for s in args.param]
-    exp = read_experiment(args.experiment)
+    if bool(args.experiment) == bool(args.target_peak_kpa):
+        ap.error("give either --experiment (a lab curve) or --target-peak-kpa (and --target-e50-mpa)")
+    if args.target_peak_kpa is not None and not args.target_peak_kpa > 0:
+        ap.error(f"--target-peak-kpa must be > 0 kPa (got {args.target_peak_kpa})")
+    if args.target_e50_mpa is not None and not args.target_e50_mpa > 0:
+        ap.error(f"--target-e50-mpa must be > 0 MPa (got {args.target_e50_mpa})")
+    if args.experiment:
+        exp = read_experiment(args.experiment)
+        exp_name = args.experiment
+    else:
+        exp = ("target", (args.target_peak_kpa, args.target_e50_mpa), args.e50_weight)
+        exp_name = f"peak {args.target_peak_kpa:g} kPa" + (
+            f", E50 {args.target_e50_mpa:g} MPa (weight {args.e50_weight:g})" if args.target_e50_mpa else "")
+        if args.strain_end is None:
+            args.strain_end = args.strain_target
     if args.strain_end is None:
         # the deck counts strain from the platen's start above the specimen's
         # highest sphere; the curve is counted from the first touch, which the
@@ -353,6 +395,7 @@ def main():
     batch = args.batch or max(jobs, 2 * len(params) + 1)
     runner = Runner(args, params)
     os.makedirs(runner.run_dir, exist_ok=True)
+    check_inputs(runner.run_dir, args, exp)
     restart = os.path.join(runner.run_dir, "specimen", "specimen.restart") if args.dry_run else runner.specimen()
 
     history, box, prev_best = [], 0.5, float("inf")
@@ -381,7 +424,8 @@ def main():
     best_u, best_f = min(history, key=lambda h: h[1])
     best = rounded({p.name: p.from_unit(u) for p, u in zip(params, best_u)})
     with open(os.path.join(runner.run_dir, "best.liggghts"), "w") as f:
-        f.write(f"# best fit of postprocess/calibrate.py to {args.experiment} (misfit {best_f:.4g})\n")
+        f.write(f"# best fit of postprocess/calibrate.py to {exp_name} (misfit {best_f:.4g})\n")
+        f.write("# " + " ".join(sys.argv) + "\n")
         f.write(f"# include after {args.soil}\n")
         f.write(runner.params_fragment(best))
     with open(os.path.join(runner.run_dir, "best.json"), "w") as f:
@@ -393,13 +437,42 @@ def main():
     return 0
 
 
+def check_inputs(run_dir, args, exp):
+    """The runs of a folder are cached by parameter values only: every other
+    input that changes a result is kept in inputs.json on the first use, and a
+    later call with other inputs is refused (it would silently reuse runs)."""
+    soil_hash = hashlib.sha256(open(args.soil, "rb").read()).hexdigest()[:16]
+    exp_key = list(exp[1]) + [exp[2]] if exp[0] == "target" else \
+        hashlib.sha256(json.dumps(exp).encode()).hexdigest()[:16]
+    inputs = {"soil_sha256": soil_hash, "radius_m": args.radius, "diameter_m": args.diameter,
+              "specimen_height_m": args.specimen_height, "strain_end": args.strain_end,
+              "dstrain": args.dstrain, "vplaten_m_s": args.vplaten, "objective": exp_key,
+              "exe": os.path.abspath(args.exe)}
+    path = os.path.join(run_dir, "inputs.json")
+    if os.path.exists(path):
+        old = json.load(open(path))
+        diff = {k: (old.get(k), v) for k, v in inputs.items() if old.get(k) != v}
+        if diff:
+            raise SystemExit(f"calibrate: {run_dir} holds runs made with other inputs "
+                             f"(was, now: {diff}); use another --run-dir")
+    else:
+        with open(path, "w") as f:
+            json.dump(inputs, f, indent=1)
+
+
 def plot_fit(runner, best, exp):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     strain, stress = read_curve(runner.candidate_dir(best))
     fig, ax = plt.subplots(figsize=(6.5, 4.2))
-    ax.plot([e * 100 for e in exp[0]], exp[1], "o", ms=4, mfc="none", color="k", label="experiment")
+    if exp[0] == "target":
+        peak, e50 = exp[1]
+        ax.axhline(peak, color="k", ls="--", lw=1, label=f"target peak {peak:g} kPa")
+        if e50:
+            ax.plot([0, 100 * peak / 2 / (e50 * 1e3)], [0, peak / 2], "k:", label=f"target E50 {e50:g} MPa")
+    else:
+        ax.plot([e * 100 for e in exp[0]], exp[1], "o", ms=4, mfc="none", color="k", label="experiment")
     ax.plot([e * 100 for e in strain], stress, "-", color="tab:red",
             label="best fit: " + ", ".join(f"{k} = {v:.3g}" for k, v in best.items()))
     ax.set_xlabel("axial strain (%)")

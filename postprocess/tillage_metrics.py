@@ -157,8 +157,12 @@ def case_metrics(folder, tool, soil, scale, travel):
     depth = t["working_depth_m"] * scale
     width = t["working_width_m"] * scale
     surface = info.get("soilSurface", float("nan"))
-    x0 = -0.02 * scale
     pull = read_deck_variables(os.path.join(folder, "pull_start.liggghts"))  # written by pull.liggghts
+    for key in ("pullStartStep", "pullDt", "pullToolStartX", "pullToolY"):
+        if key not in pull:
+            raise RuntimeError(f"{folder}/pull_start.liggghts has no {key}: the case was pulled by an "
+                               "older input/tillage/pull.liggghts; run it again")
+    x0 = pull["pullToolStartX"]  # the tool tip's start, m (the bin's front face - 20 mm x scale)
     start_step = int(pull["pullStartStep"])
     speed = (x[-1] - x[0]) / (d["time_s"][-1] - d["time_s"][0]) if len(x) > 1 else 2.0 / 60.0
     timing = (start_step, x0, speed, pull["pullDt"])
@@ -183,7 +187,7 @@ def case_metrics(folder, tool, soil, scale, travel):
         "particles": int(info["binParticles"]) if "binParticles" in info else None, "analytical": analytic,
     }
     plot_forces(folder, d, f"{tool} in {soil} (scale {scale:g})", window)
-    plot_loosening(folder, section, f"{tool} in {soil}", info.get("binW", 0.4 * scale) / 2)
+    plot_loosening(folder, section, f"{tool} in {soil}", pull["pullToolY"])
     return summary
 
 

@@ -54,7 +54,17 @@ def mpirun(np_, args, cwd, log):
     return p.returncode
 
 
-COMPACTION_FACTOR = 1.0  # the default of input/soilbin/soilbin.liggghts (docs/tillage.md)
+def deck_default(path, name):
+    """The default of an 'index' variable of a deck: the decks own their defaults."""
+    for line in open(os.path.join(ROOT, path)):
+        m = re.match(rf"variable\s+{name}\s+index\s+(\S+)", line)
+        if m:
+            return float(m.group(1))
+    raise RuntimeError(f"tillage_runner: no 'variable {name} index' in {path}")
+
+
+# the bins' compaction stress / q_u: the shared preparation's (docs/calibration.md)
+COMPACTION_FACTOR = deck_default("input/common/compaction.liggghts", "compactionFactor")
 
 
 def bin_dir(out, soil, scale, compaction=COMPACTION_FACTOR, seed=0):
@@ -67,6 +77,10 @@ def bin_dir(out, soil, scale, compaction=COMPACTION_FACTOR, seed=0):
 def build_bin(args, soil):
     folder = bin_dir(args.out, soil, args.scale, args.compaction, args.seed)
     if os.path.exists(os.path.join(folder, "soilbin.restart")):
+        info = open(os.path.join(folder, "soilbin_info.liggghts")).read()
+        if "binDemoulded" not in info:
+            raise RuntimeError(f"soil bin {folder} was built by an older preparation (not "
+                               "demoulded, docs/calibration.md): delete it or use another --out")
         return folder
     os.makedirs(folder, exist_ok=True)
     print(f"[bin] {soil}, scale {args.scale:g}: filling, settling, compacting to {args.compaction:g} q_u",

@@ -20,7 +20,7 @@ add_test(NAME soil.committed_states_are_current
 # --- tiers 2 and 3: liggghts-clay on tiny decks, compared with the pure law
 set(ENGINE ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/engine/engine_cases.py --exe $<TARGET_FILE:liggghts-clay>
     --replay $<TARGET_FILE:clay-law-replay>)
-foreach(case restitution rolling pull_apart shear wall restart bad_input timestep_limit defaults_only)
+foreach(case restitution rolling pull_apart shear wall wall_check_types restart bad_input timestep_limit defaults_only)
   add_test(NAME engine.${case} COMMAND ${ENGINE} ${case})
 endforeach()
 add_test(NAME engine.pull_apart_2ranks COMMAND ${ENGINE} pull_apart --np 2)

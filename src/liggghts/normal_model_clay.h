@@ -15,6 +15,7 @@ NORMAL_MODEL(CLAY, clay, 20)
 #include "comm.h"
 #include "contact_models.h"
 #include "error.h"
+#include "fix_mesh_surface.h"
 #include "fix_wall_gran.h"
 #include "force.h"
 #include "normal_model_base.h"
@@ -25,6 +26,7 @@ NORMAL_MODEL(CLAY, clay, 20)
 #include "clay_property_table.h"
 #include "clay_timestep.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <mpi.h>
 #include <vector>
@@ -64,8 +66,19 @@ public:
     int wallLo = 0, wallHi = 0;
     if (isWall_) {
       if (auto *fwg = dynamic_cast<LAMMPS_NS::FixWallGran *>(hsetup_)) {
-        wallLo = fwg->min_type();
-        wallHi = fwg->max_type();
+        if (fwg->is_mesh_wall() && fwg->n_meshes() > 0) {
+          // a mesh wall's type is its meshes' (fix mesh/surface ... type N); the
+          // wall fix learns it only after this call, and says 1 until then
+          wallLo = fwg->mesh_list()[0]->min_type();
+          wallHi = fwg->mesh_list()[0]->max_type();
+          for (int m = 1; m < fwg->n_meshes(); ++m) {
+            wallLo = std::min(wallLo, fwg->mesh_list()[m]->min_type());
+            wallHi = std::max(wallHi, fwg->mesh_list()[m]->max_type());
+          }
+        } else {
+          wallLo = fwg->min_type();
+          wallHi = fwg->max_type();
+        }
       } else {
         wallLo = 1; // unknown wall type: check every pair as a wall (stricter)
         wallHi = registry.max_type();

@@ -11,7 +11,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 out = os.path.join(tempfile.mkdtemp(prefix="clay-tillage-slurm-"), "m")
 p = subprocess.run([sys.executable, os.path.join(ROOT, "postprocess", "tillage_runner.py"), "--slurm", "--dry-run",
                     "--out", out, "--np-per-case", "4", "--scale", "0.5", "--speed", str(2.0 / 60.0),
-                    "--pull-var", "stepsPerContact=10", "--seed", "2"],
+                    "--pull-var", "stepsPerContact=10", "--seed", "2", "--compaction", "2"],
                    capture_output=True, text=True)
 print(p.stdout, p.stderr)
 d = os.path.join(out, "slurm")
@@ -25,7 +25,7 @@ checks = [
     ("--cases combined:hardpan --no-report" in text["cases"], "a task per case, e.g. combined:hardpan"),
     ("#SBATCH --ntasks=4" in text["cases"], "each case gets --np-per-case ranks"),
     (f"--speed {2.0 / 60.0!r}" in text["cases"], "the speed goes to the tasks unrounded"),
-    ("--scale 0.5" in text["cases"] and "--compaction 1.0" in text["cases"], "the scale and compaction go too"),
+    ("--scale 0.5" in text["cases"] and "--compaction 2.0" in text["cases"], "the scale and compaction go too"),
     ("--pull-var stepsPerContact=10" in text["cases"] and "--seed 2" in text["cases"],
      "the pull variables and the bin seed go too"),
     ("--dependency=afterok:$bins" in text["submit"], "the pulls wait for the bins"),

@@ -13,6 +13,7 @@ import csv
 import json
 import math
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -80,12 +81,26 @@ def main():
     open(nocoh, "w").write("unfix clay_clayCohesion\nfix test_c all property/global clayCohesion "
                            "peratomtypepair 3 0 0 3100 0 0 3100 3100 3100 3100\n")
     loose = pull(exe, bin_dir, os.path.join(work, "nocoh"), ["-var", "params", nocoh])
-    # the compaction stage: the default bin was pressed at 1 q_u of hard-dry
-    # soil (c 163 kPa, phi 6.744 deg); a gravity-settled bin is looser and weaker
+    # the one preparation: the default bin was pressed at the shared factor
+    # (input/common/compaction.liggghts) times q_u of hard-dry soil (c 163 kPa,
+    # phi 6.744 deg), then demoulded and cut back to its footprint; a
+    # gravity-settled bin is looser and weaker
     info = read_bin_info(bin_dir)
+    factor = float(re.search(r"variable\s+compactionFactor\s+index\s+(\S+)",
+                             open(os.path.join(ROOT, "input", "common", "compaction.liggghts")).read()).group(1))
     qu = 2 * 163e3 * math.tan(math.radians(45 + 6.744 / 2))
-    check(abs(info["binCompactionUpper"] / qu - 1) < 1e-6,
-          f"the bin was compacted at q_u = {qu / 1e3:.1f} kPa ({info['binCompactionUpper'] / 1e3:.1f} kPa)")
+    check(abs(info["binCompactionUpper"] / (factor * qu) - 1) < 1e-6,
+          f"the bin was compacted at {factor:g} q_u = {factor * qu / 1e3:.1f} kPa "
+          f"({info['binCompactionUpper'] / 1e3:.1f} kPa)")
+    check(info.get("binDemoulded") == 1 and info.get("binTrimmed", 0) > 0,
+          f"the bin was demoulded and {info.get('binTrimmed', 0):g} spheres beyond its footprint cut away")
+    pack = open(os.path.join(bin_dir, "packing.txt")).read().split()
+    porosity = float(pack[pack.index("porosity") + 1])
+    p = subprocess.run([sys.executable, os.path.join(ROOT, "postprocess", "packing.py"),
+                        os.path.join(bin_dir, "packing.txt.dump"), "--json"], capture_output=True, text=True)
+    coordination = json.loads(p.stdout)["coordination_all"] if p.returncode == 0 else float("nan")
+    check(0.2 < porosity < 0.6 and 2 < coordination < 12,
+          f"packing.txt: porosity {porosity:.3f}; packing.py: mean coordination {coordination:.2f}")
     loose_bin = os.path.join(work, "bin-gravity")
     os.makedirs(loose_bin)
     subprocess.run([exe, "-in", "input/soilbin/soilbin.liggghts", "-echo", "none",

@@ -163,6 +163,26 @@ def case_shear(args, tmp):
           f"normal force lost its attraction ({n1:.4g} N = F_rep)")
 
 
+def case_wall_check_types(args, tmp):
+    """The attraction-against-plastic-stiffness check of a mesh wall applies to
+    the pairs with the mesh's type (fix mesh/surface ... type 2), not to the
+    soil pair: a cohesion that two spheres allow (k_c/k_p = 0.7) runs beside a
+    steel mesh, one beyond the limit (1.2) stops naming the sphere pair."""
+    write_plane(os.path.join(tmp, "plane.stl"))
+    # spheres: k_c/k_p = 2 c mu/(k3 E lambda_p) = 2 c 0.5/(1 x 5e6 x 0.5) = c/2.5e6
+    for ratio, ok in ((0.7, True), (1.2, False)):
+        rc, out = run_deck(args, tmp, "wall.liggghts",
+                           {"c": ratio * 2.5e6, "epsE": 0.01, "k3": 1.0, "Ewall": 2e11,
+                            "stl": "plane.stl", "out": f"wall_{ratio}.txt"},
+                           expect_fail=not ok)
+        err = [line for line in out.splitlines() if "ERROR" in line]
+        if ok:
+            check(rc == 0, f"k_c/k_p = {ratio} for the spheres runs beside a steel mesh of type 2")
+        else:
+            check(rc != 0 and err and "types 1-1" in err[0] and "sphere on wall" not in err[0],
+                  f"k_c/k_p = {ratio} stops, naming the sphere pair: {err[0] if err else out[-300:]!r}")
+
+
 def case_ranks(args, tmp):
     """Same deck, 1 and 2 ranks: the contact straddles the processor boundary."""
     v = {"c": 1e4, "epsE": 0.001, "k3": 0.01, "epsB": 0.0005, "out": "pull1.txt"}
