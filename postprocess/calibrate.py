@@ -21,8 +21,9 @@ fits the virtual test's peak stress (and secant modulus E50) instead:
 misfit (peak/Q - 1)^2 + w (E50/E - 1)^2, w = --e50-weight. Free parameters are
 soil-soil entries of the fragment's peratomtypepair properties (the tool pairs
 keep their values); ':log' searches the range on a log scale. A run folder
-remembers the inputs that change a result (soil file, radius, specimen size,
-strain end, rates, target) in inputs.json and refuses other ones. See
+remembers the inputs that change a result (soil file, the UCS and common decks,
+radius, specimen size, strain end, rates, target) in inputs.json and refuses
+other ones. See
 docs/calibration.md.
 """
 import argparse
@@ -442,9 +443,13 @@ def check_inputs(run_dir, args, exp):
     input that changes a result is kept in inputs.json on the first use, and a
     later call with other inputs is refused (it would silently reuse runs)."""
     soil_hash = hashlib.sha256(open(args.soil, "rb").read()).hexdigest()[:16]
+    decks = hashlib.sha256()  # the decks the runs used: a changed deck makes them stale
+    for folder in ("ucs", "common"):
+        for name in sorted(os.listdir(os.path.join(ROOT, "input", folder))):
+            decks.update(name.encode() + open(os.path.join(ROOT, "input", folder, name), "rb").read())
     exp_key = list(exp[1]) + [exp[2]] if exp[0] == "target" else \
         hashlib.sha256(json.dumps(exp).encode()).hexdigest()[:16]
-    inputs = {"soil_sha256": soil_hash, "radius_m": args.radius, "diameter_m": args.diameter,
+    inputs = {"soil_sha256": soil_hash, "decks_sha256": decks.hexdigest()[:16], "radius_m": args.radius, "diameter_m": args.diameter,
               "specimen_height_m": args.specimen_height, "strain_end": args.strain_end,
               "dstrain": args.dstrain, "vplaten_m_s": args.vplaten, "objective": exp_key,
               "exe": os.path.abspath(args.exe)}
