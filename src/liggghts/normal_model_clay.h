@@ -59,6 +59,14 @@ public:
   inline void postSettings(IContactHistorySetup *, ContactModelBase *cmb) {
     // with 'tangential clay' a new contact also starts with a fresh shear spring
     shearOffset_ = cmb->get_history_offset("clay_shear");
+    // any other tangential model limits the shear force by coefficientFriction
+    // times the net normal force, which is near zero for a bonded contact at
+    // rest: the cohesive term of the Mohr-Coulomb strength is lost (the run
+    // is allowed, e.g. for a cohesionless check, but not silently)
+    if (shearOffset_ < 0 && comm->me == 0)
+      error->warning(FLERR, "model clay without 'tangential clay': the shear force is limited by "
+                            "coefficientFriction x the net normal force, so bonded contacts lose "
+                            "the cohesive shear strength of eq. 6 (docs/contact-model.md)");
   }
 
   inline void connectToProperties(PropertyRegistry &registry) {

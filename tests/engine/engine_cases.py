@@ -71,6 +71,10 @@ def case_restitution(args, tmp):
         for tangential in ("clay", "history"):
             _, out = run_deck(args, tmp, "collision.liggghts",
                               {"beta": beta, "tangential": tangential})
+            warned = "bonded contacts lose the cohesive shear strength" in out
+            check(warned == (tangential != "clay"),
+                  f"tangential {tangential}: the warning about the lost cohesive shear strength "
+                  f"is {'given' if warned else 'not given'}")
             r = result_line(out)
             e = (r["v2"] - r["v1"]) / (2 * 0.5)
             expected = math.exp(-math.pi * beta / math.sqrt(1 - beta * beta))
