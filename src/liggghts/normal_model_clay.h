@@ -208,9 +208,9 @@ protected:
       std::snprintf(msg, sizeof msg,
                     "model clay: timestep %g s exceeds the stability limit %g s of the stiffest "
                     "contact the particles can make (%s, contact time t_c = %g s); accurate "
-                    "runs need far less: the project's decks use t_c/15 = %g s "
-                    "(docs/contact-model.md, time step)",
-                    dt, s.stabilityLimit, what, s.contactDuration, s.contactDuration / 15.0);
+                    "runs need far less: the project's decks take t_c/stepsPerContact "
+                    "(input/common/timestep.liggghts; docs/contact-model.md, time step)",
+                    dt, s.stabilityLimit, what, s.contactDuration);
       error->all(FLERR, msg);
     }
     if (comm->me == 0 && dt != reportedDt_) {

@@ -45,8 +45,14 @@ public:
   }
 
   // coefficientFriction and clayBrittleBond are read and checked by model
-  // clay, which hands over the strength they enter and shares its table.
-  inline void connectToProperties(PropertyRegistry &) {}
+  // clay (whose connectToProperties runs before this one), which hands over
+  // the strength they enter and shares its table. Without brittle pairs the
+  // contact loop never looks the pair up.
+  inline void connectToProperties(PropertyRegistry &) {
+    anyBrittle_ = false;
+    for (const clay::PairCoefficients &pc : table_->all())
+      anyBrittle_ = anyBrittle_ || pc.brittleBond;
+  }
 
   inline void surfacesIntersect(const SurfacesIntersectData &sidata, ForceData &i_forces,
                                 ForceData &j_forces) {
@@ -63,8 +69,9 @@ public:
     const double vt[3] = {sidata.vtr1, sidata.vtr2, sidata.vtr3};
     double ft[3];
     const bool updateHistory = sidata.computeflag && sidata.shearupdate;
-    const clay::PairCoefficients &pc = table_->pair(sidata.itype, sidata.jtype);
-    if (!pc.brittleBond) {
+    const clay::PairCoefficients *pc =
+        anyBrittle_ ? &table_->pair(sidata.itype, sidata.jtype) : nullptr;
+    if (!pc || !pc->brittleBond) {
       clay::shearForce(k, strength, sidata.en, vt, update->dt, updateHistory, spring, ft);
     } else {
       // the normal history as model clay left it this step: plastic overlap,
@@ -76,10 +83,10 @@ public:
       h.maxOverlap = normal[1];
       h.bondState = static_cast<double>(code & 3);
       k.kn = sidata.kn;
-      k.friction = pc.friction;
+      k.friction = pc->friction;
       clay::NormalForce f;
       f.repulsive = clay::repulsiveForce(k, sidata.deltan, h.plasticOverlap);
-      const double cohesive = strength - pc.friction * f.repulsive;
+      const double cohesive = strength - pc->friction * f.repulsive;
       f.cohesive = cohesive > 0.0 ? cohesive : 0.0;
       clay::bondedShearForce(k, f, true, h, sidata.en, vt, update->dt, updateHistory, spring, ft);
       if (h.bondState == clay::kBroken && (code & 3) == clay::kBonded)
@@ -129,6 +136,7 @@ private:
   int springOffset_ = -1;
   int normalOffset_ = -1;
   const clay::PropertyTable *table_ = nullptr;
+  bool anyBrittle_ = false;
 };
 
 } // namespace ContactModels

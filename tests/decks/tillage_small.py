@@ -13,7 +13,6 @@ import csv
 import json
 import math
 import os
-import re
 import shutil
 import signal
 import subprocess
@@ -25,6 +24,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 RUNNER = os.path.join(ROOT, "postprocess", "tillage_runner.py")
 sys.path.insert(0, os.path.join(ROOT, "postprocess"))
 from tillage_metrics import read_bin_info  # noqa: E402
+from tillage_runner import COMPACTION_FACTOR  # noqa: E402  (the deck's own default)
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 COMMON = ["--cases", "chisel:hard-dry", "--scale", "0.3", "--travel", "0.12", "--speed", "0.1",
           "--dx-checkpoint", "0.04", "--dx-dump", "0.04", "--jobs", "1", "--no-report"]
@@ -86,8 +86,7 @@ def main():
     # phi 6.744 deg), then demoulded and cut back to its footprint; a
     # gravity-settled bin is looser and weaker
     info = read_bin_info(bin_dir)
-    factor = float(re.search(r"variable\s+compactionFactor\s+index\s+(\S+)",
-                             open(os.path.join(ROOT, "input", "common", "compaction.liggghts")).read()).group(1))
+    factor = COMPACTION_FACTOR
     qu = 2 * 163e3 * math.tan(math.radians(45 + 6.744 / 2))
     check(abs(info["binCompactionUpper"] / (factor * qu) - 1) < 1e-6,
           f"the bin was compacted at {factor:g} q_u = {factor * qu / 1e3:.1f} kPa "
