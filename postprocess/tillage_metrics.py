@@ -176,6 +176,9 @@ def case_metrics(folder, tool, soil, scale, travel):
     summary = {
         "case": f"{tool}-{soil}", "tool": tool, "soil": soil, "scale": scale,
         "travel_m": travel_s, "steady_window_m": list(window), "rows": int(len(x)),
+        "dt_s": pull["pullDt"],
+        # density scaling of the pull (1 for cases pulled before it existed)
+        "mass_scale": pull.get("pullMassScale", 1.0),
         "draft_mean_N": mean, "draft_std_N": std,
         "draft_cv": std / mean if mean and math.isfinite(mean) and mean != 0 else float("nan"),
         "vertical_mean_N": float(d["vertical_N"][w].mean()) if w.any() else float("nan"),

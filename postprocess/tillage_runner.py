@@ -148,7 +148,8 @@ def run_case(args, tool, soil):
                   "-var", "travel", str(args.travel), "-var", "speed", str(args.speed),
                   "-var", "dxDump", str(args.dx_dump * args.scale),
                   "-var", "dxCheckpoint", str(args.dx_checkpoint * args.scale),
-                  "-var", "dxOut", str(args.dx_out * args.scale)]
+                  "-var", "dxOut", str(args.dx_out * args.scale),
+                  "-var", "massScale", str(args.mass_scale)]
         for name_value in args.pull_var:
             common += ["-var"] + name_value.split("=", 1)
         # one LIGGGHTS process per segment, from the bin or the last checkpoint
@@ -223,6 +224,9 @@ def main():
     ap.add_argument("--compaction", type=float, default=COMPACTION_FACTOR,
                     help="bin compaction stress as a multiple of each soil state's unconfined strength q_u "
                          "(0: gravity-settled only; default %(default)g)")
+    ap.add_argument("--mass-scale", type=float, default=1.0,
+                    help="density scaling of the pull (densities x F, gravity / F, time step x sqrt F; "
+                         "docs/tillage.md, density scaling); a resumed case keeps its first segment's")
     ap.add_argument("--pull-var", action="append", default=[], metavar="NAME=VALUE",
                     help="a variable of input/tillage/pull.liggghts for every pull (repeatable), "
                          "e.g. stepsPerContact=10, skin=0.002, px=2")

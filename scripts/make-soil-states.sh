@@ -18,9 +18,11 @@ mkdir -p "$out"
 # (1.4 g/cm3, 10 %) from 0.15 m depth to the bottom of the 0.3 m bin
 "$clay_soil" --name hardpan --density 1.1 --water 18 \
   --pan-density 1.4 --pan-water 10 --pan-top 0.15 --liggghts "$out/hardpan.liggghts" >/dev/null
+# the hardpan's upper layer on its own, for its calibration (its lower layer is hard-dry)
+"$clay_soil" --name hardpan-upper --density 1.1 --water 18 --liggghts "$out/hardpan-upper.liggghts" >/dev/null
 if [ $check -eq 1 ]; then
   status=0
-  for f in soft-wet friable hard-dry hardpan; do
+  for f in soft-wet friable hard-dry hardpan hardpan-upper; do
     if ! diff -u "$here/input/soils/$f.liggghts" "$out/$f.liggghts"; then
       echo "input/soils/$f.liggghts is not what clay-soil writes now: run scripts/make-soil-states.sh" >&2
       status=1
@@ -29,4 +31,4 @@ if [ $check -eq 1 ]; then
   rm -rf "$out"
   exit $status
 fi
-echo "wrote $out/{soft-wet,friable,hard-dry,hardpan}.liggghts"
+echo "wrote $out/{soft-wet,friable,hard-dry,hardpan,hardpan-upper}.liggghts"

@@ -13,6 +13,7 @@ import csv
 import json
 import math
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -24,7 +25,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 RUNNER = os.path.join(ROOT, "postprocess", "tillage_runner.py")
 sys.path.insert(0, os.path.join(ROOT, "postprocess"))
 from tillage_metrics import read_bin_info  # noqa: E402
-from tillage_runner import COMPACTION_FACTOR  # noqa: E402  (the deck's own default)
+from tillage_runner import COMPACTION_FACTOR, merge_parts  # noqa: E402  (the deck's own default)
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 COMMON = ["--cases", "chisel:hard-dry", "--scale", "0.3", "--travel", "0.12", "--speed", "0.1",
           "--dx-checkpoint", "0.04", "--dx-dump", "0.04", "--jobs", "1", "--no-report"]
@@ -53,6 +54,33 @@ def pull(exe, bin_dir, out, extra):
     (part,) = [f for f in os.listdir(out) if f.startswith("forces_from")]  # one segment
     d = drafts(os.path.join(out, part), 0.018)
     return sum(d) / len(d)
+
+
+def timing_lines(log):
+    """t_c and dt from model clay's time-step line, the weight from the
+    density-scaling line of one LIGGGHTS log (the last of each)."""
+    tc = re.findall(r"t_c = (\S+) s; timestep (\S+) s", log)
+    w = re.findall(r"density scaling: factor \S+, gravity \S+ m/s\^2, weight (\S+) N", log)
+    return {"tc": float(tc[-1][0]), "dt": float(tc[-1][1]), "weight": float(w[-1])} if tc and w else {}
+
+
+def mass_scaled_pull(exe, bin_dir, out, factor):
+    """A pull with densities x factor in two segments (a checkpoint at 18 mm
+    and a resume from it); the parts merged to out/forces.csv. Returns the
+    timing lines of both segments."""
+    os.makedirs(out, exist_ok=True)
+    cmd = [exe, "-in", "input/tillage/pull.liggghts", "-echo", "none", "-var", "bin", bin_dir,
+           "-var", "tool", "chisel", "-var", "out", out, "-var", "travel", "0.12", "-var", "speed", "0.1",
+           "-var", "dxDump", "0", "-var", "dxCheckpoint", "0.018", "-var", "dxOut", "0.0006"]
+    subprocess.run(cmd + ["-log", os.path.join(out, "log1.lammps"), "-var", "massScale", str(factor)],
+                   cwd=ROOT, env=ENV, check=True, stdout=subprocess.DEVNULL)
+    (ck,) = [f for f in os.listdir(out) if f.startswith("checkpoint.")]
+    # the resumed segment must keep the first segment's factor whatever it is given
+    subprocess.run(cmd + ["-log", os.path.join(out, "log2.lammps"), "-var", "massScale", "1",
+                          "-var", "resume", "1", "-var", "checkpoint", os.path.join(out, ck)],
+                   cwd=ROOT, env=ENV, check=True, stdout=subprocess.DEVNULL)
+    merge_parts(out)
+    return [timing_lines(open(os.path.join(out, f"log{i}.lammps")).read()) for i in (1, 2)]
 
 
 def main():
@@ -114,6 +142,25 @@ def main():
     check(deep > 2 * settled, f"draft rises with compaction: {settled:.3g} N gravity-settled, {deep:.3g} N compacted")
     check(deep > shallow, f"draft rises with depth: {shallow:.3g} N at half depth, {deep:.3g} N at full depth")
     check(deep > loose, f"draft rises with cohesion: {loose:.3g} N without, {deep:.3g} N with cohesion")
+
+    # density scaling (input/common/mass_scale.liggghts): densities x 4,
+    # gravity / 4: the weight is the same, t_c and dt double, dt stays t_c/15
+    # after a resume (the checkpoint holds the scaled densities), and at this
+    # quasi-static pull the draft stays within the spread of a coarse run
+    scaled = os.path.join(work, "scaled")
+    logs = mass_scaled_pull(exe, bin_dir, scaled, 4)
+    base = timing_lines(open(os.path.join(work, "deep", "log.lammps")).read())
+    weights = [lg.get("weight", float("nan")) for lg in logs]
+    check(len(logs) == 2 and all(abs(w / base["weight"] - 1) < 1e-9 for w in weights),
+          f"density scaling keeps the weight ({base['weight']:.6g} N): "
+          + ", ".join(f"{w:.6g}" for w in weights) + " N")
+    check(all(abs(lg["tc"] / base["tc"] - 2) < 1e-4 and abs(lg["tc"] / lg["dt"] - 15) < 1e-3 for lg in logs),
+          "densities x 4 double t_c, dt = t_c/15 in both segments: "
+          + ", ".join(f"t_c {lg['tc']:.4g} s dt {lg['dt']:.4g} s" for lg in logs)
+          + f" (unscaled t_c {base['tc']:.4g} s)")
+    d = drafts(os.path.join(scaled, "forces.csv"), 0.018)
+    check(abs(sum(d) / len(d) / deep - 1) < 0.15,
+          f"the draft with densities x 4 is within 15 % of the unscaled: {sum(d) / len(d):.4g} N against {deep:.4g} N")
 
     # kill after the first checkpoint, start the runner again: same CSV
     b = os.path.join(work, "b")
