@@ -7,17 +7,10 @@ modulus E50, the time steps and wall times, each against F = 1.
   postprocess/mass_scale_table.py OUT 1 4 16   -> OUT/mass_scale.csv, OUT/mass_scale.md
 """
 import argparse
-import json
 import os
 
+from tillage_metrics import read_case_summary
 from ucs_data import read_curve, read_log, summarize
-
-
-def pull_summary(folder):
-    path = os.path.join(folder, "cases", "chisel-hard-dry", "summary.json")
-    if not os.path.exists(path):
-        raise FileNotFoundError(f"{path}: missing (the pull did not finish)")
-    return json.load(open(path))
 
 
 def main():
@@ -28,8 +21,8 @@ def main():
     rows = []
     for f in a.factors:
         tag = f"{f:g}"
-        s0 = pull_summary(os.path.join(a.out, f"seed0-f{tag}"))
-        s1 = pull_summary(os.path.join(a.out, f"seed1-f{tag}"))
+        s0 = read_case_summary(os.path.join(a.out, f"seed0-f{tag}"))
+        s1 = read_case_summary(os.path.join(a.out, f"seed1-f{tag}"))
         for s in (s0, s1):
             if abs(s["mass_scale"] - f) > 1e-9:
                 raise RuntimeError(f"{s['case']}: pulled at mass scale {s['mass_scale']}, not {f:g}")

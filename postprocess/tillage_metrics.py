@@ -58,6 +58,14 @@ def read_bin_info(bin_folder):
     return read_deck_variables(os.path.join(bin_folder, "soilbin_info.liggghts"))
 
 
+def read_case_summary(run_folder, case="chisel-hard-dry"):
+    """summary.json of one case of a runner's output folder (a study's run)."""
+    path = os.path.join(run_folder, "cases", case, "summary.json")
+    if not os.path.exists(path):
+        raise FileNotFoundError(f"{path}: missing (the pull did not finish)")
+    return json.load(open(path))
+
+
 def tool_tip_x(step, start_step, x0, speed, dt):
     return x0 + speed * dt * (step - start_step)
 

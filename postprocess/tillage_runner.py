@@ -155,6 +155,11 @@ def run_case(args, tool, soil):
         # one LIGGGHTS process per segment, from the bin or the last checkpoint
         # (pull.liggghts); a killed case goes on from its last checkpoint
         while not os.path.exists(os.path.join(folder, "done")):
+            # OUT/STOP pauses the runner between segments, where nothing is lost
+            if os.path.exists(os.path.join(args.out, "STOP")):
+                print(f"[case] {name}: {args.out}/STOP exists: stopped before the next segment "
+                      "(remove it and start the runner again to go on)", flush=True)
+                return name, None
             ck = checkpoints(folder)
             segment = list(common)
             last = step_of(ck[-1]) if ck else -1
@@ -253,6 +258,8 @@ def main():
     for name_value in args.pull_var:
         if "=" not in name_value or not re.fullmatch(r"[A-Za-z_]\w*", name_value.split("=", 1)[0]):
             raise SystemExit(f"tillage_runner: --pull-var '{name_value}' is not NAME=VALUE")
+    if not (1 <= args.mass_scale <= 100):
+        raise SystemExit("tillage_runner: --mass-scale (density factor, -) must be in [1, 100]")
     if not (0 <= args.compaction <= 50):
         raise SystemExit("tillage_runner: --compaction (multiple of q_u, -) must be in [0, 50]")
     args.out = os.path.abspath(args.out)
@@ -272,6 +279,8 @@ def main():
         if args.bins_only:
             return 0
         results = dict(pool.map(lambda c: run_case(args, *c), cases))
+    if any(r is None for r in results.values()):
+        return 3  # paused by OUT/STOP: no report yet
     if not args.no_report:
         from tillage_report import write_report
         path = write_report(args.out, results, args.scale)

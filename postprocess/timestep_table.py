@@ -7,17 +7,10 @@ the draft from a second bin (another seed) at N = 15.
   postprocess/timestep_table.py OUT 10 15 20 30   -> OUT/timestep.csv, OUT/timestep.md
 """
 import argparse
-import json
 import os
 
+from tillage_metrics import read_case_summary
 from ucs_data import read_curve, read_log, summarize
-
-
-def pull_summary(folder):
-    path = os.path.join(folder, "cases", "chisel-hard-dry", "summary.json")
-    if not os.path.exists(path):
-        raise FileNotFoundError(f"{path}: missing (the pull did not finish)")
-    return json.load(open(path))
 
 
 def main():
@@ -27,7 +20,7 @@ def main():
     a = ap.parse_args()
     rows = []
     for n in a.ns:
-        s = pull_summary(os.path.join(a.out, f"n{n}"))
+        s = read_case_summary(os.path.join(a.out, f"n{n}"))
         d = os.path.join(a.out, "ucs", f"n{n}")
         u = summarize(*read_curve(d))
         rows.append({"N": n, "draft_mean_N": s["draft_mean_N"], "draft_cv": s["draft_cv"],
@@ -40,7 +33,7 @@ def main():
         r["cv_vs_finest"] = r["draft_cv"] / finest["draft_cv"] - 1
         r["ucs_vs_finest"] = r["ucs_peak_kPa"] / finest["ucs_peak_kPa"] - 1
         r["e50_vs_finest"] = r["ucs_e50_MPa"] / finest["ucs_e50_MPa"] - 1
-    seed = pull_summary(os.path.join(a.out, "seed1-n15"))
+    seed = read_case_summary(os.path.join(a.out, "seed1-n15"))
     base = next(r for r in rows if r["N"] == 15)
     spread = abs(seed["draft_mean_N"] / base["draft_mean_N"] - 1)
     keys = list(rows[0])

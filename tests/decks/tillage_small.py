@@ -182,6 +182,14 @@ def main():
             break
     p.wait()
     check(killed and not os.path.exists(os.path.join(caseb, "done")), "the case was killed after a checkpoint")
+    # OUT/STOP pauses the runner before the next segment, without running anything
+    open(os.path.join(b, "STOP"), "w").close()
+    paused = subprocess.run([sys.executable, RUNNER, "--out", b] + COMMON, env=ENV,
+                            stdout=subprocess.PIPE, text=True)
+    check(paused.returncode == 3 and "STOP exists" in paused.stdout
+          and not os.path.exists(os.path.join(caseb, "done")),
+          f"with OUT/STOP the runner stops before the next segment (exit {paused.returncode})")
+    os.remove(os.path.join(b, "STOP"))
     second = subprocess.run([sys.executable, RUNNER, "--out", b] + COMMON, check=True, env=ENV,
                             stdout=subprocess.PIPE, text=True).stdout
     ref = open(os.path.join(case, "forces.csv")).read()
