@@ -36,6 +36,7 @@ set_tests_properties(decks.column_1_and_2_ranks PROPERTIES PROCESSORS 2)
 add_test(NAME calibration.identifiability
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/calibration_identifiability.py $<TARGET_FILE:liggghts-clay>)
 set_tests_properties(calibration.identifiability PROPERTIES PROCESSORS 2)
+add_test(NAME calibration.states_driver_unit COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_calibrate_states.py)
 add_test(NAME calibration.slurm_dry_run COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/calibration_slurm_dry_run.py)
 
 # --- tillage: tool meshes; a tiny bin and short pulls (physical sense, resume)

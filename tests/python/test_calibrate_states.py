@@ -1,0 +1,60 @@
+#!/usr/bin/python3
+"""Unit tier: the pure parts of postprocess/calibrate_states.py (no LIGGGHTS):
+q_u of a Mohr-Coulomb soil, the targets read from a soil fragment, the
+hardpan-upper fragment agreeing with the hardpan profile's upper layer, the
+calibrated fragment's header and fitted lines, and the refusal of an unknown
+state."""
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(ROOT, "postprocess"))
+from calibrate_states import calibrated_fragment, q_u, state_targets  # noqa: E402
+from soil_fragment import read_fragment  # noqa: E402
+
+fails = []
+
+
+def check(ok, what):
+    print(("ok   " if ok else "FAIL ") + what)
+    if not ok:
+        fails.append(what)
+
+
+# q_u = 2 c tan(45 + phi/2): phi = 0 gives 2c; phi = 30 deg gives 2c sqrt(3)
+check(abs(q_u(100, 0) - 200) < 1e-9 and abs(q_u(100, 30) - 200 * math.sqrt(3)) < 1e-9,
+      f"q_u(100 kPa, 0) = {q_u(100, 0):.6g}, q_u(100 kPa, 30 deg) = {q_u(100, 30):.6g} kPa")
+soils = os.path.join(ROOT, "input", "soils")
+t = state_targets(os.path.join(soils, "hard-dry.liggghts"))
+v, props = read_fragment(os.path.join(soils, "hard-dry.liggghts"))
+check(t["c_target_kPa"] == v["clayCohesionUpperKPa"] and t["E_target_MPa"] == v["clayYoungsUpper"] / 1e6
+      and t["k3_start"] == props["clayCohesionK3"][0][0],
+      f"hard-dry targets from its fragment: c {t['c_target_kPa']} kPa, E {t['E_target_MPa']} MPa, "
+      f"q_u {t['q_u_target_kPa']:.1f} kPa")
+up = state_targets(os.path.join(soils, "hardpan-upper.liggghts"))
+hv, hp = read_fragment(os.path.join(soils, "hardpan.liggghts"))
+check(up["c_target_kPa"] == hv["clayCohesionUpperKPa"] and up["phi_target_deg"] == hv["clayFrictionAngleUpperDeg"]
+      and up["k3_start"] == hp["clayCohesionK3"][0][0],
+      "hardpan-upper.liggghts is the hardpan profile's upper layer (c, phi, k3)")
+low = (hv["clayCohesionLowerKPa"], hv["clayFrictionAngleLowerDeg"], hp["clayCohesionK3"][1][1])
+check(low == (v["clayCohesionUpperKPa"], v["clayFrictionAngleUpperDeg"], props["clayCohesionK3"][0][0]),
+      "the hardpan's lower layer is the hard-dry state (so its calibration is hard-dry's)")
+work = tempfile.mkdtemp(prefix="clay-cs-")
+best = os.path.join(work, "best.liggghts")
+open(best, "w").write("# best fit\nunfix clay_clayCohesionK3\nfix cal_clayCohesionK3 all property/global "
+                      "clayCohesionK3 peratomtypepair 3 1 1 2 1 1 2 2 2 2\n")
+summary = {"ucs_peak_kPa": 360.0, "q_u_target_kPa": 366.8, "e50_MPa": 12.0, "E_target_MPa": 119.8,
+           "shear_c_kPa": 150.0, "c_target_kPa": 163, "shear_phi_deg": 7.0, "phi_target_deg": 6.744,
+           "parameters": {"clayCohesionK3": 1.0}}
+text = calibrated_fragment("hard-dry", os.path.join(soils, "hard-dry.liggghts"), best, "calibrate.py --x", summary)
+lines = text.splitlines()
+check(lines[0].startswith("# calibrated soil state hard-dry") and "# command: calibrate.py --x" in lines
+      and lines[-1].startswith("fix cal_clayCohesionK3") and "# best fit" not in text,
+      "the calibrated fragment: header with the command and numbers, the soil fragment, the fitted lines")
+p = subprocess.run([sys.executable, os.path.join(ROOT, "postprocess", "calibrate_states.py"), "--out", work,
+                    "--states", "loam"], capture_output=True, text=True)
+check(p.returncode != 0 and "unknown state loam" in p.stderr, "an unknown state is refused before anything runs")
+sys.exit(1 if fails else 0)
