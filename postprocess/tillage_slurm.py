@@ -20,7 +20,8 @@ def _forwarded(args):
     return ["--scale", repr(args.scale), "--travel", repr(args.travel), "--speed", repr(args.speed),
             "--dx-out", repr(args.dx_out), "--dx-dump", repr(args.dx_dump),
             "--dx-checkpoint", repr(args.dx_checkpoint), "--compaction", repr(args.compaction),
-            "--seed", str(args.seed), "--np-per-case", str(args.np_per_case), "--jobs", "1",
+            "--seed", str(args.seed), "--mass-scale", repr(args.mass_scale),
+            "--np-per-case", str(args.np_per_case), "--jobs", "1",
             "--out", args.out] + [x for v in args.pull_var for x in ("--pull-var", v)]
 
 

@@ -11,7 +11,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 out = os.path.join(tempfile.mkdtemp(prefix="clay-tillage-slurm-"), "m")
 p = subprocess.run([sys.executable, os.path.join(ROOT, "postprocess", "tillage_runner.py"), "--slurm", "--dry-run",
                     "--out", out, "--np-per-case", "4", "--scale", "0.5", "--speed", str(2.0 / 60.0),
-                    "--pull-var", "stepsPerContact=10", "--seed", "2", "--compaction", "2"],
+                    "--pull-var", "stepsPerContact=10", "--seed", "2", "--compaction", "2",
+                    "--mass-scale", "4"],
                    capture_output=True, text=True)
 print(p.stdout, p.stderr)
 d = os.path.join(out, "slurm")
@@ -28,6 +29,7 @@ checks = [
     ("--scale 0.5" in text["cases"] and "--compaction 2.0" in text["cases"], "the scale and compaction go too"),
     ("--pull-var stepsPerContact=10" in text["cases"] and "--seed 2" in text["cases"],
      "the pull variables and the bin seed go too"),
+    ("--mass-scale 4.0" in text["cases"], "the density scaling goes too"),
     ("--dependency=afterok:$bins" in text["submit"], "the pulls wait for the bins"),
     ("--dependency=afterok:$pulls" in text["submit"], "the report waits for the pulls"),
     (not os.path.exists(os.path.join(out, "bins")), "nothing ran"),
