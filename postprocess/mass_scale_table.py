@@ -4,13 +4,41 @@ factor F (densities x F, gravity / F) the chisel's draft (mean and CV over
 the steady window) in two bins of different seeds, the UCS peak and secant
 modulus E50, the time steps and wall times, each against F = 1.
 
-  postprocess/mass_scale_table.py OUT 1 4 16   -> OUT/mass_scale.csv, OUT/mass_scale.md
+  postprocess/mass_scale_table.py OUT 1 4 16   -> OUT/mass_scale.csv, OUT/mass_scale.md,
+                                                 OUT/mass_scale.png (draft and UCS curves)
 """
 import argparse
 import os
 
-from tillage_metrics import read_case_summary
-from ucs_data import read_curve, read_log, summarize
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+from tillage_metrics import read_case_summary, read_forces  # noqa: E402
+from ucs_data import read_curve, read_log, summarize  # noqa: E402
+
+
+def plot(out, factors):
+    """Draft against travel per factor, one panel per bin seed, and the UCS
+    stress-strain curves per factor: the curves the table condenses."""
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.2))
+    for seed, ax in zip((0, 1), axes[:2]):
+        for f in factors:
+            d = read_forces(os.path.join(out, f"seed{seed}-f{f:g}", "cases", "chisel-hard-dry"))
+            ax.plot(1000 * d["displacement_m"], d["draft_N"] / 1000, lw=0.8, label=f"F = {f:g}")
+        ax.set_xlabel("travel, mm (bin scale 0.5)")
+        ax.set_ylabel("draft, kN")
+        ax.set_title(f"chisel, hard-dry, bin seed {seed}")
+        ax.legend()
+    for f in factors:
+        strain, stress = read_curve(os.path.join(out, "ucs", f"f{f:g}"))
+        axes[2].plot([100 * e for e in strain], stress, lw=1, label=f"F = {f:g}")
+    axes[2].set_xlabel("axial strain, %")
+    axes[2].set_ylabel("axial stress, kPa")
+    axes[2].set_title("UCS, r = 4.25 mm, 100 x 200 mm")
+    axes[2].legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "mass_scale.png"), dpi=110)
 
 
 def main():
@@ -63,6 +91,7 @@ def main():
                      f"UCS peak {100 * r['ucs_peak_vs_1']:+.1f} %, E50 {100 * r['ucs_e50_vs_1']:+.1f} %.")
     text = "\n".join(lines) + "\n"
     open(os.path.join(a.out, "mass_scale.md"), "w").write(text)
+    plot(a.out, a.factors)
     print(text)
 
 
