@@ -15,7 +15,7 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 out=$(mkdir -p "${1:-$here/out/fullscale}" && cd "${1:-$here/out/fullscale}" && pwd)
 ranks=${RANKS:-2}
 pullvars=""
-[ -n "${MASS_SCALE:-}" ] && pullvars="--mass-scale $MASS_SCALE"
+if [ -n "${MASS_SCALE:-}" ]; then pullvars="--mass-scale $MASS_SCALE"; fi
 for v in ${PULL_VARS:-}; do pullvars="$pullvars --pull-var $v"; done
 # checkpoints every 25 mm (about 17 min on 2 ranks): a working session loses at most that
 runner="/usr/bin/python3 $here/postprocess/tillage_runner.py --scale 1 --travel 0.5

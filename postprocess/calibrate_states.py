@@ -18,7 +18,6 @@ Resumable: both tools skip what they finished (same OUT, same inputs).
 """
 import argparse
 import json
-import math
 import os
 import shutil
 import subprocess
@@ -26,7 +25,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from soil_fragment import read_fragment  # noqa: E402
-from ucs_data import read_curve, summarize  # noqa: E402
+from ucs_data import mohr_coulomb_ucs, read_curve, summarize  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PY = sys.executable
@@ -38,15 +37,10 @@ STATES = {"soft-wet": "soft-wet", "friable": "friable", "hard-dry": "hard-dry",
 SAME_AS = {"hardpan-lower": "hard-dry"}
 
 
-def q_u(c_kpa, phi_deg):
-    """Unconfined compressive strength of a Mohr-Coulomb soil, kPa."""
-    return 2.0 * c_kpa * math.tan(math.radians(45.0 + phi_deg / 2.0))
-
-
 def state_targets(fragment):
     v, props = read_fragment(fragment)
     c, phi = v["clayCohesionUpperKPa"], v["clayFrictionAngleUpperDeg"]
-    return {"c_target_kPa": c, "phi_target_deg": phi, "q_u_target_kPa": q_u(c, phi),
+    return {"c_target_kPa": c, "phi_target_deg": phi, "q_u_target_kPa": mohr_coulomb_ucs(c, phi),
             "E_target_MPa": v["clayYoungsUpper"] / 1e6, "k3_start": props["clayCohesionK3"][0][0]}
 
 

@@ -44,6 +44,8 @@ add_test(NAME tillage.tool_meshes COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/deck
 add_test(NAME tillage.slurm_dry_run COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/tillage_slurm_dry_run.py)
 add_test(NAME tillage.small_bin_pulls_and_resume
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/tillage_small.py $<TARGET_FILE:liggghts-clay>)
+add_test(NAME decks.ucs_prepare_and_compress_in_one_run
+         COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/ucs_one_run.py $<TARGET_FILE:liggghts-clay>)
 add_test(NAME decks.press_runs_out_is_an_error
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/press_runs_out.py $<TARGET_FILE:liggghts-clay>)
 add_test(NAME decks.timestep_fragment

@@ -79,7 +79,8 @@ ModelParameters mapToModel(const Table2 &table, const SoilState &state, const Ma
   else if (p.saturation > 1.0)
     fail("impossible state: degree of saturation S = w Gs / e = " + num(p.saturation) + " > 1");
   // The DEM packing of porosity n must carry the soil's wet bulk density.
-  p.particleDensity = p.wetBulkDensity / (1.0 - o.packingPorosity);
+  p.packingPorosity = o.packingPorosity;
+  p.particleDensity = p.wetBulkDensity / (1.0 - p.packingPorosity);
 
   // model clay, soil-soil
   p.youngsModulusPa = m.youngsModulusMPa * 1e6;

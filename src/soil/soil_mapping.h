@@ -42,6 +42,7 @@ struct ModelParameters {
   double voidRatio = 0;       // -
   double saturation = 0;      // degree of saturation, -
   double particleDensity = 0; // kg/m^3, so that the DEM packing has the wet bulk density
+  double packingPorosity = 0; // -, the DEM packing's porosity that particleDensity assumes
   // model clay, soil-soil
   double youngsModulusPa = 0;
   double poissonsRatio = 0;

@@ -199,7 +199,7 @@ std::string liggghtsFragment(const SoilProfile &p, const std::string &commandLin
     << "variable clayDryDensityLower equal " << fmt(l.state.gamma, "%.6g") << "\n"
     << "variable clayWaterLower equal " << fmt(l.state.water, "%.6g") << "\n"
     << "# packing porosity n the particle density assumes, -\n"
-    << "variable clayPackingPorosity equal " << fmt(u.particleDensity > 0 ? 1.0 - u.wetBulkDensity / u.particleDensity : 0.0, "%.6g") << "\n"
+    << "variable clayPackingPorosity equal " << fmt(u.packingPorosity, "%.6g") << "\n"
     << "# Young's modulus of the soil, Pa (as youngsModulus below; for time-step estimates)\n"
     << "variable clayYoungsUpper equal " << fmt(u.youngsModulusPa, "%.6g") << "\n"
     << "variable clayYoungsLower equal " << fmt(l.youngsModulusPa, "%.6g") << "\n"

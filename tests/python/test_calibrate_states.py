@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Unit tier: the pure parts of postprocess/calibrate_states.py (no LIGGGHTS):
-q_u of a Mohr-Coulomb soil, the targets read from a soil fragment, the
+the targets read from a soil fragment, the
 hardpan-upper fragment agreeing with the hardpan profile's upper layer, the
 calibrated fragment's header and fitted lines, and the refusal of an unknown
 state."""
@@ -12,7 +12,7 @@ import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(ROOT, "postprocess"))
-from calibrate_states import calibrated_fragment, q_u, state_targets  # noqa: E402
+from calibrate_states import calibrated_fragment, state_targets  # noqa: E402
 from soil_fragment import read_fragment  # noqa: E402
 
 fails = []
@@ -24,14 +24,13 @@ def check(ok, what):
         fails.append(what)
 
 
-# q_u = 2 c tan(45 + phi/2): phi = 0 gives 2c; phi = 30 deg gives 2c sqrt(3)
-check(abs(q_u(100, 0) - 200) < 1e-9 and abs(q_u(100, 30) - 200 * math.sqrt(3)) < 1e-9,
-      f"q_u(100 kPa, 0) = {q_u(100, 0):.6g}, q_u(100 kPa, 30 deg) = {q_u(100, 30):.6g} kPa")
 soils = os.path.join(ROOT, "input", "soils")
 t = state_targets(os.path.join(soils, "hard-dry.liggghts"))
 v, props = read_fragment(os.path.join(soils, "hard-dry.liggghts"))
 check(t["c_target_kPa"] == v["clayCohesionUpperKPa"] and t["E_target_MPa"] == v["clayYoungsUpper"] / 1e6
-      and t["k3_start"] == props["clayCohesionK3"][0][0],
+      and t["k3_start"] == props["clayCohesionK3"][0][0]
+      # q_u = 2 c tan(45 deg + phi/2) of the fragment's own c and phi
+      and abs(t["q_u_target_kPa"] - 2 * 163 * math.tan(math.radians(45 + 6.744 / 2))) < 1e-9,
       f"hard-dry targets from its fragment: c {t['c_target_kPa']} kPa, E {t['E_target_MPa']} MPa, "
       f"q_u {t['q_u_target_kPa']:.1f} kPa")
 up = state_targets(os.path.join(soils, "hardpan-upper.liggghts"))

@@ -1,0 +1,31 @@
+#!/usr/bin/python3
+"""Tier 3: the unconfined compression deck as a user runs it first, preparing
+and compressing in one LIGGGHTS process (input/ucs/ucs.liggghts with its
+defaults), on a coarse specimen (4 mm spheres) to 1 % strain: it finishes and
+the platen carries load. (The calibration compresses from a restart, a
+different path through the decks: a thermo_style left by the preparation once
+broke this one.)
+
+usage: ucs_one_run.py build/liggghts-clay
+"""
+import csv
+import os
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+out = tempfile.mkdtemp(prefix="clay-ucs1-")
+p = subprocess.run([sys.argv[1], "-in", "input/ucs/ucs.liggghts", "-var", "r", "0.004", "-var", "out", out,
+                    "-var", "strainEnd", "0.01", "-echo", "none", "-log", "none"],
+                   cwd=ROOT, capture_output=True, text=True, errors="replace")
+rows = []
+if os.path.exists(os.path.join(out, "ucs_raw.csv")):
+    rows = list(csv.DictReader(open(os.path.join(out, "ucs_raw.csv"))))
+peak = max((float(r["axial_stress_kPa"]) for r in rows), default=0.0)
+ok = p.returncode == 0 and "UCS: done" in p.stdout and len(rows) > 10 and peak > 1.0
+print(("ok   " if ok else "FAIL ") + f"prepare and compress in one run: exit {p.returncode}, "
+      f"{len(rows)} rows, highest stress {peak:.1f} kPa")
+if not ok:
+    print((p.stdout + p.stderr)[-2000:])
+sys.exit(0 if ok else 1)
