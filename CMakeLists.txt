@@ -11,6 +11,18 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -fno-math-errno")
 
 find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(GTest REQUIRED)
+# The tests and postprocess/ need Debian's numpy, scipy, matplotlib and VTK
+# (python3-paraview's) modules, which Debian installs for its own interpreter:
+# scripts/build.sh passes -DPython3_EXECUTABLE=/usr/bin/python3, since another
+# python3 found first on PATH (pyenv, conda) does not see them.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+execute_process(COMMAND ${Python3_EXECUTABLE} -c "import numpy, scipy, matplotlib, vtk"
+                RESULT_VARIABLE clay_py_ok OUTPUT_QUIET ERROR_VARIABLE clay_py_err)
+if(NOT clay_py_ok EQUAL 0)
+  message(FATAL_ERROR "Python3_EXECUTABLE=${Python3_EXECUTABLE} cannot import numpy, scipy, "
+    "matplotlib and vtk (${clay_py_err}). Run scripts/install-deps.sh and configure with "
+    "-DPython3_EXECUTABLE=/usr/bin/python3 (Debian's interpreter, which sees Debian's packages).")
+endif()
 find_path(LIGGGHTS_INCLUDE_DIR lammps.h PATH_SUFFIXES liggghts REQUIRED)
 find_library(LIGGGHTS_LIBRARY liggghts REQUIRED)
 

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Draws docs/contact-law-cycle.png: normal force against overlap for a load,
 unload, pull-apart and re-contact cycle, from the pure law (clay-law-replay)
-and from the same cycle run through LIGGGHTS (tests/engine/decks/pull_apart).
+and from the same cycle run through LIGGGHTS (tests/engine/decks/pull_apart.liggghts).
 
 usage: docs/plot_contact_law.py [build-dir]
 """

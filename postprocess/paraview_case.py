@@ -6,9 +6,7 @@ tool dumps, as time series. Run with ParaView's pvpython:
   pvpython postprocess/paraview_case.py out/tillage/cases/chisel-hard-dry [--screenshot view.png]
 
 or from ParaView's Python shell (Tools > Python Shell > Run Script). On a
-Debian machine with python3-vtk9 (which the rest of postprocess/ uses, and
-which Debian's python3-paraview conflicts with), scripts/pvpython-debian.sh
-runs it: scripts/pvpython-debian.sh postprocess/paraview_case.py CASE.
+machine without a display: xvfb-run -a pvpython postprocess/paraview_case.py CASE --screenshot view.png
 """
 import glob
 import os

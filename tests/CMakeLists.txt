@@ -4,14 +4,14 @@ include(GoogleTest)
 add_executable(test_clay_law law/test_clay_law.cpp law/test_clay_parameters.cpp law/test_clay_timestep.cpp)
 target_link_libraries(test_clay_law PRIVATE clay_law GTest::gtest_main)
 target_compile_options(test_clay_law PRIVATE ${CLAY_WARNINGS})
-gtest_discover_tests(test_clay_law TEST_PREFIX "law.")
+gtest_discover_tests(test_clay_law TEST_PREFIX "law." PROPERTIES LABELS unit)
 
 add_executable(test_soil soil/test_soil_regressions.cpp)
 target_link_libraries(test_soil PRIVATE clay_soil GTest::gtest_main)
 target_compile_options(test_soil PRIVATE ${CLAY_WARNINGS})
-gtest_discover_tests(test_soil TEST_PREFIX "soil.")
+gtest_discover_tests(test_soil TEST_PREFIX "soil." PROPERTIES LABELS unit)
 
-set(PY /usr/bin/python3)
+set(PY ${Python3_EXECUTABLE})
 add_test(NAME soil.cli COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/soil/test_clay_soil_cli.py
                                $<TARGET_FILE:clay-soil>)
 add_test(NAME soil.committed_states_are_current
@@ -55,3 +55,27 @@ add_test(NAME decks.timestep_fragment
 add_test(NAME decks.shear_box_1_and_2_ranks
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/shear_box_check.py $<TARGET_FILE:liggghts-clay>)
 set_tests_properties(decks.shear_box_1_and_2_ranks PROPERTIES PROCESSORS 2)
+
+# --- the docs: every link and path resolves, nothing points outside the repository
+add_test(NAME docs.links_resolve COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py)
+
+# --- ParaView: postprocess/paraview_case.py renders a tiny case offscreen
+add_test(NAME paraview.case_picture
+         COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/paraview/paraview_case_check.py $<TARGET_FILE:liggghts-clay>)
+
+# --- labels, so that the suite can be run in pieces: ctest -L unit (seconds),
+# -L engine (the adapter against the law), -L decks (the decks and the
+# workflow), -LE slow (all but the runs of a minute or more)
+set_tests_properties(soil.cli soil.committed_states_are_current calibration.states_driver_unit
+                     calibration.slurm_dry_run tillage.slurm_dry_run docs.links_resolve
+                     PROPERTIES LABELS unit)
+foreach(case restitution rolling pull_apart shear wall wall_check_types restart bad_input timestep_limit defaults_only)
+  set_tests_properties(engine.${case} PROPERTIES LABELS engine)
+endforeach()
+set_tests_properties(engine.pull_apart_2ranks engine.ranks_1_vs_2 PROPERTIES LABELS engine)
+set_tests_properties(calibration.identifiability tillage.tool_meshes decks.timestep_fragment
+                     decks.press_runs_out_is_an_error paraview.case_picture
+                     PROPERTIES LABELS decks)
+set_tests_properties(decks.column_1_and_2_ranks decks.shear_box_1_and_2_ranks
+                     tillage.small_bin_pulls_and_resume decks.ucs_prepare_and_compress_in_one_run
+                     PROPERTIES LABELS "decks;slow")

@@ -1,0 +1,97 @@
+"""Every link in the repository's Markdown resolves, and nothing in the
+repository points outside it.
+
+- Markdown links [text](target) in README.md, docs/ and bench/: a relative
+  target must be a file or folder of the repository (an #anchor is stripped;
+  http(s) and mailto links are not followed: the machines have no internet).
+- Paths written as `docs/x.md`, `input/...`, `postprocess/...` etc. in the
+  Markdown, in deck comments and in Python/shell/C++ comments must exist too
+  (a file the reader is sent to that is not there is a broken link as well).
+- No tracked file mentions an issue number ("issue 4") or a path outside the
+  repository ("../shared").
+
+Run from anywhere: /usr/bin/python3 tests/docs/check_docs.py
+"""
+import os
+import re
+import subprocess
+import sys
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+LINK = re.compile(r"\[[^\]]*\]\(([^)\s]+)\)")
+# repository paths as a reader meets them in prose and comments
+PATH = re.compile(r"(?<![\w./-])((?:docs|input|postprocess|bench|meshes|scripts|src|tests)"
+                  r"/[\w./-]*\w)")
+OUTSIDE = re.compile(r"\.\./shared|\bissue\s*#?\d+", re.IGNORECASE)
+# a path written with a placeholder (<state>, DIR, *) names a family, not a file
+PLACEHOLDER = re.compile(r"[<>*]|\b[A-Z]{2,}\b")
+# folders that a tool writes when it is run (the text says which): named
+# before they exist
+WRITTEN = {
+    "docs/results/calibration": "postprocess/calibrate_states.py --publish",
+    "input/soils/calibrated": "postprocess/calibrate_states.py --publish",
+    "docs/results/full-scale": "bench/fullscale.sh, then copied by hand",
+}
+
+
+def tracked():
+    out = subprocess.run(["git", "-C", ROOT, "ls-files"], capture_output=True, text=True,
+                         check=True).stdout
+    return [f for f in out.splitlines() if os.path.isfile(os.path.join(ROOT, f))]
+
+
+def text_of(path):
+    try:
+        with open(os.path.join(ROOT, path), encoding="utf-8") as f:
+            return f.read()
+    except UnicodeDecodeError:
+        return None
+
+
+def exists(target):
+    target = target.rstrip(".,;:")
+    return os.path.exists(os.path.join(ROOT, target))
+
+
+def check(files):
+    problems = []
+    for f in files:
+        text = text_of(f)
+        if text is None:
+            continue
+        for n, line in enumerate(text.splitlines(), 1):
+            where = f"{f}:{n}"
+            if f != "tests/docs/check_docs.py" and OUTSIDE.search(line):
+                problems.append(f"{where}: points outside the repository: {line.strip()}")
+            if f.endswith(".md"):
+                for target in LINK.findall(line):
+                    if re.match(r"(https?|mailto):", target):
+                        continue
+                    path = target.split("#")[0]
+                    if not path:
+                        continue
+                    full = os.path.normpath(os.path.join(os.path.dirname(f), path))
+                    if not os.path.exists(os.path.join(ROOT, full)):
+                        problems.append(f"{where}: link to a missing file: {target}")
+            if f.endswith((".md", ".liggghts", ".py", ".sh", ".h", ".cpp", ".txt")):
+                for path in PATH.findall(line):
+                    if PLACEHOLDER.search(path) or "/build" in path:
+                        continue
+                    if any(path == w or path.startswith(w + "/") for w in WRITTEN):
+                        continue
+                    if not exists(path):
+                        problems.append(f"{where}: names a path that does not exist: {path}")
+    return problems
+
+
+def main():
+    problems = check(tracked())
+    for p in problems:
+        print(p)
+    if problems:
+        sys.exit(f"{len(problems)} broken references")
+    print("every link and path resolves; nothing points outside the repository")
+
+
+if __name__ == "__main__":
+    main()
