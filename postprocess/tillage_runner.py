@@ -117,7 +117,8 @@ def merge_parts(folder):
     at a segment boundary is kept once)."""
     rows, header = {}, None
     for path in parts(folder):
-        lines = open(path).read().splitlines()
+        with open(path) as f:
+            lines = f.read().splitlines()
         if not lines:
             continue
         header = lines[0]
