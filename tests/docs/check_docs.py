@@ -4,7 +4,7 @@ repository points outside it.
 - Markdown links [text](target) in README.md, docs/ and bench/: a relative
   target must be a file or folder of the repository (an #anchor is stripped;
   http(s) and mailto links are not followed: the machines have no internet).
-- Paths written as `docs/x.md`, `input/...`, `postprocess/...` etc. in the
+- Paths written out (docs/tillage.md, input/tillage/pull.liggghts, ...) in the
   Markdown, in deck comments and in Python/shell/C++ comments must exist too
   (a file the reader is sent to that is not there is a broken link as well).
 - No tracked file mentions an issue number ("issue 4") or a path outside the
