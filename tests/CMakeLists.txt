@@ -4,6 +4,8 @@ include(GoogleTest)
 add_executable(test_clay_law law/test_clay_law.cpp law/test_clay_parameters.cpp law/test_clay_timestep.cpp)
 target_link_libraries(test_clay_law PRIVATE clay_law GTest::gtest_main)
 target_compile_options(test_clay_law PRIVATE ${CLAY_WARNINGS})
+# the parameter-table test reads docs/contact-model.md
+target_compile_definitions(test_clay_law PRIVATE CLAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(test_clay_law TEST_PREFIX "law." PROPERTIES LABELS unit)
 
 add_executable(test_soil soil/test_soil_regressions.cpp)
@@ -20,7 +22,8 @@ add_test(NAME soil.committed_states_are_current
 # --- tiers 2 and 3: liggghts-clay on tiny decks, compared with the pure law
 set(ENGINE ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/engine/engine_cases.py --exe $<TARGET_FILE:liggghts-clay>
     --replay $<TARGET_FILE:clay-law-replay>)
-foreach(case restitution rolling pull_apart shear wall wall_check_types restart bad_input timestep_limit defaults_only)
+foreach(case restitution rolling pull_apart shear wall wall_check_types restart bad_input timestep_limit defaults_only
+             unstable_contact)
   add_test(NAME engine.${case} COMMAND ${ENGINE} ${case})
 endforeach()
 add_test(NAME engine.pull_apart_2ranks COMMAND ${ENGINE} pull_apart --np 2)
@@ -71,7 +74,8 @@ set_tests_properties(soil.cli soil.committed_states_are_current calibration.stat
                      postprocess.pure_functions
                      calibration.slurm_dry_run tillage.slurm_dry_run docs.links_resolve
                      PROPERTIES LABELS unit)
-foreach(case restitution rolling pull_apart shear wall wall_check_types restart bad_input timestep_limit defaults_only)
+foreach(case restitution rolling pull_apart shear wall wall_check_types restart bad_input timestep_limit defaults_only
+             unstable_contact)
   set_tests_properties(engine.${case} PROPERTIES LABELS engine)
 endforeach()
 set_tests_properties(engine.pull_apart_2ranks engine.ranks_1_vs_2 PROPERTIES LABELS engine)

@@ -80,7 +80,41 @@ struct NormalForce {
   double repulsive = 0.0; // elastic-plastic repulsion F_rep >= 0
   double cohesive = 0.0;  // attraction F_coh >= 0 (eq. 6)
   double damping = 0.0;   // eta_n * approach rate (eq. 1)
+  // true when this evaluation moved the permanent overlap (loading on the
+  // yield line): the stiffness of the contact is then kp - kc (plasticLoadingIsStable)
+  bool plasticLoading = false;
 };
+
+// A contact's life. An engine may keep a pair's stored history while the pair
+// stays near, also after the bodies have parted, so the history carries the
+// step of the last touch: a contact that did not touch on the previous step
+// is a new one (the bodies met for the first time, or parted and met again)
+// and starts as a fresh contact: no plastic or maximum overlap, unbonded,
+// a relaxed shear spring. A bond once lost is not re-made by touching again.
+// The step and the bond state share one stored double: 4 step + state,
+// exact up to 2^51 steps.
+inline double encodeTouch(long long step, double bondState) {
+  return static_cast<double>(4 * step + static_cast<long long>(bondState));
+}
+inline long long touchStep(double code) { return static_cast<long long>(code) >> 2; }
+inline double touchBondState(double code) {
+  return static_cast<double>(static_cast<long long>(code) & 3);
+}
+// The normal history to go on with at step 'step' from the stored one
+// (plasticOverlap, maxOverlap, touch code); fresh is set when the contact is new,
+// and the caller then also relaxes its shear spring (freshShearSpring).
+inline NormalHistory continueOrStart(double plasticOverlap, double maxOverlap, double code,
+                                     long long step, bool &fresh) {
+  NormalHistory h;
+  fresh = touchStep(code) < step - 1;
+  if (!fresh) {
+    h.plasticOverlap = plasticOverlap;
+    h.maxOverlap = maxOverlap;
+    h.bondState = touchBondState(code);
+  }
+  return h;
+}
+inline void freshShearSpring(double spring[3]) { spring[0] = spring[1] = spring[2] = 0.0; }
 
 // Equivalent Young's modulus of two elastic segments of equal length in series, Pa:
 // the E_ab of eq. 2 for two spheres, whose contact spans both (D_eq = R_a + R_b).
@@ -196,10 +230,13 @@ inline NormalForce normalForce(const ContactConstants &k, double delta, double d
   double deltaP = h.plasticOverlap;
   const double deltaMax = delta > h.maxOverlap ? delta : h.maxOverlap;
   double state = h.bondState;
+  bool plastic = false;
   if (delta > k.elasticOverlap) {
     const double yieldForce = k.kn * k.elasticOverlap + k.kp * (delta - k.elasticOverlap);
-    if (k.kn * (delta - deltaP) > yieldForce)
+    if (k.kn * (delta - deltaP) > yieldForce) {
       deltaP = delta - yieldForce / k.kn; // plastic loading moves the permanent overlap
+      plastic = true;
+    }
   }
   if (state == kUnbonded && k.kc > 0.0 && delta > k.breakageOverlap)
     state = kBonded;
@@ -211,6 +248,7 @@ inline NormalForce normalForce(const ContactConstants &k, double delta, double d
   f.cohesive = state == kBonded ? k.kc * deltaMax : 0.0;
   f.damping = k.etaN * deltaDot;
   f.total = f.repulsive - f.cohesive + f.damping;
+  f.plasticLoading = plastic;
   if (updateHistory) {
     h.plasticOverlap = deltaP;
     h.maxOverlap = deltaMax;
@@ -297,6 +335,22 @@ inline bool bondedShearForce(const ContactConstants &k, const NormalForce &f, bo
     h.bondState = kBroken;
   }
   return sliding;
+}
+
+// Loading on the yield line, a bonded contact's force grows as (kp - kc) per
+// unit overlap (eqs. 1 and 6): stable only while kc < kp; at kc >= kp the
+// attraction outgrows the plastic repulsion and the contact collapses into
+// itself. kc/kp depends on the radii: for spheres ra, rb it is
+// 2 s R* D_eq / (lp S rmin^2) = (2 s/(lp S)) max(ra,rb)/min(ra,rb), so a radius
+// ratio multiplies the equal-sphere value (s = cohesionStress, S =
+// stiffnessModulus, lp = plasticStiffnessRatio); for a sphere on a wall it is
+// 2 s/(lp S_wall), whatever the radius.
+inline bool plasticLoadingIsStable(const ContactConstants &k) { return k.kc < k.kp; }
+inline double cohesionToPlasticStiffness(const PairCoefficients &c, double ra, double rb) {
+  if (rb <= 0.0)
+    return 2.0 * c.cohesionStress / (c.wallStiffnessModulus * c.plasticStiffnessRatio);
+  const double ratio = ra > rb ? ra / rb : rb / ra;
+  return 2.0 * c.cohesionStress * ratio / (c.stiffnessModulus * c.plasticStiffnessRatio);
 }
 
 // Overlap at which repulsion and attraction of a bonded contact balance, m.

@@ -118,12 +118,11 @@ inline std::string checkPair(const ClayParameters &p, const std::string &where, 
            " (valid range [0, clayElasticLimit))";
   if (p.cohesion > 0.0) {
     // kc/kp for equal spheres, or for a sphere on a wall: attraction must
-    // grow more slowly than plastic repulsion or loaded contacts collapse.
-    //   spheres: kc = 2 pi (R/2) s, kp = lp S pi R^2/(2R)  ->  2 s/(lp S)
-    //   wall:    kc = 2 pi R s,     kp = lp S_wall pi R    ->  2 s/(lp S_wall)
-    const PairCoefficients c = pairCoefficients(p);
-    const double modulus = wall ? c.wallStiffnessModulus : c.stiffnessModulus;
-    const double ratio = 2.0 * c.cohesionStress / (modulus * p.plasticStiffnessRatio);
+    // grow more slowly than plastic repulsion or loaded contacts collapse
+    // (plasticLoadingIsStable). Unequal spheres raise it by their radius
+    // ratio; the adapter reports the largest the particles can make and stops
+    // a run at a contact loaded plastically past it.
+    const double ratio = cohesionToPlasticStiffness(pairCoefficients(p), 1.0, wall ? 0.0 : 1.0);
     if (!(ratio < 1.0))
       return "model clay: cohesion too strong for " + where + (wall ? " (sphere on wall)" : "") +
              ": the cohesive stiffness of eq. 6 reaches " + formatNumber(ratio) +

@@ -77,11 +77,11 @@ public:
       // the normal history as model clay left it this step: plastic overlap,
       // and the bond state in the low bits of the last-touch code
       double *const normal = &sidata.contact_history[normalOffset_];
-      const long long code = static_cast<long long>(normal[2]);
       clay::NormalHistory h;
       h.plasticOverlap = normal[0];
       h.maxOverlap = normal[1];
-      h.bondState = static_cast<double>(code & 3);
+      h.bondState = clay::touchBondState(normal[2]);
+      const double stateBefore = h.bondState;
       k.kn = sidata.kn;
       k.friction = pc->friction;
       clay::NormalForce f;
@@ -89,8 +89,8 @@ public:
       const double cohesive = strength - pc->friction * f.repulsive;
       f.cohesive = cohesive > 0.0 ? cohesive : 0.0;
       clay::bondedShearForce(k, f, true, h, sidata.en, vt, update->dt, updateHistory, spring, ft);
-      if (h.bondState == clay::kBroken && (code & 3) == clay::kBonded)
-        normal[2] = static_cast<double>((code & ~3LL) | clay::kBroken);
+      if (h.bondState == clay::kBroken && stateBefore == clay::kBonded)
+        normal[2] = clay::encodeTouch(clay::touchStep(normal[2]), clay::kBroken);
     }
 
     // torque from the tangential force at the contact point (as tangential history)

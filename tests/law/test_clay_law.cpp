@@ -428,3 +428,93 @@ TEST(Symmetry, SwappingBodiesGivesEqualAndOpposite) {
   for (int d = 0; d < 3; ++d)
     EXPECT_DOUBLE_EQ(fa[d], -fb[d]);
 }
+
+// --- a contact's life: the touch code, and a contact that parted is new
+TEST(ContactLife, TouchCodeKeepsStepAndBondState) {
+  for (long long step : {0LL, 1LL, 123456789LL, (1LL << 49) + 7}) // exact up to 2^51 steps
+    for (double state : {double(kUnbonded), double(kBonded), double(kBroken)}) {
+      const double code = encodeTouch(step, state);
+      EXPECT_EQ(touchStep(code), step);
+      EXPECT_EQ(touchBondState(code), state);
+    }
+}
+
+TEST(ContactLife, TouchingOnThePreviousStepContinues) {
+  bool fresh = true;
+  const NormalHistory h = continueOrStart(1e-6, 3e-6, encodeTouch(99, kBonded), 100, fresh);
+  EXPECT_FALSE(fresh);
+  EXPECT_EQ(h.plasticOverlap, 1e-6);
+  EXPECT_EQ(h.maxOverlap, 3e-6);
+  EXPECT_EQ(h.bondState, kBonded);
+}
+
+TEST(ContactLife, AContactThatPartedStartsFreshAndUnbonded) {
+  // last touch two steps ago: the bodies parted for a step; a broken bond
+  // and a bonded one alike come back as a new, unbonded contact
+  for (double state : {double(kBonded), double(kBroken)}) {
+    bool fresh = false;
+    const NormalHistory h = continueOrStart(1e-6, 3e-6, encodeTouch(98, state), 100, fresh);
+    EXPECT_TRUE(fresh);
+    EXPECT_EQ(h.plasticOverlap, 0.0);
+    EXPECT_EQ(h.maxOverlap, 0.0);
+    EXPECT_EQ(h.bondState, kUnbonded);
+  }
+  // a pair the engine has just created (history all zero) at step 5 is new too
+  bool fresh = false;
+  continueOrStart(0.0, 0.0, 0.0, 5, fresh);
+  EXPECT_TRUE(fresh);
+  double spring[3] = {1e-6, -2e-6, 3e-6};
+  freshShearSpring(spring);
+  EXPECT_EQ(spring[0], 0.0);
+  EXPECT_EQ(spring[1], 0.0);
+  EXPECT_EQ(spring[2], 0.0);
+}
+
+// --- stability of plastic loading: kc/kp grows with the radius ratio
+TEST(PlasticStability, RatioIsTheEqualSphereValueTimesTheRadiusRatio) {
+  ClayParameters p = soil();
+  p.cohesion = 100e3;
+  p.elasticLimit = 0.003;
+  const PairCoefficients c = pairCoefficients(p);
+  const double equal = cohesionToPlasticStiffness(c, 0.004, 0.004);
+  EXPECT_NEAR(equal, 2 * c.cohesionStress / (c.stiffnessModulus * c.plasticStiffnessRatio), 1e-12);
+  for (double rb : {0.004, 0.006, 0.010}) {
+    const ContactConstants k = contactConstants(c, 0.004, rb, 1e-3);
+    EXPECT_NEAR(cohesionToPlasticStiffness(c, 0.004, rb), k.kc / k.kp, 1e-12 * k.kc / k.kp);
+    EXPECT_NEAR(cohesionToPlasticStiffness(c, rb, 0.004), equal * rb / 0.004, 1e-12);
+  }
+  // on a wall: independent of the radius
+  const ContactConstants w = contactConstants(c, 0.007, 0.0, 1e-3);
+  EXPECT_NEAR(cohesionToPlasticStiffness(c, 0.007, 0.0), w.kc / w.kp, 1e-12);
+}
+
+TEST(PlasticStability, YieldLineLoadingIsFlaggedAndUnstableBeyondKp) {
+  ClayParameters p = soil();
+  p.cohesion = 100e3;
+  p.elasticLimit = 0.003;
+  p.cohesionK3 = 1.0;
+  const PairCoefficients c = pairCoefficients(p);
+  const double r = 0.004;
+  // a sphere on one 2.5 times its radius: find the cohesion that puts it just
+  // past kc = kp while the equal pair stays below
+  ClayParameters q = p;
+  q.cohesion = p.cohesion * 0.5 / cohesionToPlasticStiffness(c, r, r); // equal pair at 0.5
+  const PairCoefficients cq = pairCoefficients(q);
+  const ContactConstants equal = contactConstants(cq, r, r, 1e-3);
+  const ContactConstants unequal = contactConstants(cq, r, 2.5 * r, 1e-3);
+  EXPECT_TRUE(plasticLoadingIsStable(equal));
+  EXPECT_FALSE(plasticLoadingIsStable(unequal)); // 0.5 x 2.5 = 1.25
+  // elastic loading is not flagged; past the elastic limit it is, and the
+  // force then grows as (kp - kc) per unit overlap
+  NormalHistory h;
+  const double de = unequal.elasticOverlap;
+  EXPECT_FALSE(at(unequal, h, 0.5 * de).plasticLoading);
+  const NormalForce f1 = at(unequal, h, 2 * de);
+  const NormalForce f2 = at(unequal, h, 3 * de);
+  EXPECT_TRUE(f1.plasticLoading);
+  EXPECT_TRUE(f2.plasticLoading);
+  EXPECT_NEAR((f2.total - f1.total) / de, unequal.kp - unequal.kc, 1e-6 * unequal.kp);
+  EXPECT_LT(f2.total, f1.total); // more overlap, less force: the collapse
+  // unloading is not plastic loading
+  EXPECT_FALSE(at(unequal, h, 2.5 * de).plasticLoading);
+}

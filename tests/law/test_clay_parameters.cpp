@@ -64,3 +64,66 @@ TEST(Parameters, PairChecks) {
   p.cohesionK3 = 0.01;
   EXPECT_NE(checkPair(p, "types 1-1").find("cohesion too strong"), std::string::npos);
 }
+
+// docs/contact-model.md's parameter table is the one a user reads: every row
+// must agree with kParameterSpecs (name, unit, layout, default or 'required',
+// and a valid range that starts with the spec's), and no spec may be missing.
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <vector>
+
+namespace {
+std::vector<std::string> cells(const std::string &row) {
+  std::vector<std::string> out;
+  std::stringstream ss(row);
+  std::string cell;
+  std::getline(ss, cell, '|'); // before the first bar
+  while (std::getline(ss, cell, '|')) {
+    const auto a = cell.find_first_not_of(' ');
+    const auto b = cell.find_last_not_of(' ');
+    out.push_back(a == std::string::npos ? "" : cell.substr(a, b - a + 1));
+  }
+  return out;
+}
+std::string docRange(std::string text) { // the docs write infinity as ∞
+  for (auto p = text.find("inf"); p != std::string::npos; p = text.find("inf"))
+    text.replace(p, 3, "∞");
+  return text;
+}
+} // namespace
+
+TEST(Parameters, DocsTableAgreesWithTheSpecs) {
+  std::ifstream f(CLAY_SOURCE_DIR "/docs/contact-model.md");
+  ASSERT_TRUE(f) << "cannot read docs/contact-model.md";
+  std::map<std::string, std::vector<std::string>> rows;
+  std::string line;
+  while (std::getline(f, line))
+    if (line.rfind("| `", 0) == 0) {
+      const std::vector<std::string> c = cells(line);
+      if (c.size() >= 6 && c[0].size() > 2 &&
+          (c[3] == "peratomtype" || c[3] == "peratomtypepair" || c[3] == "scalar"))
+        rows[c[0].substr(1, c[0].size() - 2)] = c;
+    }
+  for (const ParameterSpec &s : kParameterSpecs) {
+    SCOPED_TRACE(s.name);
+    auto it = rows.find(s.name);
+    ASSERT_NE(it, rows.end()) << s.name << " has no row in the docs' parameter table";
+    const std::vector<std::string> &c = it->second;
+    EXPECT_EQ(c[2], s.unit);
+    const char *layout = s.layout == Layout::PerType       ? "peratomtype"
+                         : s.layout == Layout::PerTypePair ? "peratomtypepair"
+                                                           : "scalar";
+    EXPECT_EQ(c[3], layout);
+    if (s.required)
+      EXPECT_EQ(c[4], "required");
+    else
+      EXPECT_EQ(c[4].substr(0, formatNumber(s.fallback).size()), formatNumber(s.fallback))
+          << "default in the docs: " << c[4];
+    EXPECT_EQ(c[5].rfind(docRange(rangeText(s)), 0), 0u)
+        << "range in the docs: " << c[5] << ", in the specs: " << docRange(rangeText(s));
+    rows.erase(it);
+  }
+  for (const auto &r : rows)
+    ADD_FAILURE() << "the docs list " << r.first << ", which model clay does not read";
+}
