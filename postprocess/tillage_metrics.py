@@ -93,11 +93,20 @@ def disturbed_section(folder, scale, tool_width, surface, x_window, timing):
             ref_file = f
     q, b = read_particles(ref_file)
     ref = {int(i): q[k] for k, i in enumerate(b["id"])}
-    dsp = np.array([np.linalg.norm(p[k] - ref[int(i)]) if int(i) in ref else 0.0
+    # a particle missing from the reference dump has no displacement to judge:
+    # it is left out of every count below and the number is reported (not
+    # counted as undisturbed)
+    dsp = np.array([np.linalg.norm(p[k] - ref[int(i)]) if int(i) in ref else np.nan
                     for k, i in enumerate(a["id"])])
+    known = np.isfinite(dsp)
+    missing = int((~known).sum())
+    if missing:
+        print(f"tillage_metrics: {missing} particles of {os.path.basename(files[-1])} are not in "
+              f"the reference dump {os.path.basename(ref_file)}; left out of the disturbed area",
+              file=sys.stderr)
     r = a["radius"]
     x0w, x1w = x_window
-    slab = (p[:, 0] >= x0w) & (p[:, 0] <= x1w) & (p[:, 2] <= surface + 0.2 * scale)
+    slab = known & (p[:, 0] >= x0w) & (p[:, 0] <= x1w) & (p[:, 2] <= surface + 0.2 * scale)
     yc = 0.5 * (float(p[:, 1].min()) + float(p[:, 1].max())) if len(p) else 0.0
     far = slab & (np.abs(p[:, 1] - yc) > max(2.5 * tool_width, 0.025 * scale))
     background = float(np.median(dsp[far])) if far.any() else 0.0
@@ -109,7 +118,8 @@ def disturbed_section(folder, scale, tool_width, surface, x_window, timing):
     area = (4.0 / 3.0 * math.pi * r[dist] ** 3).sum() / max((x1w - x0w) * max(solid, 1e-3), 1e-12)
     return area, {"y": p[slab, 1], "z": p[slab, 2], "dsp": dsp[slab], "threshold": threshold,
                   "solid_fraction": solid, "background_m": background,
-                  "reference_dump": os.path.basename(ref_file)}
+                  "reference_dump": os.path.basename(ref_file),
+                  "particles_not_in_reference": missing}
 
 
 def plot_forces(folder, d, name, window):
@@ -172,7 +182,9 @@ def case_metrics(folder, tool, soil, scale, travel):
                                "older input/tillage/pull.liggghts; run it again")
     x0 = pull["pullToolStartX"]  # the tool tip's start, m (the bin's front face - 20 mm x scale)
     start_step = int(pull["pullStartStep"])
-    speed = (x[-1] - x[0]) / (d["time_s"][-1] - d["time_s"][0]) if len(x) > 1 else 2.0 / 60.0
+    if len(x) < 2:
+        raise RuntimeError(f"{folder}/forces.csv has {len(x)} rows: the pull wrote too little to judge")
+    speed = (x[-1] - x[0]) / (d["time_s"][-1] - d["time_s"][0])
     timing = (start_step, x0, speed, pull["pullDt"])
     area, section = disturbed_section(folder, scale, width, surface,
                                       (x0 + window[0], x0 + window[1]), timing)
@@ -194,6 +206,7 @@ def case_metrics(folder, tool, soil, scale, travel):
         "work_J": work, "disturbed_area_m2": area,
         "specific_draft_kPa": mean / area / 1000 if area and area > 0 else float("nan"),
         "disturbed_threshold_m": threshold, "background_displacement_m": background,
+        "particles_not_in_reference_dump": section["particles_not_in_reference"] if section else None,
         "working_depth_m": depth, "working_width_m": width,
         "particles": int(info["binParticles"]) if "binParticles" in info else None, "analytical": analytic,
     }
