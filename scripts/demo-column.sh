@@ -11,8 +11,8 @@ for case in cohesive cohesionless; do
   mkdir -p "$out/$case"
   c=1; [ $case = cohesionless ] && c=0
   echo "== column, $case, $np MPI ranks (about a minute)"
-  (cd "$here/input/demo" && mpirun --allow-run-as-root -np "$np" "$here/build/liggghts-clay" \
-      -in column.liggghts -var cohesive $c -var out "$out/$case" -log "$out/$case/log.lammps" \
+  (cd "$here" && mpirun --allow-run-as-root -np "$np" "$here/build/liggghts-clay" \
+      -in input/demo/column.liggghts -var cohesive $c -var out "$out/$case" -log "$out/$case/log.lammps" \
       | grep -E "^ +[0-9]+ +[0-9]+ |RESULT|settled|ERROR")
 done
 /usr/bin/python3 "$here/postprocess/plot_column.py" "$out/cohesive" "$out/cohesionless" "$out/column.png"

@@ -20,11 +20,11 @@ fails = []
 
 def run(np, cohesive):
     out = tempfile.mkdtemp(prefix="clay-column-")
-    cmd = [EXE, "-in", "column.liggghts", "-var", "cohesive", str(cohesive), "-var", "out", out,
+    cmd = [EXE, "-in", "input/demo/column.liggghts", "-var", "cohesive", str(cohesive), "-var", "out", out,
            "-var", "tstand", "0.06", "-log", "none", "-echo", "none"]
     if np > 1:
         cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(np)] + cmd
-    p = subprocess.run(cmd, cwd=os.path.join(ROOT, "input", "demo"), capture_output=True,
+    p = subprocess.run(cmd, cwd=ROOT, capture_output=True,
                        text=True, errors="replace", env=ENV, timeout=900)
     m = re.search(r"RESULT cohesive \d com_height_before (\S+) com_height_after (\S+) "
                   r"fraction_outside (\S+)", p.stdout)
