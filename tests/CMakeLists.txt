@@ -23,7 +23,7 @@ add_test(NAME soil.committed_states_are_current
 set(ENGINE ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/engine/engine_cases.py --exe $<TARGET_FILE:liggghts-clay>
     --replay $<TARGET_FILE:clay-law-replay>)
 foreach(case restitution rolling pull_apart shear wall wall_check_types restart bad_input timestep_limit defaults_only
-             unstable_contact)
+             unequal_spheres)
   add_test(NAME engine.${case} COMMAND ${ENGINE} ${case})
 endforeach()
 add_test(NAME engine.pull_apart_2ranks COMMAND ${ENGINE} pull_apart --np 2)
@@ -75,7 +75,7 @@ set_tests_properties(soil.cli soil.committed_states_are_current calibration.stat
                      calibration.slurm_dry_run tillage.slurm_dry_run docs.links_resolve
                      PROPERTIES LABELS unit)
 foreach(case restitution rolling pull_apart shear wall wall_check_types restart bad_input timestep_limit defaults_only
-             unstable_contact)
+             unequal_spheres)
   set_tests_properties(engine.${case} PROPERTIES LABELS engine)
 endforeach()
 set_tests_properties(engine.pull_apart_2ranks engine.ranks_1_vs_2 PROPERTIES LABELS engine)

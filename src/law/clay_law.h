@@ -157,32 +157,38 @@ inline PairCoefficients pairCoefficients(const ClayParameters &p) {
 // Contact constants for spheres of radii ra, rb (m), or a sphere of radius ra
 // on a flat wall when rb <= 0, with effective mass meff (kg).
 //   Sphere-sphere: D_eq = ra + rb, A_int = pi min(ra,rb)^2, R* = ra rb/(ra+rb),
-//                  kn = E_ab H A_int/D_eq (eq. 2, H its bracket).
+//                  kn = E_ab H A_int/D_eq (eq. 2, H its bracket),
+//                  kc = 2 s A_int/D_eq (eq. 6, s = cohesionStress).
 //   Sphere-wall:   D_eq = ra,      A_int = pi ra^2,         R* = ra,
 //                  kn = H A_int/(ra/E_a + ra/E_b) = E_a E_b/(E_a+E_b) H pi ra:
 //                  the sphere's segment in series with the wall's; a rigid
-//                  wall gives the sphere's own E_a H pi ra (not 2 E_a H pi ra).
+//                  wall gives the sphere's own E_a H pi ra (not 2 E_a H pi ra);
+//                  kc = 2 s A_int/D_eq = 2 pi ra s.
 // Called once per contact and step (the hot path): one division, one sqrt.
 inline ContactConstants contactConstants(const PairCoefficients &c, double ra, double rb,
                                          double meff) {
   ContactConstants k;
-  double dEq, rStar;
+  // Eq. 6 made dimensionally consistent: F_coh = c (tan phi)^k4/k3 * A_c(delta),
+  // A_c = 2 A_int delta/D_eq: the bond acts on eq. 2's interaction area at the
+  // contact strain delta/D_eq. For equal spheres and on a wall this is the
+  // geometric contact area 2 pi R* delta of the overlapping spheres; for
+  // unequal ones it keeps kc/kn, and so the stability of plastic loading
+  // (kc < kp), independent of the radius ratio (docs/contact-model.md, eq. 6).
+  double dEq;
   if (rb <= 0.0) {
     dEq = ra;
-    rStar = ra;
     k.kn = c.wallStiffnessModulus * kPi * ra; // pi ra^2 / ra, N/m
+    k.kc = 2.0 * kPi * ra * c.cohesionStress;  // 2 (pi ra^2) s / ra, N/m
   } else {
     dEq = ra + rb;
     const double inv = 1.0 / dEq;
     const double rMin = ra < rb ? ra : rb;
-    rStar = ra * rb * inv;
-    k.kn = c.stiffnessModulus * kPi * rMin * rMin * inv; // eq. 2, N/m
+    const double areaPerLength = kPi * rMin * rMin * inv; // A_int/D_eq, m
+    k.kn = c.stiffnessModulus * areaPerLength;             // eq. 2, N/m
+    k.kc = 2.0 * c.cohesionStress * areaPerLength;         // eq. 6, N/m
   }
   k.ks = c.shearRatio * k.kn; // eq. 4, N/m
   k.kp = c.plasticStiffnessRatio * k.kn;
-  // Eq. 6 made dimensionally consistent: F_coh = c (tan phi)^k4/k3 * A_c(delta),
-  // A_c = 2 pi R* delta the geometric contact area of the overlapping spheres.
-  k.kc = 2.0 * kPi * rStar * c.cohesionStress;
   // Eq. 5 made dimensionally consistent: eta = 2 beta sqrt(m_eff k).
   k.etaN = 2.0 * c.dampingRatio * std::sqrt(meff * k.kn);
   k.etaS = k.etaN * c.sqrtShearRatio;
@@ -340,17 +346,14 @@ inline bool bondedShearForce(const ContactConstants &k, const NormalForce &f, bo
 // Loading on the yield line, a bonded contact's force grows as (kp - kc) per
 // unit overlap (eqs. 1 and 6): stable only while kc < kp; at kc >= kp the
 // attraction outgrows the plastic repulsion and the contact collapses into
-// itself. kc/kp depends on the radii: for spheres ra, rb it is
-// 2 s R* D_eq / (lp S rmin^2) = (2 s/(lp S)) max(ra,rb)/min(ra,rb), so a radius
-// ratio multiplies the equal-sphere value (s = cohesionStress, S =
-// stiffnessModulus, lp = plasticStiffnessRatio); for a sphere on a wall it is
-// 2 s/(lp S_wall), whatever the radius.
+// itself. With A_c = 2 A_int delta/D_eq, kc/kp = 2 s/(lp S) for every pair of
+// spheres whatever their radii (s = cohesionStress, S = stiffnessModulus,
+// lp = plasticStiffnessRatio), 2 s/(lp S_wall) on a wall: the parameter check
+// of the pair (checkPair) covers every contact it can make.
 inline bool plasticLoadingIsStable(const ContactConstants &k) { return k.kc < k.kp; }
-inline double cohesionToPlasticStiffness(const PairCoefficients &c, double ra, double rb) {
-  if (rb <= 0.0)
-    return 2.0 * c.cohesionStress / (c.wallStiffnessModulus * c.plasticStiffnessRatio);
-  const double ratio = ra > rb ? ra / rb : rb / ra;
-  return 2.0 * c.cohesionStress * ratio / (c.stiffnessModulus * c.plasticStiffnessRatio);
+inline double cohesionToPlasticStiffness(const PairCoefficients &c, bool wall) {
+  return 2.0 * c.cohesionStress /
+         ((wall ? c.wallStiffnessModulus : c.stiffnessModulus) * c.plasticStiffnessRatio);
 }
 
 // Overlap at which repulsion and attraction of a bonded contact balance, m.

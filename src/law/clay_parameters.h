@@ -117,12 +117,10 @@ inline std::string checkPair(const ClayParameters &p, const std::string &where, 
            " must be smaller than clayElasticLimit = " + formatNumber(p.elasticLimit) +
            " (valid range [0, clayElasticLimit))";
   if (p.cohesion > 0.0) {
-    // kc/kp for equal spheres, or for a sphere on a wall: attraction must
-    // grow more slowly than plastic repulsion or loaded contacts collapse
-    // (plasticLoadingIsStable). Unequal spheres raise it by their radius
-    // ratio; the adapter reports the largest the particles can make and stops
-    // a run at a contact loaded plastically past it.
-    const double ratio = cohesionToPlasticStiffness(pairCoefficients(p), 1.0, wall ? 0.0 : 1.0);
+    // kc/kp of every sphere pair (whatever the radii) or of a sphere on a
+    // wall: attraction must grow more slowly than plastic repulsion or
+    // contacts loaded past their elastic limit collapse (plasticLoadingIsStable)
+    const double ratio = cohesionToPlasticStiffness(pairCoefficients(p), wall);
     if (!(ratio < 1.0))
       return "model clay: cohesion too strong for " + where + (wall ? " (sphere on wall)" : "") +
              ": the cohesive stiffness of eq. 6 reaches " + formatNumber(ratio) +

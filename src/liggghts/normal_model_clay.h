@@ -26,8 +26,6 @@ NORMAL_MODEL(CLAY, clay, 20)
 #include "clay_property_table.h"
 #include "clay_timestep.h"
 
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <mpi.h>
 #include <vector>
@@ -112,8 +110,12 @@ public:
     const long long step = update->ntimestep;
     bool fresh = false;
     clay::NormalHistory h = clay::continueOrStart(hist[0], hist[1], hist[2], step, fresh);
-    if (fresh && shearOffset_ >= 0)
-      clay::freshShearSpring(&sidata.contact_history[shearOffset_]);
+    if (fresh) { // stored as the law started it, also when this pass updates no history
+      hist[0] = h.plasticOverlap;
+      hist[1] = h.maxOverlap;
+      if (shearOffset_ >= 0)
+        clay::freshShearSpring(&sidata.contact_history[shearOffset_]);
+    }
     const bool updateHistory = sidata.computeflag && sidata.shearupdate;
     // LIGGGHTS' vn < 0 when approaching; the law's deltaDot > 0 when approaching
     const clay::NormalForce f = clay::normalForce(k, sidata.deltan, -sidata.vn, h, updateHistory);
@@ -122,8 +124,6 @@ public:
       hist[1] = h.maxOverlap;
     }
     hist[2] = clay::encodeTouch(step, h.bondState);
-    if (f.plasticLoading && !clay::plasticLoadingIsStable(k))
-      unstableContact(sidata, k);
     // The Mohr-Coulomb shear strength goes to 'tangential clay' in sidata.Ft,
     // a field of LIGGGHTS' contact data that no stock model reads; keeping
     // it out of the history saves memory traffic per contact (bench/).
@@ -177,98 +177,18 @@ public:
   void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
 
 protected:
-  // A bonded contact loaded on its yield line with kc >= kp collapses into
-  // itself (clay::plasticLoadingIsStable): the run's physics is wrong from
-  // here on, so it stops, naming the contact and what to change.
-  void unstableContact(const SurfacesIntersectData &sidata, const clay::ContactConstants &k) {
-    char msg[768];
-    std::snprintf(msg, sizeof msg,
-                  "model clay: unstable contact at step " BIGINT_FORMAT " (%s types %d-%d, radii "
-                  "%g and %g m): loaded plastically with the cohesive stiffness kc = %g N/m of "
-                  "eq. 6 at %.3g times the plastic stiffness kp = %g N/m, so the attraction "
-                  "outgrows the repulsion and the contact collapses. kc/kp is the equal-sphere "
-                  "value times the radius ratio (docs/contact-model.md, stability of plastic "
-                  "loading): lower clayCohesion or coefficientFriction^clayCohesionK4/"
-                  "clayCohesionK3, raise youngsModulus or clayPlasticStiffnessRatio, or narrow "
-                  "the radius ratio of the spheres that touch",
-                  update->ntimestep, sidata.is_wall ? "sphere-wall" : "sphere-sphere", sidata.itype,
-                  sidata.jtype, sidata.radi, sidata.is_wall ? 0.0 : sidata.radj, k.kc, k.kc / k.kp,
-                  k.kp);
-    // error->one would print to a buffered screen and abort, losing the
-    // message when the output goes to a pipe or file: write and flush it to
-    // the screen and the log first (with what was buffered before it)
-    for (FILE *out : {screen, logfile})
-      if (out) {
-        std::fprintf(out, "ERROR on proc %d: %s\n", comm->me, msg);
-        std::fflush(out);
-      }
-    MPI_Abort(world, 1);
-  }
-
-  // The largest kc/kp that spheres of the deck's radii can make, per type
-  // pair (radius extremes of each type; the pairs that actually touch may be
-  // fewer): reported, since a contact loaded plastically above 1 stops the run.
-  void reportCohesionRatio(const std::vector<double> &rmin, const std::vector<double> &rmax) {
-    const int n = table_.ntypes();
-    double worst = 0.0, ra = 0.0, rb = 0.0;
-    int ta = 0, tb = 0;
-    for (int i = 1; i <= n; ++i)
-      for (int j = i; j <= n; ++j) {
-        if (!(rmax[i] > 0.0) || !(rmax[j] > 0.0) || !(table_.pair(i, j).cohesionStress > 0.0))
-          continue;
-        // the most unequal pair of a sphere of type i and one of type j
-        const double a1 = rmax[i], b1 = rmin[j], a2 = rmin[i], b2 = rmax[j];
-        const bool first = a1 / b1 >= b2 / a2;
-        const double x = first ? a1 : a2, y = first ? b1 : b2;
-        const double r = clay::cohesionToPlasticStiffness(table_.pair(i, j), x, y);
-        if (r > worst) {
-          worst = r;
-          ra = x;
-          rb = y;
-          ta = i;
-          tb = j;
-        }
-      }
-    if (worst == reportedRatio_ || comm->me != 0)
-      return;
-    reportedRatio_ = worst;
-    if (worst <= 0.0)
-      return;
-    char msg[512];
-    std::snprintf(msg, sizeof msg,
-                  "model clay: largest cohesive/plastic stiffness kc/kp of the particles %.3g "
-                  "(types %d-%d, radii %g and %g m)%s",
-                  worst, ta, tb, ra, rb,
-                  worst < 1.0 ? ""
-                              : "; contacts this unequal are unstable when loaded plastically "
-                                "and stop the run if they are (docs/contact-model.md)");
-    error->message(FLERR, msg);
-  }
-
   void checkTimeStep() {
     const int n = table_.ntypes();
-    // per type: the largest radius/mass (the stiffest contact), the largest
-    // radius and minus the smallest (one max-reduction for all three)
-    std::vector<double> local(3 * (n + 1), -HUGE_VAL), global(3 * (n + 1), 0.0);
+    std::vector<double> local(n + 1, 0.0), radiusPerMass(n + 1, 0.0);
     const double *radius = atom->radius;
     const double *rmass = atom->rmass;
     const int *type = atom->type;
     for (int i = 0; i < atom->nlocal; ++i) {
-      const int t = type[i];
-      const double m = rmass ? rmass[i] : atom->mass[t];
-      if (m > 0.0 && radius[i] / m > local[t])
-        local[t] = radius[i] / m;
-      local[n + 1 + t] = std::max(local[n + 1 + t], radius[i]);
-      local[2 * (n + 1) + t] = std::max(local[2 * (n + 1) + t], -radius[i]);
+      const double m = rmass ? rmass[i] : atom->mass[type[i]];
+      if (m > 0.0 && radius[i] / m > local[type[i]])
+        local[type[i]] = radius[i] / m;
     }
-    MPI_Allreduce(local.data(), global.data(), 3 * (n + 1), MPI_DOUBLE, MPI_MAX, world);
-    std::vector<double> radiusPerMass(n + 1, 0.0), rmax(n + 1, 0.0), rmin(n + 1, 0.0);
-    for (int t = 0; t <= n; ++t) {
-      radiusPerMass[t] = std::max(global[t], 0.0);
-      rmax[t] = std::max(global[n + 1 + t], 0.0);
-      rmin[t] = rmax[t] > 0.0 ? -global[2 * (n + 1) + t] : 0.0;
-    }
-    reportCohesionRatio(rmin, rmax);
+    MPI_Allreduce(local.data(), radiusPerMass.data(), n + 1, MPI_DOUBLE, MPI_MAX, world);
     const clay::StiffestContact s = clay::stiffestContact(table_.all(), radiusPerMass, n);
     if (!(s.omega2 > 0.0))
       return;
@@ -307,7 +227,6 @@ protected:
   LAMMPS_NS::bigint checkedAtoms_ = -1;
   double checkedDt_ = -1.0;
   double reportedDt_ = -1.0;
-  double reportedRatio_ = -1.0;
 };
 
 } // namespace ContactModels

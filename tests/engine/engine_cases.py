@@ -365,36 +365,35 @@ def case_defaults_only(args, tmp):
     check(p.returncode == 0 and "RESULT" in p.stdout, "a deck with only the six required parameters runs")
 
 
-def case_unstable_contact(args, tmp):
-    """kc/kp grows with the radius ratio of the spheres: the pull-apart pair
-    (c = 1e4 Pa, k3 = 0.01: kc/kp = 0.4 for equal spheres) loaded past its
-    elastic limit runs at radii 4 and 6 mm (0.4 x 1.5 = 0.6) and stops, naming
-    the contact, at 2 and 8 mm (0.4 x 4 = 1.6); the start of each run reports
-    the largest ratio the particles can make."""
+def case_unequal_spheres(args, tmp):
+    """The pull-apart cycle (load past the elastic limit, unload, pull apart,
+    re-contact) on spheres of radii 2 and 8 mm: the engine's force follows the
+    law, and the bond's kc/kp is that of equal spheres (0.4 here), so the
+    plastic loading of a contact four times as unequal is as stable."""
     base = open(os.path.join(DECKS, "pull_apart.liggghts")).read()
-    for ra, rb, ok in ((0.004, 0.006, True), (0.002, 0.008, False)):
-        work = tempfile.mkdtemp(dir=tmp)
-        for f in os.listdir(DECKS):
-            shutil.copy(os.path.join(DECKS, f), work)
-        deck = (base.replace("create_atoms 1 single -0.005 0 0", f"create_atoms 1 single {-ra!r} 0 0")
-                .replace("create_atoms 1 single 0.005 0 0", f"create_atoms 1 single {rb!r} 0 0")
-                .replace("set atom 1 diameter 0.01", f"set atom 1 diameter {2 * ra!r}")
-                .replace("set atom 2 diameter 0.01", f"set atom 2 diameter {2 * rb!r}")
-                .replace("run ${steps}", "run 6000"))
-        open(os.path.join(work, "unequal.liggghts"), "w").write(deck)
-        code, out = run_deck(args, work, "unequal.liggghts", {"c": 1e4, "epsE": 0.001, "k3": 0.01},
-                             expect_fail=not ok)
-        ratio = 0.4 * max(ra, rb) / min(ra, rb)
-        rep = [l for l in out.splitlines() if "largest cohesive/plastic stiffness" in l]
-        check(rep and f"{ratio:.3g} " in rep[0], f"radii {ra} and {rb} m: the start reports kc/kp = "
-              f"{ratio:.3g}: {rep[0] if rep else out[-300:]!r}")
-        if ok:
-            check(code == 0, f"radii {ra} and {rb} m (kc/kp {ratio:.2g}) load plastically and run")
-        else:
-            err = [l for l in out.splitlines() if "ERROR" in l]
-            check(code != 0 and err and "unstable contact" in err[0] and "types 1-1" in err[0],
-                  f"radii {ra} and {rb} m (kc/kp {ratio:.2g}) stop at the first plastic loading: "
-                  f"{err[0][:160] if err else out[-300:]!r}")
+    ra, rb = 0.002, 0.008
+    deck = (base.replace("create_atoms 1 single -0.005 0 0", f"create_atoms 1 single {-ra!r} 0 0")
+            .replace("create_atoms 1 single 0.005 0 0", f"create_atoms 1 single {rb!r} 0 0")
+            .replace("set atom 1 diameter 0.01", f"set atom 1 diameter {2 * ra!r}")
+            .replace("set atom 2 diameter 0.01", f"set atom 2 diameter {2 * rb!r}"))
+    open(os.path.join(tmp, "unequal.liggghts"), "w").write(deck)
+    v = {"c": 1e4, "epsE": 0.001, "k3": 0.01, "epsB": 0.0005, "amp": -4e-5}
+    for f in os.listdir(DECKS):
+        shutil.copy(os.path.join(DECKS, f), tmp)
+    open(os.path.join(tmp, "unequal.liggghts"), "w").write(deck)
+    cmd = [args.exe, "-in", "unequal.liggghts", "-echo", "none", "-log", "log.lammps"]
+    for k, val in v.items():
+        cmd += ["-var", k, str(val)]
+    p = subprocess.run(cmd, cwd=tmp, capture_output=True, text=True, errors="replace", env=ENV, timeout=600)
+    check(p.returncode == 0, "radii 2 and 8 mm, loaded past the elastic limit: the run completes")
+    rows = read_pull(os.path.join(tmp, "pull.txt"))  # overlap from D_eq = 10 mm
+    m1, m2 = sphere_mass(2 * ra), sphere_mass(2 * rb)
+    params = dict(pull_params(1e4, 0.001, 0.01, 0.0005), **{"--ra": ra, "--rb": rb,
+                                                           "--meff": m1 * m2 / (m1 + m2)})
+    law = compare_with_law(args, rows, params, "radii 2 and 8 mm")
+    check(1 in [s for *_, s in law], "the unequal pair bonds")
+    dmax = max(d for d, _, _ in rows)
+    check(dmax > 0.001 * 0.01, f"it was loaded past its elastic limit (max overlap {dmax:.2e} m)")
 
 
 CASES = {name[5:]: fn for name, fn in globals().items() if name.startswith("case_")}

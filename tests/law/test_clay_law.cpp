@@ -1,5 +1,6 @@
 // Tier 1: the pure clay law against analytic values (docs/contact-model.md).
 #include "clay_law.h"
+#include "clay_parameters.h"
 
 #include <gtest/gtest.h>
 
@@ -215,9 +216,17 @@ protected:
 };
 
 TEST_F(Cohesive, Eq6ConsistentForm) {
-  // F_coh = c (tan phi)^k4 / k3 * 2 pi R* delta; R* = 2.5 mm
+  // F_coh = c (tan phi)^k4 / k3 * A_c, A_c = 2 A_int delta/D_eq: for equal
+  // spheres the contact area 2 pi R* delta; R* = 2.5 mm
   const double kc = 100e3 * 0.5 / 0.01 * 2 * M_PI * 0.0025;
   EXPECT_NEAR(k.kc, kc, 1e-9 * kc);
+  // unequal spheres 2 and 8 mm: A_int/D_eq = pi (2 mm)^2 / 10 mm
+  const ContactConstants u = contactConstants(pairCoefficients(p), 0.002, 0.008, 1e-3);
+  const double kcu = 100e3 * 0.5 / 0.01 * 2 * M_PI * 0.002 * 0.002 / 0.010;
+  EXPECT_NEAR(u.kc, kcu, 1e-9 * kcu);
+  // on a wall: A_int/D_eq = pi ra
+  const ContactConstants w = contactConstants(pairCoefficients(p), 0.005, 0.0, 1e-3);
+  EXPECT_NEAR(w.kc, 100e3 * 0.5 / 0.01 * 2 * M_PI * 0.005, 1e-6);
   NormalHistory h;
   const NormalForce f = at(k, h, 5e-6);
   EXPECT_NEAR(f.cohesive, kc * 5e-6, 1e-12);
@@ -470,22 +479,23 @@ TEST(ContactLife, AContactThatPartedStartsFreshAndUnbonded) {
   EXPECT_EQ(spring[2], 0.0);
 }
 
-// --- stability of plastic loading: kc/kp grows with the radius ratio
-TEST(PlasticStability, RatioIsTheEqualSphereValueTimesTheRadiusRatio) {
+// --- stability of plastic loading: kc/kp is the same for every pair of spheres
+TEST(PlasticStability, RatioDoesNotDependOnTheRadii) {
   ClayParameters p = soil();
   p.cohesion = 100e3;
   p.elasticLimit = 0.003;
   const PairCoefficients c = pairCoefficients(p);
-  const double equal = cohesionToPlasticStiffness(c, 0.004, 0.004);
-  EXPECT_NEAR(equal, 2 * c.cohesionStress / (c.stiffnessModulus * c.plasticStiffnessRatio), 1e-12);
-  for (double rb : {0.004, 0.006, 0.010}) {
+  const double ratio = cohesionToPlasticStiffness(c, false);
+  EXPECT_NEAR(ratio, 2 * c.cohesionStress / (c.stiffnessModulus * c.plasticStiffnessRatio), 1e-12);
+  for (double rb : {0.004, 0.006, 0.010, 0.040}) {
     const ContactConstants k = contactConstants(c, 0.004, rb, 1e-3);
-    EXPECT_NEAR(cohesionToPlasticStiffness(c, 0.004, rb), k.kc / k.kp, 1e-12 * k.kc / k.kp);
-    EXPECT_NEAR(cohesionToPlasticStiffness(c, rb, 0.004), equal * rb / 0.004, 1e-12);
+    EXPECT_NEAR(k.kc / k.kp, ratio, 1e-12 * ratio) << "rb = " << rb;
   }
-  // on a wall: independent of the radius
-  const ContactConstants w = contactConstants(c, 0.007, 0.0, 1e-3);
-  EXPECT_NEAR(cohesionToPlasticStiffness(c, 0.007, 0.0), w.kc / w.kp, 1e-12);
+  // on a wall: 2 s/(lp S_wall), whatever the radius
+  for (double ra : {0.002, 0.007}) {
+    const ContactConstants w = contactConstants(c, ra, 0.0, 1e-3);
+    EXPECT_NEAR(w.kc / w.kp, cohesionToPlasticStiffness(c, true), 1e-12);
+  }
 }
 
 TEST(PlasticStability, YieldLineLoadingIsFlaggedAndUnstableBeyondKp) {
@@ -493,28 +503,27 @@ TEST(PlasticStability, YieldLineLoadingIsFlaggedAndUnstableBeyondKp) {
   p.cohesion = 100e3;
   p.elasticLimit = 0.003;
   p.cohesionK3 = 1.0;
-  const PairCoefficients c = pairCoefficients(p);
   const double r = 0.004;
-  // a sphere on one 2.5 times its radius: find the cohesion that puts it just
-  // past kc = kp while the equal pair stays below
+  // a cohesion that puts kc at 1.25 kp (the parameter check refuses such a
+  // pair; the law itself shows why)
   ClayParameters q = p;
-  q.cohesion = p.cohesion * 0.5 / cohesionToPlasticStiffness(c, r, r); // equal pair at 0.5
-  const PairCoefficients cq = pairCoefficients(q);
-  const ContactConstants equal = contactConstants(cq, r, r, 1e-3);
-  const ContactConstants unequal = contactConstants(cq, r, 2.5 * r, 1e-3);
-  EXPECT_TRUE(plasticLoadingIsStable(equal));
-  EXPECT_FALSE(plasticLoadingIsStable(unequal)); // 0.5 x 2.5 = 1.25
+  q.cohesion = p.cohesion * 1.25 / cohesionToPlasticStiffness(pairCoefficients(p), false);
+  const ContactConstants stable = contactConstants(pairCoefficients(p), r, 2.5 * r, 1e-3);
+  const ContactConstants unstable = contactConstants(pairCoefficients(q), r, 2.5 * r, 1e-3);
+  EXPECT_TRUE(plasticLoadingIsStable(stable));
+  EXPECT_FALSE(plasticLoadingIsStable(unstable));
+  EXPECT_NE(checkPair(q, "types 1-1"), "");
   // elastic loading is not flagged; past the elastic limit it is, and the
   // force then grows as (kp - kc) per unit overlap
   NormalHistory h;
-  const double de = unequal.elasticOverlap;
-  EXPECT_FALSE(at(unequal, h, 0.5 * de).plasticLoading);
-  const NormalForce f1 = at(unequal, h, 2 * de);
-  const NormalForce f2 = at(unequal, h, 3 * de);
+  const double de = unstable.elasticOverlap;
+  EXPECT_FALSE(at(unstable, h, 0.5 * de).plasticLoading);
+  const NormalForce f1 = at(unstable, h, 2 * de);
+  const NormalForce f2 = at(unstable, h, 3 * de);
   EXPECT_TRUE(f1.plasticLoading);
   EXPECT_TRUE(f2.plasticLoading);
-  EXPECT_NEAR((f2.total - f1.total) / de, unequal.kp - unequal.kc, 1e-6 * unequal.kp);
+  EXPECT_NEAR((f2.total - f1.total) / de, unstable.kp - unstable.kc, 1e-6 * unstable.kp);
   EXPECT_LT(f2.total, f1.total); // more overlap, less force: the collapse
   // unloading is not plastic loading
-  EXPECT_FALSE(at(unequal, h, 2.5 * de).plasticLoading);
+  EXPECT_FALSE(at(unstable, h, 2.5 * de).plasticLoading);
 }
