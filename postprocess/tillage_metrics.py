@@ -70,7 +70,7 @@ def tool_tip_x(step, start_step, x0, speed, dt):
     return x0 + speed * dt * (step - start_step)
 
 
-def disturbed_section(folder, scale, tool_width, surface, x_window, timing):
+def disturbed_section(folder, scale, tool_width, surface, x_window, timing, depth):
     """Disturbed cross-section (m^2): the particles of the steady window's slab
     that the tool moved, their volume over the slab length and the bed's solid
     fraction; plus the points for the picture.
@@ -110,6 +110,14 @@ def disturbed_section(folder, scale, tool_width, surface, x_window, timing):
     yc = 0.5 * (float(p[:, 1].min()) + float(p[:, 1].max())) if len(p) else 0.0
     far = slab & (np.abs(p[:, 1] - yc) > max(2.5 * tool_width, 0.025 * scale))
     background = float(np.median(dsp[far])) if far.any() else 0.0
+    # the soil the tool went through: particles of the slab that were, in the
+    # reference dump, within the tool's half width and a top-layer diameter of
+    # its centre line and within its working depth; their median displacement,
+    # to set beside the far field's
+    start = np.array([ref.get(int(i), (np.nan, np.nan, np.nan)) for i in a["id"]])
+    path = slab & (np.abs(start[:, 1] - yc) <= 0.5 * tool_width + TOP_DIAMETER) & \
+        (start[:, 2] >= surface - depth)
+    in_path = float(np.median(dsp[path])) if path.any() else float("nan")
     threshold = max(DISTURBED_FRACTION * TOP_DIAMETER, 3.0 * background)
     dist = slab & (dsp > threshold)
     below = slab & (p[:, 2] <= surface)
@@ -119,7 +127,7 @@ def disturbed_section(folder, scale, tool_width, surface, x_window, timing):
     return area, {"y": p[slab, 1], "z": p[slab, 2], "dsp": dsp[slab], "threshold": threshold,
                   "solid_fraction": solid, "background_m": background,
                   "reference_dump": os.path.basename(ref_file),
-                  "particles_not_in_reference": missing}
+                  "particles_not_in_reference": missing, "path_displacement_m": in_path}
 
 
 def plot_forces(folder, d, name, window):
@@ -187,7 +195,7 @@ def case_metrics(folder, tool, soil, scale, travel):
     speed = (x[-1] - x[0]) / (d["time_s"][-1] - d["time_s"][0])
     timing = (start_step, x0, speed, pull["pullDt"])
     area, section = disturbed_section(folder, scale, width, surface,
-                                      (x0 + window[0], x0 + window[1]), timing)
+                                      (x0 + window[0], x0 + window[1]), timing, depth)
     threshold = section["threshold"] if section else float("nan")
     background = section["background_m"] if section else float("nan")
     mean = float(draft[w].mean()) if w.any() else float("nan")
@@ -207,6 +215,8 @@ def case_metrics(folder, tool, soil, scale, travel):
         "specific_draft_kPa": mean / area / 1000 if area and area > 0 else float("nan"),
         "disturbed_threshold_m": threshold, "background_displacement_m": background,
         "particles_not_in_reference_dump": section["particles_not_in_reference"] if section else None,
+        # median displacement of the slab's particles in the tool's path, m
+        "path_displacement_m": section["path_displacement_m"] if section else float("nan"),
         "working_depth_m": depth, "working_width_m": width,
         "particles": int(info["binParticles"]) if "binParticles" in info else None, "analytical": analytic,
     }

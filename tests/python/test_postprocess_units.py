@@ -15,6 +15,7 @@ sys.path.insert(0, os.path.join(HERE, "..", "..", "postprocess"))
 import calibrate  # noqa: E402
 import draft_models  # noqa: E402
 import shear_data  # noqa: E402
+import tillage_metrics  # noqa: E402
 import tillage_runner  # noqa: E402
 import ucs_data  # noqa: E402
 
@@ -139,6 +140,43 @@ class SegmentMerge(unittest.TestCase):
                 lines = f.read().splitlines()
         self.assertEqual(lines[0], header)
         self.assertEqual([int(x.split(",")[0]) for x in lines[1:]], [0, 100, 200, 300])
+
+
+def write_dump(path, points, radius):
+    """A legacy-VTK particle dump as LIGGGHTS' custom/vtk writes it (points, id, radius)."""
+    n = len(points)
+    with open(path, "w") as f:
+        f.write("# vtk DataFile Version 2.0\nsynthetic\nASCII\nDATASET POLYDATA\n")
+        f.write(f"POINTS {n} float\n" + "".join(f"{x} {y} {z}\n" for x, y, z in points))
+        f.write(f"VERTICES {n} {2 * n}\n" + "".join(f"1 {i}\n" for i in range(n)))
+        f.write(f"POINT_DATA {n}\nSCALARS id float 1\nLOOKUP_TABLE default\n")
+        f.write("".join(f"{i + 1}\n" for i in range(n)))
+        f.write("SCALARS radius float 1\nLOOKUP_TABLE default\n" + f"{radius}\n" * n)
+
+
+class DisturbedSection(unittest.TestCase):
+    """A regular bed 0.1 x 0.2 x 0.1 m of 5 mm spheres: a 20 mm wide, 50 mm deep
+    furrow under the tool's path moved 30 mm, the rest 1 mm. The disturbed
+    cross-section is then 20 x 50 mm = 10 cm^2, the background 1 mm."""
+
+    def test_a_known_furrow(self):
+        r = 0.0025
+        pts = [(0.0125 + 0.025 * i, -0.0975 + 0.005 * j, 0.0025 + 0.005 * k)
+               for i in range(4) for j in range(40) for k in range(20)]
+        # the furrow moved 30 mm down (so that it stays in the slab and below the
+        # surface, where the solid fraction is counted), the rest 1 mm along x
+        moved = [(x, y, z - 0.03) if abs(y) < 0.01 and z > 0.05 else (x + 0.001, y, z)
+                 for x, y, z in pts]
+        with tempfile.TemporaryDirectory() as d:
+            write_dump(os.path.join(d, "particles_0.vtk"), pts, r)
+            write_dump(os.path.join(d, "particles_100.vtk"), moved, r)
+            # timing: the tool's tip is at -1 + step m, so only step 0 is before the slab
+            area, sec = tillage_metrics.disturbed_section(d, 1.0, 0.02, 0.1, (0.0, 0.1), (0, -1.0, 1.0, 1.0), 0.05)
+        self.assertAlmostEqual(sec["background_m"], 0.001, places=6)
+        self.assertAlmostEqual(sec["threshold"], 0.5 * tillage_metrics.TOP_DIAMETER, places=9)
+        self.assertAlmostEqual(area, 0.02 * 0.05, delta=1e-6)
+        self.assertEqual(sec["particles_not_in_reference"], 0)
+        self.assertGreater(sec["path_displacement_m"], 10 * sec["background_m"])
 
 
 if __name__ == "__main__":
