@@ -43,8 +43,8 @@ def tool_info():
         return json.load(f)
 
 
-def mpirun(np_, args, cwd, log):
-    cmd = [os.path.join(ROOT, "build", "liggghts-clay")] + args
+def mpirun(exe, np_, args, cwd, log):
+    cmd = [exe] + args
     if np_ > 1:
         cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(np_)] + cmd
     with open(log, "a") as out:
@@ -85,7 +85,7 @@ def build_bin(args, soil):
     os.makedirs(folder, exist_ok=True)
     print(f"[bin] {soil}, scale {args.scale:g}: filling, settling, compacting to {args.compaction:g} q_u",
           flush=True)
-    rc = mpirun(args.np_per_case, ["-in", "input/soilbin/soilbin.liggghts", "-echo", "none",
+    rc = mpirun(args.exe, args.np_per_case, ["-in", "input/soilbin/soilbin.liggghts", "-echo", "none",
                                    "-log", os.path.join(folder, "log.lammps"),
                                    "-var", "soil", f"input/soils/{soil}.liggghts",
                                    "-var", "scale", str(args.scale), "-var", "out", folder,
@@ -176,7 +176,7 @@ def run_case(args, tool, soil):
                     os.remove(f)
                 print(f"[case] {name}: pulling", flush=True)
             t0 = time.time()
-            rc = mpirun(args.np_per_case, segment, ROOT, os.path.join(folder, "screen.txt"))
+            rc = mpirun(args.exe, args.np_per_case, segment, ROOT, os.path.join(folder, "screen.txt"))
             # the pull's wall time, summed over its segments (kept across resumes),
             # with the machine's load average at the segment's end
             with open(os.path.join(folder, "wall_s.txt"), "a") as f:
@@ -241,6 +241,8 @@ def main():
     ap.add_argument("--jobs", type=int, default=None, help="cases side by side (default: cores / np-per-case)")
     ap.add_argument("--np-per-case", type=int, default=1, help="MPI ranks per case")
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "tillage"))
+    ap.add_argument("--exe", default=os.path.join(ROOT, "build", "liggghts-clay"),
+                    help="the liggghts-clay executable (default: this repository's build/)")
     ap.add_argument("--list", action="store_true", help="print the matrix and exit")
     ap.add_argument("--no-report", action="store_true")
     ap.add_argument("--bins-only", action="store_true", help="build the cases' soil bins and stop")
@@ -256,6 +258,9 @@ def main():
         return 0
     if not (0 < args.scale <= 1.0):
         raise SystemExit("tillage_runner: --scale must be in (0, 1]")
+    args.exe = os.path.abspath(args.exe)
+    if not args.dry_run and not os.access(args.exe, os.X_OK):
+        raise SystemExit(f"tillage_runner: --exe {args.exe} is not an executable (build it: scripts/build.sh)")
     for name_value in args.pull_var:
         if "=" not in name_value or not re.fullmatch(r"[A-Za-z_]\w*", name_value.split("=", 1)[0]):
             raise SystemExit(f"tillage_runner: --pull-var '{name_value}' is not NAME=VALUE")

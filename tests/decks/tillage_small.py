@@ -85,6 +85,7 @@ def mass_scaled_pull(exe, bin_dir, out, factor):
 
 def main():
     exe = os.path.abspath(sys.argv[1])
+    COMMON.extend(["--exe", exe])  # the runner runs the executable the test was given
     work = tempfile.mkdtemp(prefix="clay-tillage-")
     a = os.path.join(work, "a")
     subprocess.run([sys.executable, RUNNER, "--out", a] + COMMON, check=True, env=ENV)
