@@ -96,8 +96,8 @@ def disturbed_section(folder, scale, tool_width, surface, x_window, timing, dept
     # a particle missing from the reference dump has no displacement to judge:
     # it is left out of every count below and the number is reported (not
     # counted as undisturbed)
-    dsp = np.array([np.linalg.norm(p[k] - ref[int(i)]) if int(i) in ref else np.nan
-                    for k, i in enumerate(a["id"])])
+    start = np.array([ref.get(int(i), (np.nan, np.nan, np.nan)) for i in a["id"]]).reshape(-1, 3)
+    dsp = np.linalg.norm(p - start, axis=1)
     known = np.isfinite(dsp)
     missing = int((~known).sum())
     if missing:
@@ -114,7 +114,6 @@ def disturbed_section(folder, scale, tool_width, surface, x_window, timing, dept
     # reference dump, within the tool's half width and a top-layer diameter of
     # its centre line and within its working depth; their median displacement,
     # to set beside the far field's
-    start = np.array([ref.get(int(i), (np.nan, np.nan, np.nan)) for i in a["id"]])
     path = slab & (np.abs(start[:, 1] - yc) <= 0.5 * tool_width + TOP_DIAMETER) & \
         (start[:, 2] >= surface - depth)
     in_path = float(np.median(dsp[path])) if path.any() else float("nan")

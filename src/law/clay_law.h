@@ -80,9 +80,6 @@ struct NormalForce {
   double repulsive = 0.0; // elastic-plastic repulsion F_rep >= 0
   double cohesive = 0.0;  // attraction F_coh >= 0 (eq. 6)
   double damping = 0.0;   // eta_n * approach rate (eq. 1)
-  // true when this evaluation moved the permanent overlap (loading on the
-  // yield line): the stiffness of the contact is then kp - kc (plasticLoadingIsStable)
-  bool plasticLoading = false;
 };
 
 // A contact's life. An engine may keep a pair's stored history while the pair
@@ -236,13 +233,10 @@ inline NormalForce normalForce(const ContactConstants &k, double delta, double d
   double deltaP = h.plasticOverlap;
   const double deltaMax = delta > h.maxOverlap ? delta : h.maxOverlap;
   double state = h.bondState;
-  bool plastic = false;
   if (delta > k.elasticOverlap) {
     const double yieldForce = k.kn * k.elasticOverlap + k.kp * (delta - k.elasticOverlap);
-    if (k.kn * (delta - deltaP) > yieldForce) {
+    if (k.kn * (delta - deltaP) > yieldForce)
       deltaP = delta - yieldForce / k.kn; // plastic loading moves the permanent overlap
-      plastic = true;
-    }
   }
   if (state == kUnbonded && k.kc > 0.0 && delta > k.breakageOverlap)
     state = kBonded;
@@ -254,7 +248,6 @@ inline NormalForce normalForce(const ContactConstants &k, double delta, double d
   f.cohesive = state == kBonded ? k.kc * deltaMax : 0.0;
   f.damping = k.etaN * deltaDot;
   f.total = f.repulsive - f.cohesive + f.damping;
-  f.plasticLoading = plastic;
   if (updateHistory) {
     h.plasticOverlap = deltaP;
     h.maxOverlap = deltaMax;
@@ -350,7 +343,6 @@ inline bool bondedShearForce(const ContactConstants &k, const NormalForce &f, bo
 // spheres whatever their radii (s = cohesionStress, S = stiffnessModulus,
 // lp = plasticStiffnessRatio), 2 s/(lp S_wall) on a wall: the parameter check
 // of the pair (checkPair) covers every contact it can make.
-inline bool plasticLoadingIsStable(const ContactConstants &k) { return k.kc < k.kp; }
 inline double cohesionToPlasticStiffness(const PairCoefficients &c, bool wall) {
   return 2.0 * c.cohesionStress /
          ((wall ? c.wallStiffnessModulus : c.stiffnessModulus) * c.plasticStiffnessRatio);

@@ -119,7 +119,7 @@ inline std::string checkPair(const ClayParameters &p, const std::string &where, 
   if (p.cohesion > 0.0) {
     // kc/kp of every sphere pair (whatever the radii) or of a sphere on a
     // wall: attraction must grow more slowly than plastic repulsion or
-    // contacts loaded past their elastic limit collapse (plasticLoadingIsStable)
+    // contacts loaded past their elastic limit collapse (cohesionToPlasticStiffness)
     const double ratio = cohesionToPlasticStiffness(pairCoefficients(p), wall);
     if (!(ratio < 1.0))
       return "model clay: cohesion too strong for " + where + (wall ? " (sphere on wall)" : "") +

@@ -7,8 +7,8 @@ repository points outside it.
 - Paths written out (docs/tillage.md, input/tillage/pull.liggghts, ...) in the
   Markdown, in deck comments and in Python/shell/C++ comments must exist too
   (a file the reader is sent to that is not there is a broken link as well).
-- No tracked file mentions an issue number ("issue 4") or a path outside the
-  repository ("../shared").
+- No tracked file points outside the repository: neither at the folder beside
+  it that the developers' machines share, nor at a tracker's ticket number.
 
 Run from anywhere: /usr/bin/python3 tests/docs/check_docs.py
 """
@@ -22,15 +22,14 @@ LINK = re.compile(r"\[[^\]]*\]\(([^)\s]+)\)")
 # repository paths as a reader meets them in prose and comments
 PATH = re.compile(r"(?<![\w./-])((?:docs|input|postprocess|bench|meshes|scripts|src|tests)"
                   r"/[\w./-]*\w)")
-OUTSIDE = re.compile(r"\.\./shared|\bissue\s*#?\d+", re.IGNORECASE)
+# assembled from parts so that this file, which is checked too, does not match itself
+OUTSIDE = re.compile(r"\.\./" + "sha" + "red" + r"|\b" + "iss" + r"ue\s*#?\d+", re.IGNORECASE)
 # a path written with a placeholder (<state>, DIR, *) names a family, not a file
 PLACEHOLDER = re.compile(r"[<>*]|\b[A-Z]{2,}\b")
 # folders that a tool writes when it is run (the text says which): named
 # before they exist
 WRITTEN = {
-    "docs/results/calibration": "postprocess/calibrate_states.py --publish",
     "input/soils/calibrated": "postprocess/calibrate_states.py --publish",
-    "docs/results/full-scale": "bench/fullscale.sh, then copied by hand",
 }
 
 
@@ -61,7 +60,7 @@ def check(files):
             continue
         for n, line in enumerate(text.splitlines(), 1):
             where = f"{f}:{n}"
-            if f != "tests/docs/check_docs.py" and OUTSIDE.search(line):
+            if OUTSIDE.search(line):
                 problems.append(f"{where}: points outside the repository: {line.strip()}")
             if f.endswith(".md"):
                 for target in LINK.findall(line):

@@ -498,7 +498,7 @@ TEST(PlasticStability, RatioDoesNotDependOnTheRadii) {
   }
 }
 
-TEST(PlasticStability, YieldLineLoadingIsFlaggedAndUnstableBeyondKp) {
+TEST(PlasticStability, YieldLineLoadingCollapsesBeyondKp) {
   ClayParameters p = soil();
   p.cohesion = 100e3;
   p.elasticLimit = 0.003;
@@ -508,22 +508,16 @@ TEST(PlasticStability, YieldLineLoadingIsFlaggedAndUnstableBeyondKp) {
   // pair; the law itself shows why)
   ClayParameters q = p;
   q.cohesion = p.cohesion * 1.25 / cohesionToPlasticStiffness(pairCoefficients(p), false);
-  const ContactConstants stable = contactConstants(pairCoefficients(p), r, 2.5 * r, 1e-3);
   const ContactConstants unstable = contactConstants(pairCoefficients(q), r, 2.5 * r, 1e-3);
-  EXPECT_TRUE(plasticLoadingIsStable(stable));
-  EXPECT_FALSE(plasticLoadingIsStable(unstable));
+  EXPECT_NEAR(unstable.kc / unstable.kp, 1.25, 1e-12);
   EXPECT_NE(checkPair(q, "types 1-1"), "");
-  // elastic loading is not flagged; past the elastic limit it is, and the
-  // force then grows as (kp - kc) per unit overlap
+  EXPECT_EQ(checkPair(p, "types 1-1"), "");
+  // past the elastic limit the force grows as (kp - kc) per unit overlap:
+  // here it falls, the contact collapses into itself
   NormalHistory h;
   const double de = unstable.elasticOverlap;
-  EXPECT_FALSE(at(unstable, h, 0.5 * de).plasticLoading);
   const NormalForce f1 = at(unstable, h, 2 * de);
   const NormalForce f2 = at(unstable, h, 3 * de);
-  EXPECT_TRUE(f1.plasticLoading);
-  EXPECT_TRUE(f2.plasticLoading);
   EXPECT_NEAR((f2.total - f1.total) / de, unstable.kp - unstable.kc, 1e-6 * unstable.kp);
-  EXPECT_LT(f2.total, f1.total); // more overlap, less force: the collapse
-  // unloading is not plastic loading
-  EXPECT_FALSE(at(unstable, h, 2.5 * de).plasticLoading);
+  EXPECT_LT(f2.total, f1.total);
 }
