@@ -44,6 +44,21 @@ def state_targets(fragment):
             "E_target_MPa": v["clayYoungsUpper"] / 1e6, "k3_start": props["clayCohesionK3"][0][0]}
 
 
+def brittle_fragment(soil, dest, clay_soil):
+    """The state's fragment written again by clay-soil with --brittle-bonds 1: the
+    command is the one in the fragment's header, so nothing else can differ."""
+    head = open(soil).readline()
+    marker = "written by: "
+    if marker not in head:
+        raise SystemExit(f"calibrate_states: {soil} has no 'written by:' header to regenerate it from")
+    argv = head.split(marker, 1)[1].split()[1:]
+    if not os.path.exists(clay_soil):
+        raise SystemExit(f"calibrate_states: --clay-soil {clay_soil} does not exist (build it: scripts/build.sh)")
+    subprocess.run([clay_soil] + argv + ["--brittle-bonds", "1", "--liggghts", dest],
+                   check=True, stdout=subprocess.DEVNULL)
+    return dest
+
+
 def run(cmd, log):
     print("  $ " + " ".join(cmd), flush=True)
     with open(log, "a") as f:
@@ -96,6 +111,10 @@ def main():
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--bin-packing", help="packing.txt of a bin of this soil (for bin_bulk_density), "
                                           "STATE=PATH[,STATE=PATH]")
+    ap.add_argument("--brittle-bonds", action="store_true",
+                    help="calibrate with brittle bonds (clay-soil --brittle-bonds 1): a bond that slides breaks")
+    ap.add_argument("--clay-soil", default=os.path.join(ROOT, "build", "clay-soil"),
+                    help="the clay-soil executable (for --brittle-bonds)")
     ap.add_argument("--publish", action="store_true",
                     help="write input/soils/calibrated/ and docs/results/calibration/")
     a = ap.parse_args()
@@ -112,6 +131,8 @@ def main():
         t = state_targets(soil)
         folder = os.path.join(a.out, state)
         os.makedirs(folder, exist_ok=True)
+        if a.brittle_bonds:
+            soil = brittle_fragment(soil, os.path.join(folder, "soil-brittle.liggghts"), a.clay_soil)
         print(f"[{state}] q_u {t['q_u_target_kPa']:.1f} kPa, k3 from {t['k3_start']:.4g}", flush=True)
         ucs_dir = os.path.join(folder, "ucs")
         cal = [PY, "postprocess/calibrate.py", "--target-peak-kpa", f"{t['q_u_target_kPa']:.6g}",
@@ -137,7 +158,8 @@ def main():
              "c_target_kPa": t["c_target_kPa"], "phi_target_deg": t["phi_target_deg"],
              "specimen_bulk_density": bulk_density(os.path.join(ucs_dir, "specimen", "packing.txt")),
              "bin_bulk_density": bulk_density(bins[state]) if state in bins else None,
-             "radii_mm": [a.radius * 1000], "parameters": best["params"]}
+             "radii_mm": [a.radius * 1000], "parameters": best["params"],
+             "brittle_bonds": a.brittle_bonds}
         r["checks"] = {"peak_within_10pct": abs(r["ucs_peak_kPa"] / r["q_u_target_kPa"] - 1) <= 0.10,
                        "e50_within_25pct": abs(r["e50_MPa"] / r["E_target_MPa"] - 1) <= 0.25,
                        "c_within_15pct": abs(r["shear_c_kPa"] / r["c_target_kPa"] - 1) <= 0.15,
