@@ -8,11 +8,9 @@ particles under it (input/soilbin/compact.liggghts writes one per bin).
 usage: make_bin_platen.py OUT.stl X0 X1 Y0 Y1 [CELL]   (m; CELL default 0.025)
 """
 import math
-import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from stl import write_stl  # noqa: E402
+from stl import write_stl
 
 
 def plate_down(x0, x1, y0, y1, cell):

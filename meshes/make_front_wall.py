@@ -7,11 +7,9 @@ the open face (input/tillage/pull.liggghts writes one per case).
 
 usage: make_front_wall.py OUT.stl W H SLOT_Y0 SLOT_Y1 SLOT_ZLOW
 """
-import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from stl import write_stl  # noqa: E402
+from stl import write_stl
 
 
 def rect_x0(y0, y1, z0, z1):

@@ -2,10 +2,8 @@
 """Writes platen.stl: a 100 mm square plate at z = 0 facing down (a loading
 platen for the column demo and the unconfined compression test)."""
 import os
-import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from stl import square_plate, write_stl  # noqa: E402
+from stl import square_plate, write_stl
 
 write_stl(os.path.join(os.path.dirname(os.path.abspath(__file__)), "platen.stl"), "platen",
           square_plate(0.05, 0.0, up=False))

@@ -17,8 +17,7 @@ import math
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from stl import write_stl  # noqa: E402
+from stl import write_stl
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 

@@ -1,62 +1,9 @@
 #!/usr/bin/python3
-"""Mean coordination number of a prepared specimen or bed from the dump that
-input/common/packing.liggghts writes (id radius x y z): the number of spheres
-each sphere overlaps, over all spheres and over those whose centres lie in a
-box (the measuring region of the deck). Prints one line; --json for a dict.
+"""Bulk density, porosity and coordination number of a packing (a LIGGGHTS dump).
 
-usage: packing.py PACKING.txt.dump [--box XLO XHI YLO YHI ZLO ZHI] [--json]
-"""
-import argparse
-import json
-import os
+The command-line entry point of clay_workflow.packing; --help for its options."""
+import sys
 
-import numpy as np
-from scipy.spatial import cKDTree
+from clay_workflow.packing import main
 
-
-def read_dump(path):
-    """(ids, radii, positions) of a LIGGGHTS text dump with columns id radius x y z."""
-    if not os.path.exists(path):
-        raise FileNotFoundError(f"{path}: missing (written by input/common/packing.liggghts)")
-    with open(path) as f:
-        lines = f.read().splitlines()
-    start = next(i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS")) + 1
-    cols = lines[start - 1].split()[2:]
-    data = np.array([[float(v) for v in line.split()] for line in lines[start:] if line.strip()])
-    if data.size == 0:
-        raise ValueError(f"{path}: no spheres")
-    col = {name: k for k, name in enumerate(cols)}
-    return data[:, col["id"]], data[:, col["radius"]], data[:, [col["x"], col["y"], col["z"]]]
-
-
-def coordination(radius, pos, inside=None):
-    """Contacts per sphere (overlap > 0), mean over all spheres and over 'inside'."""
-    tree = cKDTree(pos)
-    pairs = tree.query_pairs(2 * radius.max(), output_type="ndarray")
-    i, j = pairs[:, 0], pairs[:, 1]
-    touching = np.linalg.norm(pos[i] - pos[j], axis=1) < radius[i] + radius[j]
-    count = np.bincount(i[touching], minlength=len(radius)) + np.bincount(j[touching], minlength=len(radius))
-    mean_all = float(count.mean())
-    mean_in = float(count[inside].mean()) if inside is not None and inside.any() else mean_all
-    return mean_all, mean_in
-
-
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("dump")
-    ap.add_argument("--box", type=float, nargs=6, metavar=("XLO", "XHI", "YLO", "YHI", "ZLO", "ZHI"))
-    ap.add_argument("--json", action="store_true")
-    a = ap.parse_args()
-    _, radius, pos = read_dump(a.dump)
-    inside = None
-    if a.box:
-        lo, hi = np.array(a.box[0::2]), np.array(a.box[1::2])
-        inside = np.all((pos >= lo) & (pos <= hi), axis=1)
-    mean_all, mean_in = coordination(radius, pos, inside)
-    result = {"spheres": int(len(radius)), "coordination_all": mean_all, "coordination_region": mean_in}
-    print(json.dumps(result) if a.json else
-          f"{len(radius)} spheres: mean coordination number {mean_all:.3f} (all), {mean_in:.3f} (region)")
-
-
-if __name__ == "__main__":
-    main()
+sys.exit(main())

@@ -85,3 +85,9 @@ set_tests_properties(calibration.identifiability tillage.tool_meshes decks.times
 set_tests_properties(decks.column_1_and_2_ranks decks.shear_box_1_and_2_ranks
                      tillage.small_bin_pulls_and_resume decks.ucs_prepare_and_compress_in_one_run
                      PROPERTIES LABELS "decks;slow")
+
+# the Python tests import the workflow package (postprocess/clay_workflow), the shared checks
+# (tests/support) and the mesh tools (meshes/) from PYTHONPATH, never by editing sys.path
+get_property(clay_script_tests DIRECTORY PROPERTY TESTS)
+set_tests_properties(${clay_script_tests} PROPERTIES ENVIRONMENT
+  "PYTHONPATH=${CMAKE_SOURCE_DIR}/postprocess:${CMAKE_CURRENT_SOURCE_DIR}/support:${CMAKE_SOURCE_DIR}/meshes")

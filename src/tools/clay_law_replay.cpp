@@ -2,7 +2,7 @@
 // overlap history read from standard input, one "delta deltaDot" pair per
 // line (m, m/s), and prints "F_total F_repulsive F_cohesive bond_state" per
 // line (N). Where delta <= 0 the contact ends and its history is cleared, as
-// LIGGGHTS does. Used by the engine tests and by docs/plot_contact_law.py.
+// LIGGGHTS does. Used by the engine tests and by postprocess/plot_contact_law.py.
 // With --shear-dt DT each line has a third column, the tangential relative
 // speed vt (m/s, along one fixed tangent), the shear spring is advanced by
 // vt DT per line and a fifth column gives the shear force on body a (N);

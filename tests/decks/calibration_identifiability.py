@@ -16,9 +16,8 @@ import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(ROOT, "postprocess"))
-import calibrate  # noqa: E402
-from ucs_data import read_curve  # noqa: E402
+from clay_workflow import calibration as calibrate
+from clay_workflow.ucs import read_curve
 
 # clayCohesionK3 sets the bond strength and so the curve; the elastic limit
 # hardly shows in a 1.5 % curve of so coarse a specimen (a two-parameter run
@@ -69,7 +68,7 @@ def main():
         ok = ok and err <= TOLERANCE
     # 3. resuming does not redo finished runs
     before = len(os.listdir(os.path.join(run_dir, "runs")))
-    p = subprocess.run(cmd, check=True, capture_output=True, text=True)
+    subprocess.run(cmd, check=True, capture_output=True, text=True)
     after = len(os.listdir(os.path.join(run_dir, "runs")))
     same = json.load(open(os.path.join(run_dir, "best.json")))["params"] == best
     print(f"resume: {before} run folders before, {after} after, same best: {same}")

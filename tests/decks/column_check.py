@@ -11,11 +11,11 @@ import re
 import subprocess
 import sys
 import tempfile
+from clay_checks import check, finish
+from clay_workflow.liggghts import ENV
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 EXE = os.path.abspath(sys.argv[1])
-ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-fails = []
 
 
 def run(np, cohesive):
@@ -37,12 +37,6 @@ def run(np, cohesive):
     return ratio, float(m.group(3))
 
 
-def check(cond, what):
-    print(("ok   " if cond else "FAIL ") + what)
-    if not cond:
-        fails.append(what)
-
-
 r1, f1 = run(1, 1)
 r2, f2 = run(2, 1)
 r0, f0 = run(2, 0)
@@ -50,4 +44,4 @@ for n, r, f in ((1, r1, f1), (2, r2, f2)):
     check(r > 0.9 and f < 0.1, f"the cohesive column stands on {n} rank(s)")
 check(abs(r1 - r2) < 0.03 and abs(f1 - f2) < 0.03, "1 and 2 ranks agree")
 check(r0 < 0.85 and f0 > 0.1, "the cohesionless column slumps")
-sys.exit(1 if fails else 0)
+finish()

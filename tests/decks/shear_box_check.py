@@ -18,18 +18,11 @@ import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(ROOT, "postprocess"))
-from shear_data import read_curve, summarize  # noqa: E402
+from clay_workflow.shear import read_curve, summarize
+from clay_checks import check, finish
+from clay_workflow.liggghts import ENV
 
 exe = os.path.abspath(sys.argv[1])
-ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-failures = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what, flush=True)
-    if not ok:
-        failures.append(what)
 
 
 def deck(variables, np=1):
@@ -93,7 +86,4 @@ if p.returncode == 0:
         check(0.8 < ratio < 1.25, f"2 ranks: peak {s2['peak_kPa']:.0f} kPa, serial "
                                   f"{runs[200]['peak_kPa']:.0f} kPa (ratio {ratio:.3f})")
 
-if failures:
-    print(f"{len(failures)} check(s) failed")
-    sys.exit(1)
-print("shear box checks passed")
+finish()

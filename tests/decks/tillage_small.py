@@ -23,19 +23,13 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 RUNNER = os.path.join(ROOT, "postprocess", "tillage_runner.py")
-sys.path.insert(0, os.path.join(ROOT, "postprocess"))
-from tillage_metrics import read_bin_info  # noqa: E402
-from tillage_runner import COMPACTION_FACTOR, merge_parts  # noqa: E402  (the deck's own default)
-ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+from clay_workflow.tillage import read_bin_info
+from clay_workflow.runner import COMPACTION_FACTOR, merge_parts  # the deck's own default
+import clay_checks
+from clay_checks import check
+from clay_workflow.liggghts import ENV
 COMMON = ["--cases", "chisel:hard-dry", "--scale", "0.3", "--travel", "0.12", "--speed", "0.1",
           "--dx-checkpoint", "0.04", "--dx-dump", "0.04", "--jobs", "1", "--no-report"]
-fails = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what, flush=True)
-    if not ok:
-        fails.append(what)
 
 
 def drafts(path, start):
@@ -205,7 +199,7 @@ def main():
     check("from the checkpoint" in second, "the second start resumed from the checkpoint")
     check(got == ref, f"the resumed CSV equals the uninterrupted one ({len(got.splitlines())} vs "
           f"{len(ref.splitlines())} lines)")
-    if fails:
+    if clay_checks.failures:
         print("kept", work)
         return 1
     shutil.rmtree(work, ignore_errors=True)

@@ -14,16 +14,10 @@ import os
 import subprocess
 import sys
 import tempfile
+from clay_checks import check, finish
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 exe = sys.argv[1]
-failures = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        failures.append(what)
 
 
 deck = os.path.join(tempfile.mkdtemp(prefix="clay-dt-"), "dt.liggghts")
@@ -73,4 +67,4 @@ p = subprocess.run([sys.executable, os.path.join(ROOT, "postprocess", "tillage_r
                     "--out", tempfile.mkdtemp(prefix="clay-ms-")], capture_output=True, text=True, errors="replace")
 check(p.returncode != 0 and "--mass-scale (density factor, -) must be in [1, 100]" in p.stderr,
       f"the runner refuses --mass-scale 0.5: {p.stderr.strip()[-120:]!r}")
-sys.exit(1 if failures else 0)
+finish()

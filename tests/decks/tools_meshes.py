@@ -10,18 +10,11 @@ import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(ROOT, "meshes"))
-from check_mesh import edge_report  # noqa: E402
-from stl import read_stl  # noqa: E402
+from check_mesh import edge_report
+from stl import read_stl
+from clay_checks import check, finish
 
 exe = os.path.abspath(sys.argv[1])
-fails = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        fails.append(what)
 
 
 work = tempfile.mkdtemp()
@@ -57,4 +50,4 @@ run 0
     check(p.returncode == 0 and f"Import and parallelization of mesh m containing {len(tris)} triangle(s)"
           in p.stdout, f"{tool}: LIGGGHTS reads it ({len(tris)} triangles)")
 shutil.rmtree(work)
-sys.exit(1 if fails else 0)
+finish()

@@ -12,10 +12,11 @@ import subprocess
 import sys
 import tempfile
 
+from clay_workflow import liggghts
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 DECKS = os.path.join(HERE, "decks")
-ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-           OMPI_MCA_rmaps_base_oversubscribe="1")
+ENV = dict(liggghts.ENV, OMPI_MCA_rmaps_base_oversubscribe="1")  # 2-rank cases on 1-core runners
 
 
 class Failure(Exception):

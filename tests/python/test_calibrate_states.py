@@ -11,17 +11,9 @@ import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(ROOT, "postprocess"))
-from calibrate_states import calibrated_fragment, state_targets  # noqa: E402
-from soil_fragment import read_fragment  # noqa: E402
-
-fails = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        fails.append(what)
+from clay_workflow.calibration_states import calibrated_fragment, state_targets
+from clay_workflow.deck_io import read_fragment
+from clay_checks import check, finish
 
 
 soils = os.path.join(ROOT, "input", "soils")
@@ -56,4 +48,4 @@ check(lines[0].startswith("# calibrated soil state hard-dry") and "# command: ca
 p = subprocess.run([sys.executable, os.path.join(ROOT, "postprocess", "calibrate_states.py"), "--out", work,
                     "--states", "loam"], capture_output=True, text=True)
 check(p.returncode != 0 and "unknown state loam" in p.stderr, "an unknown state is refused before anything runs")
-sys.exit(1 if fails else 0)
+finish()

@@ -2,22 +2,15 @@
 textbook closed forms, the Mohr-Coulomb strength and fit, the UCS summary, the
 calibration objective, the merge of a case's segment CSVs.
 
-usage: /usr/bin/python3 tests/python/test_postprocess_units.py
+usage: PYTHONPATH=postprocess /usr/bin/python3 tests/python/test_postprocess_units.py
 """
 import math
 import os
-import sys
 import tempfile
 import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "postprocess"))
-import calibrate  # noqa: E402
-import draft_models  # noqa: E402
-import shear_data  # noqa: E402
-import tillage_metrics  # noqa: E402
-import tillage_runner  # noqa: E402
-import ucs_data  # noqa: E402
+from clay_workflow import analytical, calibration, runner, shear, tillage, ucs
 
 
 class McKyesAgainstRankine(unittest.TestCase):
@@ -28,7 +21,7 @@ class McKyesAgainstRankine(unittest.TestCase):
     per unit width, at the Rankine failure angle 45 - phi/2 from the horizontal."""
 
     def draft(self, gamma, c, phi, d=0.2, w=1.0):
-        return draft_models.mckyes(90.0, w, d, gamma, c, phi, 0.0, 0.0, crescent=False)
+        return analytical.mckyes(90.0, w, d, gamma, c, phi, 0.0, 0.0, crescent=False)
 
     def test_weightless_undrained_clay_is_2cd(self):
         h, beta = self.draft(gamma=0.0, c=10.0, phi=0.0)
@@ -59,27 +52,27 @@ class McKyesSideCrescents(unittest.TestCase):
                 delta_deg=20.0, ca_kPa=5.0)
 
     def test_a_wide_blade_has_no_crescent_to_speak_of(self):
-        wide3, _ = draft_models.mckyes(w=1000.0, crescent=True, **self.args)
-        wide2, _ = draft_models.mckyes(w=1000.0, crescent=False, **self.args)
+        wide3, _ = analytical.mckyes(w=1000.0, crescent=True, **self.args)
+        wide2, _ = analytical.mckyes(w=1000.0, crescent=False, **self.args)
         self.assertAlmostEqual(wide3 / wide2, 1.0, delta=1e-3)
 
     def test_a_narrow_tine_needs_more_draft_per_width(self):
-        per_width = [draft_models.mckyes(w=w, crescent=True, **self.args)[0] / w for w in (0.5, 0.1, 0.02)]
+        per_width = [analytical.mckyes(w=w, crescent=True, **self.args)[0] / w for w in (0.5, 0.1, 0.02)]
         self.assertLess(per_width[0], per_width[1])
         self.assertLess(per_width[1], per_width[2])
-        narrow2, _ = draft_models.mckyes(w=0.02, crescent=False, **self.args)
+        narrow2, _ = analytical.mckyes(w=0.02, crescent=False, **self.args)
         self.assertGreater(per_width[2] * 0.02, 2 * narrow2)
 
 
 class MohrCoulomb(unittest.TestCase):
     def test_ucs_is_2c_tan_45_plus_half_phi(self):
-        self.assertAlmostEqual(ucs_data.mohr_coulomb_ucs(10.0, 30.0), 20.0 * math.sqrt(3.0), places=9)
-        self.assertAlmostEqual(ucs_data.mohr_coulomb_ucs(10.0, 0.0), 20.0, places=9)
+        self.assertAlmostEqual(ucs.mohr_coulomb_ucs(10.0, 30.0), 20.0 * math.sqrt(3.0), places=9)
+        self.assertAlmostEqual(ucs.mohr_coulomb_ucs(10.0, 0.0), 20.0, places=9)
 
     def test_fit_recovers_an_exact_line(self):
         sigma = [25.0, 50.0, 100.0, 200.0]
         tau = [20.0 + s * math.tan(math.radians(30.0)) for s in sigma]
-        f = shear_data.fit_mohr_coulomb(sigma, tau)
+        f = shear.fit_mohr_coulomb(sigma, tau)
         self.assertAlmostEqual(f["c_kPa"], 20.0, places=9)
         self.assertAlmostEqual(f["phi_deg"], 30.0, places=9)
         self.assertAlmostEqual(f["c_se_kPa"], 0.0, places=6)
@@ -89,7 +82,7 @@ class MohrCoulomb(unittest.TestCase):
         # residuals +1, -1, -1, +1 about tau = 10 + sigma: s^2 = 4/2 = 2
         sigma = [0.0, 1.0, 2.0, 3.0]
         tau = [11.0, 10.0, 11.0, 14.0]
-        f = shear_data.fit_mohr_coulomb(sigma, tau)
+        f = shear.fit_mohr_coulomb(sigma, tau)
         # by hand: mean sigma 1.5, mean tau 11.5, Sxx = 5, Sxy = 5: slope 1, c = 10;
         # s^2 = 2, se(c) = sqrt(s^2 (1/4 + 1.5^2/5)) = sqrt(1.4), se(slope) = sqrt(2/5)
         self.assertAlmostEqual(f["c_kPa"], 10.0, places=9)
@@ -99,7 +92,7 @@ class MohrCoulomb(unittest.TestCase):
 
     def test_fit_refuses_one_normal_stress(self):
         with self.assertRaises(ValueError):
-            shear_data.fit_mohr_coulomb([50.0, 50.0], [30.0, 31.0])
+            shear.fit_mohr_coulomb([50.0, 50.0], [30.0, 31.0])
 
 
 class UcsSummary(unittest.TestCase):
@@ -107,7 +100,7 @@ class UcsSummary(unittest.TestCase):
         # 10 MPa up to 100 kPa at 1 % strain, then softening
         strain = [i * 0.001 for i in range(21)]
         stress = [1e4 * e if e <= 0.01 else 100.0 - 2e3 * (e - 0.01) for e in strain]
-        s = ucs_data.summarize(strain, stress)
+        s = ucs.summarize(strain, stress)
         self.assertAlmostEqual(s["peak_stress_kPa"], 100.0, places=9)
         self.assertAlmostEqual(s["strain_at_peak"], 0.01, places=12)
         self.assertAlmostEqual(s["secant_modulus_MPa"], 10.0, places=9)
@@ -117,13 +110,13 @@ class CalibrationObjective(unittest.TestCase):
     curve = ([i * 0.001 for i in range(21)], [1e4 * i * 0.001 if i <= 10 else 100.0 for i in range(21)])
 
     def test_a_hit_is_zero_and_a_miss_its_squared_relative_error(self):
-        self.assertAlmostEqual(calibrate.target_objective((100.0, None), self.curve, 0.0), 0.0, places=12)
-        self.assertAlmostEqual(calibrate.target_objective((125.0, None), self.curve, 0.0), 0.2 ** 2, places=12)
+        self.assertAlmostEqual(calibration.target_objective((100.0, None), self.curve, 0.0), 0.0, places=12)
+        self.assertAlmostEqual(calibration.target_objective((125.0, None), self.curve, 0.0), 0.2 ** 2, places=12)
         # with an E50 target: + weight x (10/20 - 1)^2
-        self.assertAlmostEqual(calibrate.target_objective((100.0, 20.0), self.curve, 2.0), 2 * 0.25, places=12)
+        self.assertAlmostEqual(calibration.target_objective((100.0, 20.0), self.curve, 2.0), 2 * 0.25, places=12)
 
     def test_a_curve_too_short_to_judge_is_infinite(self):
-        self.assertEqual(calibrate.target_objective((100.0, None), ([0, 0.001], [0, 10]), 0.0), float("inf"))
+        self.assertEqual(calibration.target_objective((100.0, None), ([0, 0.001], [0, 10]), 0.0), float("inf"))
 
 
 class SegmentMerge(unittest.TestCase):
@@ -135,7 +128,7 @@ class SegmentMerge(unittest.TestCase):
                 header + "\n200,0.2,0.02,5,1,0\n300,0.3,0.03,6,1,0\n")
             open(os.path.join(d, "forces_from0.csv"), "w").write(
                 header + "\n0,0,0,0,0,0\n100,0.1,0.01,4,1,0\n200,0.2,0.02,5,1,0\n")
-            tillage_runner.merge_parts(d)
+            runner.merge_parts(d)
             with open(os.path.join(d, "forces.csv")) as f:
                 lines = f.read().splitlines()
         self.assertEqual(lines[0], header)
@@ -171,9 +164,9 @@ class DisturbedSection(unittest.TestCase):
             write_dump(os.path.join(d, "particles_0.vtk"), pts, r)
             write_dump(os.path.join(d, "particles_100.vtk"), moved, r)
             # timing: the tool's tip is at -1 + step m, so only step 0 is before the slab
-            area, sec = tillage_metrics.disturbed_section(d, 1.0, 0.02, 0.1, (0.0, 0.1), (0, -1.0, 1.0, 1.0), 0.05)
+            area, sec = tillage.disturbed_section(d, 1.0, 0.02, 0.1, (0.0, 0.1), (0, -1.0, 1.0, 1.0), 0.05)
         self.assertAlmostEqual(sec["background_m"], 0.001, places=6)
-        self.assertAlmostEqual(sec["threshold"], 0.5 * tillage_metrics.TOP_DIAMETER, places=9)
+        self.assertAlmostEqual(sec["threshold"], 0.5 * tillage.TOP_DIAMETER, places=9)
         self.assertAlmostEqual(area, 0.02 * 0.05, delta=1e-6)
         self.assertEqual(sec["particles_not_in_reference"], 0)
         self.assertGreater(sec["path_displacement_m"], 10 * sec["background_m"])

@@ -1,9 +1,8 @@
-#!/usr/bin/python3
 """Draws docs/contact-law-cycle.png: normal force against overlap for a load,
 unload, pull-apart and re-contact cycle, from the pure law (clay-law-replay)
 and from the same cycle run through LIGGGHTS (tests/engine/decks/pull_apart.liggghts).
 
-usage: docs/plot_contact_law.py [build-dir]
+usage: postprocess/plot_contact_law.py [build-dir]
 """
 import os
 import shutil
@@ -13,12 +12,13 @@ import tempfile
 
 import matplotlib
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.pyplot as plt
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+from .liggghts import ENV
+from .paths import ROOT
+
 BUILD = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "build"))
 DECKS = os.path.join(ROOT, "tests", "engine", "decks")
-ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 
 # E 5 MPa, c 10 kPa, k3 0.01, elastic limit 0.1 %, breakage limit 0.05 %, R 5 mm
 VARS = {"c": 1e4, "epsE": 0.001, "k3": 0.01, "epsB": 0.0005, "amp": -4e-5, "steps": 25000}
@@ -68,7 +68,3 @@ def main():
     out = os.path.join(ROOT, "docs", "contact-law-cycle.png")
     fig.savefig(out, dpi=120)
     print("wrote", out)
-
-
-if __name__ == "__main__":
-    main()

@@ -14,12 +14,9 @@ assumptions):
 """
 import math
 import os
-import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(HERE)
-sys.path.insert(0, HERE)
-from soil_fragment import read_fragment  # noqa: E402
+from .paths import ROOT
+from .deck_io import read_fragment
 
 PACKING_POROSITY = 0.40  # as clay-soil's default: bulk = particle density (1 - n)
 

@@ -12,7 +12,7 @@ import os
 import shlex
 import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
+from .paths import POSTPROCESS
 
 
 def _forwarded(args):
@@ -27,7 +27,7 @@ def _forwarded(args):
 
 def _array(name, items, ntasks, time, log_dir, task_args):
     """A job-array script whose task i runs the runner with task_args(items[i])."""
-    runner = shlex.quote(os.path.join(HERE, "tillage_runner.py"))
+    runner = shlex.quote(os.path.join(POSTPROCESS, "tillage_runner.py"))
     lines = ["#!/bin/sh", f"#SBATCH --job-name={name}", f"#SBATCH --array=0-{len(items) - 1}",
              f"#SBATCH --ntasks={ntasks}", "#SBATCH --cpus-per-task=1", f"#SBATCH --time={time}",
              f"#SBATCH --output={log_dir}/{name}-%A_%a.out", "set -eu", "case $SLURM_ARRAY_TASK_ID in"]
@@ -51,7 +51,7 @@ def write_slurm(args, cases, soils):
                         lambda c: ["--cases", c, "--no-report"] + fw),
     }
     all_cases = ",".join(f"{t}:{s}" for t, s in cases)
-    runner = shlex.quote(os.path.join(HERE, "tillage_runner.py"))
+    runner = shlex.quote(os.path.join(POSTPROCESS, "tillage_runner.py"))
     scripts["report"] = "\n".join([
         "#!/bin/sh", "#SBATCH --job-name=clay-report", "#SBATCH --ntasks=1", "#SBATCH --time=00:30:00",
         f"#SBATCH --output={d}/clay-report-%j.out", "set -eu",

@@ -1,0 +1,192 @@
+"""Calibrates the paper's soil states and checks them on the shear box.
+
+For every state: postprocess/calibrate.py fits clayCohesionK3 so that the
+unconfined-compression peak of a specimen of the bin's top-layer spheres is
+the state's q_u = 2 c tan(45 deg + phi/2) (Table 2's c and phi); then,
+without refitting, postprocess/shear_box.py shears the calibrated set at four
+normal stresses and fits c and phi. Writes
+
+  input/soils/calibrated/<state>.liggghts   the soil fragment with the fitted
+                                            values, headed by the command and data
+  OUT/summary.json                          one object per state (and
+                                            docs/results/calibration/ with --publish)
+
+Resumable: both tools skip what they finished (same OUT, same inputs).
+
+  postprocess/calibrate_states.py --out out/calibration-states [--states hard-dry,friable]
+"""
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+from .deck_io import read_fragment
+from .ucs import mohr_coulomb_ucs, read_curve, summarize
+
+from .paths import ROOT
+PY = sys.executable
+# the paper's states (section 2.2) and the soil fragments they start from; the
+# hardpan's lower layer is the hard-dry state (1.4 g/cm3, 10 %), so its
+# calibration is hard-dry's
+STATES = {"soft-wet": "soft-wet", "friable": "friable", "hard-dry": "hard-dry",
+          "hardpan-upper": "hardpan-upper"}
+SAME_AS = {"hardpan-lower": "hard-dry"}
+
+
+def state_targets(fragment):
+    v, props = read_fragment(fragment)
+    c, phi = v["clayCohesionUpperKPa"], v["clayFrictionAngleUpperDeg"]
+    return {"c_target_kPa": c, "phi_target_deg": phi, "q_u_target_kPa": mohr_coulomb_ucs(c, phi),
+            "E_target_MPa": v["clayYoungsUpper"] / 1e6, "k3_start": props["clayCohesionK3"][0][0]}
+
+
+def brittle_fragment(soil, dest, clay_soil):
+    """The state's fragment written again by clay-soil with --brittle-bonds 1: the
+    command is the one in the fragment's header, so nothing else can differ."""
+    head = open(soil).readline()
+    marker = "written by: "
+    if marker not in head:
+        raise SystemExit(f"calibrate_states: {soil} has no 'written by:' header to regenerate it from")
+    argv = head.split(marker, 1)[1].split()[1:]
+    if not os.path.exists(clay_soil):
+        raise SystemExit(f"calibrate_states: --clay-soil {clay_soil} does not exist (build it: scripts/build.sh)")
+    subprocess.run([clay_soil] + argv + ["--brittle-bonds", "1", "--liggghts", dest],
+                   check=True, stdout=subprocess.DEVNULL)
+    return dest
+
+
+def run(cmd, log):
+    print("  $ " + " ".join(cmd), flush=True)
+    with open(log, "a") as f:
+        rc = subprocess.run(cmd, cwd=ROOT, stdout=f, stderr=subprocess.STDOUT).returncode
+    if rc != 0:
+        raise SystemExit(f"calibrate_states: failed ({rc}), see {log}")
+
+
+def best_run(run_dir):
+    """The calibration's best candidate: its parameters and its UCS curve's summary."""
+    best = json.load(open(os.path.join(run_dir, "best.json")))
+    for key in os.listdir(os.path.join(run_dir, "runs")):
+        folder = os.path.join(run_dir, "runs", key)
+        p = os.path.join(folder, "params.json")
+        if os.path.exists(p) and json.load(open(p)) == best["params"]:
+            return best, summarize(*read_curve(folder)), folder
+    raise SystemExit(f"calibrate_states: {run_dir}/best.json names no run of runs/")
+
+
+def bulk_density(packing_txt):
+    words = open(packing_txt).read().split()
+    return float(words[words.index("bulk_density_dry_g_cm3") + 1])
+
+
+def calibrated_fragment(state, soil, best_liggghts, command, summary):
+    """The soil fragment with the fitted entries put in its own fix lines."""
+    fitted = open(best_liggghts).read()
+    lines = [f"# calibrated soil state {state} (postprocess/calibrate_states.py)",
+             f"# command: {command}",
+             f"# UCS peak {summary['ucs_peak_kPa']:.1f} kPa against q_u {summary['q_u_target_kPa']:.1f} kPa; "
+             f"E50 {summary['e50_MPa']:.2f} MPa against E {summary['E_target_MPa']:.1f} MPa",
+             f"# shear box c {summary['shear_c_kPa']:.1f} kPa (state {summary['c_target_kPa']:g}), "
+             f"phi {summary['shear_phi_deg']:.2f} deg (state {summary['phi_target_deg']:g})",
+             f"# parameters: {json.dumps(summary['parameters'])}", ""]
+    return "\n".join(lines) + open(soil).read() + "\n# fitted values\n" + \
+        "".join(l + "\n" for l in fitted.splitlines() if not l.startswith("#"))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter,
+                                 epilog=__doc__.split("\n", 1)[1])
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--states", default=",".join(STATES), help="comma-separated (default: all)")
+    ap.add_argument("--radius", type=float, default=0.00425, help="sphere radius, m (the bin's top layer)")
+    ap.add_argument("--diameter", type=float, default=0.1, help="UCS specimen diameter, m")
+    ap.add_argument("--height", type=float, default=0.2, help="UCS specimen height, m")
+    ap.add_argument("--k3-range", default="0.3:3", help="search range of clayCohesionK3 as factors of the start")
+    ap.add_argument("--rounds", type=int, default=5)
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--bin-packing", help="packing.txt of a bin of this soil (for bin_bulk_density), "
+                                          "STATE=PATH[,STATE=PATH]")
+    ap.add_argument("--brittle-bonds", action="store_true",
+                    help="calibrate with brittle bonds (clay-soil --brittle-bonds 1): a bond that slides breaks")
+    ap.add_argument("--clay-soil", default=os.path.join(ROOT, "build", "clay-soil"),
+                    help="the clay-soil executable (for --brittle-bonds)")
+    ap.add_argument("--publish", action="store_true",
+                    help="write input/soils/calibrated/ and docs/results/calibration/")
+    a = ap.parse_args()
+    states = a.states.split(",")
+    for s in states:
+        if s not in STATES:
+            ap.error(f"--states: unknown state {s} (known: {', '.join(STATES)})")
+    lo, hi = (float(x) for x in a.k3_range.split(":"))
+    bins = dict(x.split("=", 1) for x in a.bin_packing.split(",")) if a.bin_packing else {}
+    os.makedirs(a.out, exist_ok=True)
+    results = {}
+    for state in states:
+        soil = os.path.join(ROOT, "input", "soils", f"{STATES[state]}.liggghts")
+        t = state_targets(soil)
+        folder = os.path.join(a.out, state)
+        os.makedirs(folder, exist_ok=True)
+        if a.brittle_bonds:
+            soil = brittle_fragment(soil, os.path.join(folder, "soil-brittle.liggghts"), a.clay_soil)
+        print(f"[{state}] q_u {t['q_u_target_kPa']:.1f} kPa, k3 from {t['k3_start']:.4g}", flush=True)
+        ucs_dir = os.path.join(folder, "ucs")
+        cal = [PY, "postprocess/calibrate.py", "--target-peak-kpa", f"{t['q_u_target_kPa']:.6g}",
+               "--e50-weight", "0", "--strain-target", "0.04",
+               "--param", f"clayCohesionK3={lo * t['k3_start']:.4g}:{hi * t['k3_start']:.4g}:log",
+               "--start", f"clayCohesionK3={t['k3_start']:.6g}", "--soil", soil,
+               "--radius", str(a.radius), "--diameter", str(a.diameter), "--specimen-height", str(a.height),
+               "--run-dir", ucs_dir, "--jobs", str(a.jobs), "--batch", "3", "--rounds", str(a.rounds)]
+        if not os.path.exists(os.path.join(ucs_dir, "best.json")):
+            run(cal, os.path.join(folder, "calibrate.txt"))
+        best, ucs, best_dir = best_run(ucs_dir)
+        shear_dir = os.path.join(folder, "shear")
+        shear = [PY, "postprocess/shear_box.py", "--soil", soil, "--params", os.path.join(ucs_dir, "best.liggghts"),
+                 "--radius", str(a.radius), "--out", shear_dir, "--jobs", str(a.jobs)]
+        if not os.path.exists(os.path.join(shear_dir, "summary.json")):
+            run(shear, os.path.join(folder, "shear.txt"))
+        sh = json.load(open(os.path.join(shear_dir, "summary.json")))
+        fit = sh["peak_fit"]
+        r = {"ucs_peak_kPa": ucs["peak_stress_kPa"], "q_u_target_kPa": t["q_u_target_kPa"],
+             "e50_MPa": ucs["secant_modulus_MPa"], "E_target_MPa": t["E_target_MPa"],
+             "shear_c_kPa": fit["c_kPa"], "shear_c_se_kPa": fit["c_se_kPa"],
+             "shear_phi_deg": fit["phi_deg"], "shear_phi_se_deg": fit["phi_se_deg"],
+             "c_target_kPa": t["c_target_kPa"], "phi_target_deg": t["phi_target_deg"],
+             "specimen_bulk_density": bulk_density(os.path.join(ucs_dir, "specimen", "packing.txt")),
+             "bin_bulk_density": bulk_density(bins[state]) if state in bins else None,
+             "radii_mm": [a.radius * 1000], "parameters": best["params"],
+             "brittle_bonds": a.brittle_bonds}
+        r["checks"] = {"peak_within_10pct": abs(r["ucs_peak_kPa"] / r["q_u_target_kPa"] - 1) <= 0.10,
+                       "e50_within_25pct": abs(r["e50_MPa"] / r["E_target_MPa"] - 1) <= 0.25,
+                       "c_within_15pct": abs(r["shear_c_kPa"] / r["c_target_kPa"] - 1) <= 0.15,
+                       "phi_within_3deg": abs(r["shear_phi_deg"] - r["phi_target_deg"]) <= 3.0}
+        results[state] = r
+        r["command"] = " ".join(cal)
+        print(f"[{state}] peak {r['ucs_peak_kPa']:.1f} kPa (q_u {r['q_u_target_kPa']:.1f}), E50 {r['e50_MPa']:.2f} MPa "
+              f"(E {r['E_target_MPa']:.1f}), shear c {r['shear_c_kPa']:.1f} kPa (c {r['c_target_kPa']:g}), "
+              f"phi {r['shear_phi_deg']:.2f} deg (phi {r['phi_target_deg']:g}); checks {r['checks']}", flush=True)
+        if a.publish:
+            dest = os.path.join(ROOT, "input", "soils", "calibrated")
+            os.makedirs(dest, exist_ok=True)
+            with open(os.path.join(dest, f"{state}.liggghts"), "w") as f:
+                f.write(calibrated_fragment(state, soil, os.path.join(ucs_dir, "best.liggghts"), r["command"], r))
+            docs = os.path.join(ROOT, "docs", "results", "calibration", state)
+            os.makedirs(docs, exist_ok=True)
+            for src, name in ((os.path.join(ucs_dir, "fit.png"), "ucs.png"),
+                              (os.path.join(shear_dir, "shear.png"), "shear.png"),
+                              (os.path.join(best_dir, "ucs_raw.csv"), "ucs_raw.csv")):
+                if os.path.exists(src):
+                    shutil.copy(src, os.path.join(docs, name))
+    for other, same in SAME_AS.items():
+        if same in results:
+            results[other] = dict(results[same], same_state_as=same)
+    path = os.path.join(a.out, "summary.json")
+    old = json.load(open(path)) if os.path.exists(path) else {}
+    old.update(results)
+    json.dump(old, open(path, "w"), indent=1)
+    if a.publish:
+        json.dump(old, open(os.path.join(ROOT, "docs", "results", "calibration", "summary.json"), "w"), indent=1)
+    print(f"calibrate_states: {path}")
+    return 0

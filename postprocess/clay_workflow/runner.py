@@ -1,0 +1,283 @@
+"""Runs the paper's tillage matrix (sections 2.2, 3.2, 3.3): soil bins for
+each soil state, the tool pulls, their metrics, and the report.
+
+  postprocess/tillage_runner.py                       # the whole matrix, full scale
+  postprocess/tillage_runner.py --scale 0.4 --travel 0.2 --cases chisel:hard-dry
+  postprocess/tillage_runner.py --list
+  postprocess/tillage_runner.py --slurm --np-per-case 4 [--dry-run]   # as SLURM job arrays
+
+Independent cases run side by side (--jobs processes, each case under
+`mpirun -np --np-per-case`). Soil bins are built once per (soil, scale) and
+reused; finished cases are skipped; a case that was killed resumes from its
+last checkpoint and its CSV parts are merged into one that matches an
+uninterrupted run. An unknown tool, soil or case is an error before anything
+runs. Output: OUT/bins/<soil>-s<scale>/, OUT/cases/<tool>-<soil>/ (forces.csv,
+VTK dumps, summary.json, plots) and OUT/report.md.
+"""
+import argparse
+import concurrent.futures
+import glob
+import json
+import os
+import re
+import subprocess
+import time
+
+from .paths import DEFAULT_EXE, ROOT
+
+SOILS = ("soft-wet", "friable", "hard-dry", "hardpan")
+TOOLS = ("cultivator", "chisel", "knife", "combined")
+# the paper's matrix: (tool, soil)
+MATRIX = [("cultivator", "soft-wet"), ("cultivator", "friable"), ("cultivator", "hard-dry"),
+          ("chisel", "hard-dry"), ("knife", "hard-dry"),
+          ("combined", "hard-dry"), ("combined", "hardpan")]
+from .liggghts import mpirun_command, run_logged
+
+
+def tool_info():
+    with open(os.path.join(ROOT, "meshes", "tools.json")) as f:
+        return json.load(f)
+
+
+def mpirun(exe, np_, args, cwd, log):
+    return run_logged(mpirun_command(exe, np_, args), cwd, log)
+
+
+def deck_default(path, name):
+    """The default of an 'index' variable of a deck: the decks own their defaults."""
+    for line in open(os.path.join(ROOT, path)):
+        m = re.match(rf"variable\s+{name}\s+index\s+(\S+)", line)
+        if m:
+            return float(m.group(1))
+    raise RuntimeError(f"tillage_runner: no 'variable {name} index' in {path}")
+
+
+# the bins' compaction stress / q_u: the shared preparation's (docs/calibration.md)
+COMPACTION_FACTOR = deck_default("input/common/compaction.liggghts", "compactionFactor")
+
+
+def bin_dir(out, soil, scale, compaction=COMPACTION_FACTOR, seed=0):
+    """A bin per soil state, scale, compaction and seed (defaults are not in the name)."""
+    tag = "" if compaction == COMPACTION_FACTOR else f"-c{compaction:g}"
+    tag += "" if seed == 0 else f"-seed{seed}"
+    return os.path.join(out, "bins", f"{soil}-s{scale:g}{tag}")
+
+
+def build_bin(args, soil):
+    folder = bin_dir(args.out, soil, args.scale, args.compaction, args.seed)
+    if os.path.exists(os.path.join(folder, "soilbin.restart")):
+        info = open(os.path.join(folder, "soilbin_info.liggghts")).read()
+        if "binDemoulded" not in info:
+            raise RuntimeError(f"soil bin {folder} was built by an older preparation (not "
+                               "demoulded, docs/calibration.md): delete it or use another --out")
+        return folder
+    os.makedirs(folder, exist_ok=True)
+    print(f"[bin] {soil}, scale {args.scale:g}: filling, settling, compacting to {args.compaction:g} q_u",
+          flush=True)
+    rc = mpirun(args.exe, args.np_per_case, ["-in", "input/soilbin/soilbin.liggghts", "-echo", "none",
+                                   "-log", os.path.join(folder, "log.lammps"),
+                                   "-var", "soil", f"input/soils/{soil}.liggghts",
+                                   "-var", "scale", str(args.scale), "-var", "out", folder,
+                                   "-var", "compactionFactor", str(args.compaction),
+                                   "-var", "seed", str(args.seed)],
+                ROOT, os.path.join(folder, "screen.txt"))
+    if rc != 0 or not os.path.exists(os.path.join(folder, "soilbin.restart")):
+        raise RuntimeError(f"soil bin {soil} failed: see {folder}/log.lammps")
+    return folder
+
+
+def checkpoints(folder):
+    files = glob.glob(os.path.join(folder, "checkpoint.*.restart"))
+    return sorted(files, key=lambda f: int(re.findall(r"checkpoint\.(\d+)\.restart$", f)[0]))
+
+
+def parts(folder):
+    """The segments' CSV files, forces_from<first step>.csv, in step order."""
+    files = glob.glob(os.path.join(folder, "forces_from*.csv"))
+    return sorted(files, key=lambda f: int(re.findall(r"forces_from(\d+)\.csv$", f)[0]))
+
+
+def step_of(checkpoint):
+    return int(re.findall(r"checkpoint\.(\d+)\.restart$", checkpoint)[0])
+
+
+def merge_parts(folder):
+    """forces.csv from the segments' parts, in step order (a row printed twice
+    at a segment boundary is kept once)."""
+    rows, header = {}, None
+    for path in parts(folder):
+        with open(path) as f:
+            lines = f.read().splitlines()
+        if not lines:
+            continue
+        header = lines[0]
+        for line in lines[1:]:
+            if line.strip():
+                rows[int(line.split(",")[0])] = line
+    with open(os.path.join(folder, "forces.csv"), "w") as f:
+        f.write((header or "step,time_s,displacement_m,draft_N,vertical_N,lateral_N") + "\n")
+        for s in sorted(rows):
+            f.write(rows[s] + "\n")
+
+
+def run_case(args, tool, soil):
+    name = f"{tool}-{soil}"
+    folder = os.path.join(args.out, "cases", name)
+    os.makedirs(folder, exist_ok=True)
+    if os.path.exists(os.path.join(folder, "done")):
+        print(f"[case] {name}: finished earlier, skipped", flush=True)
+    else:
+        bfolder = bin_dir(args.out, soil, args.scale, args.compaction, args.seed)
+        depth = tool_info()[tool]["working_depth_m"]
+        width = tool_info()[tool]["working_width_m"]
+        common = ["-in", "input/tillage/pull.liggghts", "-echo", "none",
+                  "-log", os.path.join(folder, "log.lammps"),
+                  "-var", "bin", bfolder, "-var", "soil", f"input/soils/{soil}.liggghts",
+                  "-var", "tool", tool, "-var", "out", folder, "-var", "toolDepth", str(depth),
+                  "-var", "toolWidth", str(width),
+                  "-var", "travel", str(args.travel), "-var", "speed", str(args.speed),
+                  "-var", "dxDump", str(args.dx_dump * args.scale),
+                  "-var", "dxCheckpoint", str(args.dx_checkpoint * args.scale),
+                  "-var", "dxOut", str(args.dx_out * args.scale),
+                  "-var", "massScale", str(args.mass_scale)]
+        for name_value in args.pull_var:
+            common += ["-var"] + name_value.split("=", 1)
+        # one LIGGGHTS process per segment, from the bin or the last checkpoint
+        # (pull.liggghts); a killed case goes on from its last checkpoint
+        while not os.path.exists(os.path.join(folder, "done")):
+            # OUT/STOP pauses the runner between segments, where nothing is lost
+            if os.path.exists(os.path.join(args.out, "STOP")):
+                print(f"[case] {name}: {args.out}/STOP exists: stopped before the next segment "
+                      "(remove it and start the runner again to go on)", flush=True)
+                return name, None
+            ck = checkpoints(folder)
+            segment = list(common)
+            last = step_of(ck[-1]) if ck else -1
+            # parts of segments started after the newest checkpoint were cut short
+            for f in parts(folder):
+                if int(re.findall(r"forces_from(\d+)\.csv$", f)[0]) > last >= 0:
+                    os.remove(f)
+            if ck:
+                segment += ["-var", "resume", "1", "-var", "checkpoint", ck[-1]]
+                print(f"[case] {name}: from the checkpoint at step {last}", flush=True)
+            else:
+                for f in parts(folder):
+                    os.remove(f)
+                print(f"[case] {name}: pulling", flush=True)
+            t0 = time.time()
+            rc = mpirun(args.exe, args.np_per_case, segment, ROOT, os.path.join(folder, "screen.txt"))
+            # the pull's wall time, summed over its segments (kept across resumes),
+            # with the machine's load average at the segment's end
+            with open(os.path.join(folder, "wall_s.txt"), "a") as f:
+                load = open("/proc/loadavg").read().split()[:3] if os.path.exists("/proc/loadavg") else []
+                f.write(f"{time.time() - t0:.1f} {args.np_per_case} {' '.join(load)}\n")
+            now = checkpoints(folder)
+            moved_on = os.path.exists(os.path.join(folder, "done")) or (now and step_of(now[-1]) > last)
+            if rc != 0 or not moved_on:
+                raise RuntimeError(f"case {name} failed: see {folder}/log.lammps")
+            for old in now[:-1]:  # only the newest is needed to go on
+                os.remove(old)
+        merge_parts(folder)
+    from .tillage import case_metrics
+    summary = case_metrics(folder, tool, soil, args.scale, args.travel)
+    segments = [line.split() for line in open(os.path.join(folder, "wall_s.txt"))] \
+        if os.path.exists(os.path.join(folder, "wall_s.txt")) else []
+    summary["wall_s"] = round(sum(float(w[0]) for w in segments), 1) if segments else None
+    summary["ranks"] = sorted({int(w[1]) for w in segments}) if segments else None
+    with open(os.path.join(folder, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=1)
+    print(f"[case] {name}: mean draft {summary['draft_mean_N']:.3g} N", flush=True)
+    return name, summary
+
+
+def parse_cases(spec):
+    if spec in (None, "all"):
+        return list(MATRIX)
+    cases = []
+    for item in spec.split(","):
+        if ":" not in item:
+            raise SystemExit(f"tillage_runner: case '{item}' is not TOOL:SOIL")
+        tool, soil = item.split(":", 1)
+        if tool not in TOOLS:
+            raise SystemExit(f"tillage_runner: unknown tool '{tool}' (known: {', '.join(TOOLS)})")
+        if soil not in SOILS:
+            raise SystemExit(f"tillage_runner: unknown soil '{soil}' (known: {', '.join(SOILS)})")
+        cases.append((tool, soil))
+    return cases
+
+
+def main():
+    ap = argparse.ArgumentParser(description="Run the paper's tillage matrix.",
+                                 formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
+    ap.add_argument("--cases", help="TOOL:SOIL[,TOOL:SOIL...] (default: the paper's matrix)")
+    ap.add_argument("--scale", type=float, default=1.0, help="bin and tool scale (1: 650 x 400 x 300 mm)")
+    ap.add_argument("--travel", type=float, default=0.5, help="travel at scale 1, m (scaled)")
+    ap.add_argument("--speed", type=float, default=2.0 / 60.0, help="tool speed, m/s (2 m/min)")
+    ap.add_argument("--dx-out", type=float, default=0.002, help="m of travel between CSV rows (scaled)")
+    ap.add_argument("--dx-dump", type=float, default=0.05, help="m between VTK dumps (scaled)")
+    ap.add_argument("--dx-checkpoint", type=float, default=0.05, help="m between checkpoints (scaled)")
+    ap.add_argument("--compaction", type=float, default=COMPACTION_FACTOR,
+                    help="bin compaction stress as a multiple of each soil state's unconfined strength q_u "
+                         "(0: gravity-settled only; default %(default)g)")
+    ap.add_argument("--mass-scale", type=float, default=1.0,
+                    help="density scaling of the pull (densities x F, gravity / F, time step x sqrt F; "
+                         "docs/tillage.md, density scaling); a resumed case keeps its first segment's")
+    ap.add_argument("--pull-var", action="append", default=[], metavar="NAME=VALUE",
+                    help="a variable of input/tillage/pull.liggghts for every pull (repeatable), "
+                         "e.g. stepsPerContact=10, skin=0.002, px=2")
+    ap.add_argument("--seed", type=int, default=0,
+                    help="bins with another random radius assignment (0: the default bins)")
+    ap.add_argument("--jobs", type=int, default=None, help="cases side by side (default: cores / np-per-case)")
+    ap.add_argument("--np-per-case", type=int, default=1, help="MPI ranks per case")
+    ap.add_argument("--out", default=os.path.join(ROOT, "out", "tillage"))
+    ap.add_argument("--exe", default=DEFAULT_EXE,
+                    help="the liggghts-clay executable (default: this repository's build/)")
+    ap.add_argument("--list", action="store_true", help="print the matrix and exit")
+    ap.add_argument("--no-report", action="store_true")
+    ap.add_argument("--bins-only", action="store_true", help="build the cases' soil bins and stop")
+    ap.add_argument("--slurm", action="store_true",
+                    help="write SLURM job arrays (bins, pulls, report) to OUT/slurm/ and submit them")
+    ap.add_argument("--slurm-time", default="24:00:00", help="time limit of each SLURM task")
+    ap.add_argument("--dry-run", action="store_true", help="with --slurm: write and print the scripts, submit nothing")
+    args = ap.parse_args()
+    cases = parse_cases(args.cases)
+    if args.list:
+        for t, s in cases:
+            print(f"{t}:{s}")
+        return 0
+    if not (0 < args.scale <= 1.0):
+        raise SystemExit("tillage_runner: --scale must be in (0, 1]")
+    args.exe = os.path.abspath(args.exe)
+    if not args.dry_run and not os.access(args.exe, os.X_OK):
+        raise SystemExit(f"tillage_runner: --exe {args.exe} is not an executable (build it: scripts/build.sh)")
+    for name_value in args.pull_var:
+        if "=" not in name_value or not re.fullmatch(r"[A-Za-z_]\w*", name_value.split("=", 1)[0]):
+            raise SystemExit(f"tillage_runner: --pull-var '{name_value}' is not NAME=VALUE")
+    if not (1 <= args.mass_scale <= 100):
+        raise SystemExit("tillage_runner: --mass-scale (density factor, -) must be in [1, 100]")
+    if not (0 <= args.compaction <= 50):
+        raise SystemExit("tillage_runner: --compaction (multiple of q_u, -) must be in [0, 50]")
+    args.out = os.path.abspath(args.out)
+    jobs = args.jobs or max(1, (os.cpu_count() or 1) // args.np_per_case)
+    soils = sorted({s for _, s in cases})
+    if args.slurm:
+        from .slurm import write_slurm
+        submit = write_slurm(args, cases, soils)
+        folder = os.path.dirname(submit)
+        if args.dry_run:
+            for name in ("bins", "cases", "report", "submit"):
+                print(f"==> {folder}/{name}.sh\n" + open(os.path.join(folder, f"{name}.sh")).read())
+            return 0
+        return subprocess.run(["sh", submit], check=False).returncode
+    with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
+        list(pool.map(lambda s: build_bin(args, s), soils))
+        if args.bins_only:
+            return 0
+        results = dict(pool.map(lambda c: run_case(args, *c), cases))
+    if any(r is None for r in results.values()):
+        return 3  # paused by OUT/STOP: no report yet
+    if not args.no_report:
+        from .report import write_report
+        path = write_report(args.out, results, args.scale)
+        print(f"report: {path}")
+    return 0

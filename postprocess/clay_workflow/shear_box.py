@@ -1,0 +1,173 @@
+"""Virtual direct shear box at several normal stresses (the paper's second lab
+test): prepares one specimen (input/shearbox/, the shared preparation), shears
+a copy of it at every normal stress, reads peak and residual shear stress off
+each curve, fits c and phi with their standard errors and draws the curves and
+the Mohr-Coulomb line beside the soil state's own (Table 2).
+
+  postprocess/shear_box.py --soil input/soils/hard-dry.liggghts --radius 0.00425 \\
+      --sigma 25e3 50e3 100e3 200e3 --out out/shear/hard-dry
+
+Resumable: a finished specimen or run (its log says 'shear box: done') is not
+run again; change an input and use a new --out. Writes OUT/summary.json and
+OUT/shear.png; each run lives in OUT/sigma_<kPa>/.
+"""
+import argparse
+import concurrent.futures
+import json
+import math
+import os
+import subprocess
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+from .shear import fit_mohr_coulomb, read_curve, summarize
+from .deck_io import read_fragment
+
+from .paths import DEFAULT_EXE, ROOT
+from .liggghts import ENV, mpirun_command
+
+
+def finished(folder, marker):
+    log = os.path.join(folder, "log.lammps")
+    return os.path.exists(log) and marker in open(log, errors="replace").read()
+
+
+def liggghts(args, folder, variables):
+    """Runs the shear-box deck from the repository root; raises with the
+    end of the output when it fails."""
+    os.makedirs(folder, exist_ok=True)
+    log = os.path.join(folder, "log.lammps")
+    if os.path.exists(log):
+        os.remove(log)  # the deck appends; a rerun starts a clean log
+    cmd = [args.exe, "-in", "input/shearbox/shearbox.liggghts", "-echo", "none", "-log", "none"]
+    for k, v in variables.items():
+        cmd += ["-var", k, str(v)]
+    cmd = mpirun_command(cmd[0], args.np, cmd[1:])
+    with open(os.path.join(folder, "screen.txt"), "w") as out:
+        p = subprocess.run(cmd, cwd=ROOT, env=ENV, stdout=out, stderr=subprocess.STDOUT)
+    if p.returncode != 0:
+        tail = open(os.path.join(folder, "screen.txt"), errors="replace").read()[-2000:]
+        raise RuntimeError(f"shear box run in {folder} failed (exit {p.returncode}):\n{tail}")
+
+
+def common_variables(args):
+    v = {"r": args.radius, "soil": os.path.abspath(args.soil), "vshear": args.vshear,
+         "shearEnd": args.shear_end}
+    if args.params:
+        v["params"] = os.path.abspath(args.params)
+    if args.box:
+        v["L"] = args.box
+    if args.compaction_stress:
+        v["compactionStress"] = args.compaction_stress
+    return v
+
+
+def run_all(args):
+    spec_dir = os.path.join(args.out, "specimen")
+    if not finished(spec_dir, "shear box: trimmed to Hs") or \
+            not os.path.exists(os.path.join(spec_dir, "specimen.restart")):
+        print(f"shear box: preparing the specimen in {spec_dir}", flush=True)
+        liggghts(args, spec_dir, dict(common_variables(args), out=os.path.abspath(spec_dir),
+                                      sigmaN=args.sigma[0], shear=0))
+    restart = os.path.abspath(os.path.join(spec_dir, "specimen.restart"))
+
+    def one(sigma):
+        folder = os.path.join(args.out, f"sigma_{sigma / 1000:g}")
+        if finished(folder, "shear box: done"):
+            return folder
+        print(f"shear box: shearing at {sigma / 1000:g} kPa in {folder}", flush=True)
+        liggghts(args, folder, dict(common_variables(args), out=os.path.abspath(folder),
+                                    sigmaN=sigma, prepare=0, specimen=restart))
+        return folder
+
+    with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
+        return list(pool.map(one, args.sigma))
+
+
+def analyse(args, folders):
+    variables, _ = read_fragment(args.soil)
+    c_t, phi_t = variables["clayCohesionUpperKPa"], variables["clayFrictionAngleUpperDeg"]
+    runs = []
+    for sigma, folder in zip(args.sigma, folders):
+        s = summarize(*read_curve(folder))
+        s["sigma_target_kPa"] = sigma / 1000
+        runs.append(s)
+    peak = fit_mohr_coulomb([r["normal_stress_kPa"] for r in runs], [r["peak_kPa"] for r in runs])
+    resid = fit_mohr_coulomb([r["normal_stress_kPa"] for r in runs],
+                             [r["residual_kPa"] for r in runs])
+    summary = {"soil": os.path.relpath(os.path.abspath(args.soil), ROOT), "radius_m": args.radius,
+               "runs": runs, "peak_fit": peak, "residual_fit": resid,
+               "c_target_kPa": c_t, "phi_target_deg": phi_t,
+               "c_error": peak["c_kPa"] / c_t - 1, "phi_error_deg": peak["phi_deg"] - phi_t}
+    with open(os.path.join(args.out, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=1)
+    plot(args, folders, runs, peak, c_t, phi_t)
+    return summary
+
+
+def plot(args, folders, runs, peak, c_t, phi_t):
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4.2))
+    for folder, r in zip(folders, runs):
+        u, tau, _, _ = read_curve(folder)
+        a1.plot([x * 1e3 for x in u], tau, label=f"σ_n = {r['sigma_target_kPa']:g} kPa")
+    a1.set_xlabel("shear displacement, mm")
+    a1.set_ylabel("shear stress, kPa")
+    a1.legend(fontsize=8)
+    a1.set_title("direct shear box")
+    smax = 1.1 * max(r["normal_stress_kPa"] for r in runs)
+    xs = [0, smax]
+    a2.plot([r["normal_stress_kPa"] for r in runs], [r["peak_kPa"] for r in runs], "o", label="peak")
+    a2.plot([r["normal_stress_kPa"] for r in runs], [r["residual_kPa"] for r in runs], "s",
+            mfc="none", label="residual")
+    def pm(se, fmt):  # no standard error from two points
+        return "" if math.isnan(se) else " ± " + format(se, fmt)
+    a2.plot(xs, [peak["c_kPa"] + x * math.tan(math.radians(peak["phi_deg"])) for x in xs],
+            label=f"fit: c = {peak['c_kPa']:.0f}{pm(peak['c_se_kPa'], '.0f')} kPa, "
+                  f"φ = {peak['phi_deg']:.1f}{pm(peak['phi_se_deg'], '.1f')}°")
+    a2.plot(xs, [c_t + x * math.tan(math.radians(phi_t)) for x in xs], "--",
+            label=f"soil state (Table 2): c = {c_t:.0f} kPa, φ = {phi_t:.1f}°")
+    a2.set_xlabel("normal stress, kPa")
+    a2.set_ylabel("shear stress at failure, kPa")
+    a2.set_xlim(0, smax)
+    a2.set_ylim(0, None)
+    a2.legend(fontsize=8)
+    a2.set_title("Mohr-Coulomb")
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.out, "shear.png"), dpi=120)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter,
+                                 epilog=__doc__.split("\n", 1)[1])
+    ap.add_argument("--soil", required=True, help="soil fragment (input/soils/...)")
+    ap.add_argument("--params", help="fragment included after the soil (calibrated values)")
+    ap.add_argument("--radius", type=float, required=True, help="sphere radius, m")
+    ap.add_argument("--sigma", type=float, nargs="+", default=[25e3, 50e3, 100e3, 200e3],
+                    help="normal stresses, Pa (default 25, 50, 100, 200 kPa)")
+    ap.add_argument("--box", type=float, default=0, help="inner side of the box, m (0: 24 r)")
+    ap.add_argument("--vshear", type=float, default=0.01, help="speed of the lower half, m/s")
+    ap.add_argument("--shear-end", type=float, default=0.15, help="final displacement / box side")
+    ap.add_argument("--compaction-stress", type=float, default=0,
+                    help="Pa; 0: the shared preparation's (input/common/compaction.liggghts)")
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--np", type=int, default=1, help="MPI ranks per run")
+    ap.add_argument("--jobs", type=int, default=max(1, (os.cpu_count() or 1)),
+                    help="runs side by side (default: one per core)")
+    ap.add_argument("--exe", default=DEFAULT_EXE)
+    args = ap.parse_args()
+    if any(s <= 0 for s in args.sigma) or len(args.sigma) < 2:
+        ap.error(f"--sigma: at least two normal stresses > 0 Pa are needed (got {args.sigma})")
+    if not os.path.exists(args.soil):
+        ap.error(f"--soil: {args.soil} does not exist")
+    if not os.path.exists(args.exe):
+        ap.error(f"--exe: {args.exe} does not exist (build first)")
+    args.jobs = max(1, args.jobs // args.np)
+    os.makedirs(args.out, exist_ok=True)
+    s = analyse(args, run_all(args))
+    p = s["peak_fit"]
+    print(f"shear box: c = {p['c_kPa']:.1f} ± {p['c_se_kPa']:.1f} kPa (soil state {s['c_target_kPa']:g}), "
+          f"phi = {p['phi_deg']:.2f} ± {p['phi_se_deg']:.2f} deg (soil state {s['phi_target_deg']:g}); "
+          f"{os.path.join(args.out, 'summary.json')}")

@@ -1,0 +1,233 @@
+"""Metrics of one tool pull (a case folder of input/tillage/pull.liggghts):
+forces against displacement (the paper's Figs. 5-7 style), draft mean and
+standard deviation over the steady part, work, the disturbed cross-section
+from the particle displacements in the VTK dumps, specific draft, a picture
+of the loosening pattern, and the analytical drafts for the same tool.
+
+usage: tillage_metrics.py CASE_DIR TOOL SOIL [--scale S] [--travel T]
+
+Steady window: the paper reads 200-500 mm of a 500 mm travel; here the
+window is the same fraction, 40-100 % of the travel. Disturbed soil: a
+particle whose displacement when the pull ends exceeds DISTURBED_FRACTION x
+the top layer's mean diameter (8.5 mm) and three times the background
+displacement away from the tool's path (docs/tillage.md).
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import re
+import sys
+
+import numpy as np
+
+from .paths import ROOT
+from .analytical import analytical_drafts
+from .vtk_io import dump_files, read_particles
+
+STEADY = (0.4, 1.0)
+DISTURBED_FRACTION = 0.5
+TOP_DIAMETER = 0.0085
+
+
+def read_forces(folder):
+    with open(os.path.join(folder, "forces.csv")) as f:
+        rows = list(csv.DictReader(f))
+    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+
+
+def read_deck_variables(path):
+    """The 'variable NAME equal VALUE' lines of a file a deck wrote; a missing
+    file is an error that names it."""
+    if not os.path.exists(path):
+        raise FileNotFoundError(f"{path}: missing (written by the deck that ran before)")
+    info = {}
+    for line in open(path):
+        w = line.split()
+        if len(w) == 4 and w[0] == "variable":
+            info[w[1]] = float(w[3])
+    return info
+
+
+def read_bin_info(bin_folder):
+    """The variables of a bin's soilbin_info.liggghts (input/soilbin/soilbin.liggghts writes it)."""
+    return read_deck_variables(os.path.join(bin_folder, "soilbin_info.liggghts"))
+
+
+def read_case_summary(run_folder, case="chisel-hard-dry"):
+    """summary.json of one case of a runner's output folder (a study's run)."""
+    path = os.path.join(run_folder, "cases", case, "summary.json")
+    if not os.path.exists(path):
+        raise FileNotFoundError(f"{path}: missing (the pull did not finish)")
+    return json.load(open(path))
+
+
+def tool_tip_x(step, start_step, x0, speed, dt):
+    return x0 + speed * dt * (step - start_step)
+
+
+def disturbed_section(folder, scale, tool_width, surface, x_window, timing, depth):
+    """Disturbed cross-section (m^2): the particles of the steady window's slab
+    that the tool moved, their volume over the slab length and the bed's solid
+    fraction; plus the points for the picture.
+
+    The displacement counted is the one while the tool passes: from the last
+    dump before the tool's tip reached the slab to the last dump (by particle
+    id), so that an early sag of the open face is not counted. A particle is
+    disturbed when that displacement exceeds half a top-layer diameter and
+    three times the median of the slab's particles beyond 2.5 working widths
+    (and 25 mm, scaled) to the side of the tool's path."""
+    files = dump_files(folder, "particles")
+    if not files:
+        return float("nan"), None
+    p, a = read_particles(files[-1])
+    ref_file = files[0]
+    start_step, x0, speed, dt = timing
+    for f in files:
+        step = int(re.findall(r"(\d+)\.vtk$", f)[0])
+        if tool_tip_x(step, start_step, x0, speed, dt) < x_window[0]:
+            ref_file = f
+    q, b = read_particles(ref_file)
+    ref = {int(i): q[k] for k, i in enumerate(b["id"])}
+    # a particle missing from the reference dump has no displacement to judge:
+    # it is left out of every count below and the number is reported (not
+    # counted as undisturbed)
+    start = np.array([ref.get(int(i), (np.nan, np.nan, np.nan)) for i in a["id"]]).reshape(-1, 3)
+    dsp = np.linalg.norm(p - start, axis=1)
+    known = np.isfinite(dsp)
+    missing = int((~known).sum())
+    if missing:
+        print(f"tillage_metrics: {missing} particles of {os.path.basename(files[-1])} are not in "
+              f"the reference dump {os.path.basename(ref_file)}; left out of the disturbed area",
+              file=sys.stderr)
+    r = a["radius"]
+    x0w, x1w = x_window
+    slab = known & (p[:, 0] >= x0w) & (p[:, 0] <= x1w) & (p[:, 2] <= surface + 0.2 * scale)
+    yc = 0.5 * (float(p[:, 1].min()) + float(p[:, 1].max())) if len(p) else 0.0
+    far = slab & (np.abs(p[:, 1] - yc) > max(2.5 * tool_width, 0.025 * scale))
+    background = float(np.median(dsp[far])) if far.any() else 0.0
+    # the soil the tool went through: particles of the slab that were, in the
+    # reference dump, within the tool's half width and a top-layer diameter of
+    # its centre line and within its working depth; their median displacement,
+    # to set beside the far field's
+    path = slab & (np.abs(start[:, 1] - yc) <= 0.5 * tool_width + TOP_DIAMETER) & \
+        (start[:, 2] >= surface - depth)
+    in_path = float(np.median(dsp[path])) if path.any() else float("nan")
+    threshold = max(DISTURBED_FRACTION * TOP_DIAMETER, 3.0 * background)
+    dist = slab & (dsp > threshold)
+    below = slab & (p[:, 2] <= surface)
+    width = float(np.ptp(p[:, 1])) + 2 * float(r.max()) if len(p) else 0.0
+    solid = (4.0 / 3.0 * math.pi * r[below] ** 3).sum() / max((x1w - x0w) * width * surface, 1e-12)
+    area = (4.0 / 3.0 * math.pi * r[dist] ** 3).sum() / max((x1w - x0w) * max(solid, 1e-3), 1e-12)
+    return area, {"y": p[slab, 1], "z": p[slab, 2], "dsp": dsp[slab], "threshold": threshold,
+                  "solid_fraction": solid, "background_m": background,
+                  "reference_dump": os.path.basename(ref_file),
+                  "particles_not_in_reference": missing, "path_displacement_m": in_path}
+
+
+def plot_forces(folder, d, name, window):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7, 4))
+    x = d["displacement_m"] * 1000
+    for key, label, colour in (("draft_N", "draft", "tab:red"), ("vertical_N", "vertical", "tab:blue"),
+                               ("lateral_N", "lateral", "tab:green")):
+        ax.plot(x, d[key], color=colour, lw=1, label=label)
+    ax.axvspan(window[0] * 1000, window[1] * 1000, color="0.9", zorder=0, label="steady window")
+    ax.set_xlabel("tool displacement (mm)")
+    ax.set_ylabel("force on the tool (N)")
+    ax.set_title(name)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, "forces.png"), dpi=100)
+    plt.close(fig)
+
+
+def plot_loosening(folder, section, name, ycentre):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    if section is None:
+        return
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    sc = ax.scatter((section["y"] - ycentre) * 1000, section["z"] * 1000, c=section["dsp"] * 1000,
+                    s=6, cmap="viridis", vmin=0, vmax=2 * section["threshold"] * 1000)
+    fig.colorbar(sc, ax=ax, label=f"displacement (mm); disturbed > {section['threshold'] * 1000:.1f} mm")
+    ax.set_aspect("equal")
+    ax.set_xlabel("across travel, y (mm)")
+    ax.set_ylabel("height, z (mm)")
+    ax.set_title(f"{name}: loosening pattern in the steady window")
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, "loosening.png"), dpi=100)
+    plt.close(fig)
+
+
+def case_metrics(folder, tool, soil, scale, travel):
+    d = read_forces(folder)
+    info = read_bin_info(open(os.path.join(folder, "bin.txt")).read().strip())  # bin.txt: from pull.liggghts
+    x = d["displacement_m"]
+    travel_s = travel * scale
+    window = (STEADY[0] * travel_s, STEADY[1] * travel_s)
+    w = (x >= window[0]) & (x <= window[1])
+    draft = d["draft_N"]
+    inside = x >= 0
+    work = float(np.trapz(draft[inside], x[inside])) if inside.sum() > 1 else float("nan")
+    tools = json.load(open(os.path.join(ROOT, "meshes", "tools.json")))
+    t = tools[tool]
+    depth = t["working_depth_m"] * scale
+    width = t["working_width_m"] * scale
+    surface = info.get("soilSurface", float("nan"))
+    pull = read_deck_variables(os.path.join(folder, "pull_start.liggghts"))  # written by pull.liggghts
+    for key in ("pullStartStep", "pullDt", "pullToolStartX", "pullToolY"):
+        if key not in pull:
+            raise RuntimeError(f"{folder}/pull_start.liggghts has no {key}: the case was pulled by an "
+                               "older input/tillage/pull.liggghts; run it again")
+    x0 = pull["pullToolStartX"]  # the tool tip's start, m (the bin's front face - 20 mm x scale)
+    start_step = int(pull["pullStartStep"])
+    if len(x) < 2:
+        raise RuntimeError(f"{folder}/forces.csv has {len(x)} rows: the pull wrote too little to judge")
+    speed = (x[-1] - x[0]) / (d["time_s"][-1] - d["time_s"][0])
+    timing = (start_step, x0, speed, pull["pullDt"])
+    area, section = disturbed_section(folder, scale, width, surface,
+                                      (x0 + window[0], x0 + window[1]), timing, depth)
+    threshold = section["threshold"] if section else float("nan")
+    background = section["background_m"] if section else float("nan")
+    mean = float(draft[w].mean()) if w.any() else float("nan")
+    std = float(draft[w].std()) if w.any() else float("nan")
+    analytic = analytical_drafts(tool, t, soil, scale, speed)
+    summary = {
+        "case": f"{tool}-{soil}", "tool": tool, "soil": soil, "scale": scale,
+        "travel_m": travel_s, "steady_window_m": list(window), "rows": int(len(x)),
+        "dt_s": pull["pullDt"],
+        # density scaling of the pull (1 for cases pulled before it existed)
+        "mass_scale": pull.get("pullMassScale", 1.0),
+        "draft_mean_N": mean, "draft_std_N": std,
+        "draft_cv": std / mean if mean and math.isfinite(mean) and mean != 0 else float("nan"),
+        "vertical_mean_N": float(d["vertical_N"][w].mean()) if w.any() else float("nan"),
+        "lateral_mean_N": float(d["lateral_N"][w].mean()) if w.any() else float("nan"),
+        "work_J": work, "disturbed_area_m2": area,
+        "specific_draft_kPa": mean / area / 1000 if area and area > 0 else float("nan"),
+        "disturbed_threshold_m": threshold, "background_displacement_m": background,
+        "particles_not_in_reference_dump": section["particles_not_in_reference"] if section else None,
+        # median displacement of the slab's particles in the tool's path, m
+        "path_displacement_m": section["path_displacement_m"] if section else float("nan"),
+        "working_depth_m": depth, "working_width_m": width,
+        "particles": int(info["binParticles"]) if "binParticles" in info else None, "analytical": analytic,
+    }
+    plot_forces(folder, d, f"{tool} in {soil} (scale {scale:g})", window)
+    plot_loosening(folder, section, f"{tool} in {soil}", pull["pullToolY"])
+    return summary
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("case")
+    ap.add_argument("tool")
+    ap.add_argument("soil")
+    ap.add_argument("--scale", type=float, default=1.0)
+    ap.add_argument("--travel", type=float, default=0.5)
+    a = ap.parse_args()
+    s = case_metrics(a.case, a.tool, a.soil, a.scale, a.travel)
+    print(json.dumps(s, indent=1))
