@@ -40,6 +40,8 @@ add_test(NAME calibration.identifiability
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/calibration_identifiability.py $<TARGET_FILE:liggghts-clay>)
 set_tests_properties(calibration.identifiability PROPERTIES PROCESSORS 2)
 add_test(NAME postprocess.pure_functions COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_postprocess_units.py)
+add_test(NAME postprocess.interfaces_agree_with_the_decks
+         COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_interfaces.py)
 add_test(NAME calibration.states_driver_unit COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_calibrate_states.py)
 add_test(NAME calibration.slurm_dry_run COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/calibration_slurm_dry_run.py)
 
@@ -71,7 +73,7 @@ add_test(NAME paraview.case_picture
 # -L engine (the adapter against the law), -L decks (the decks and the
 # workflow), -LE slow (all but the runs of a minute or more)
 set_tests_properties(soil.cli soil.committed_states_are_current calibration.states_driver_unit
-                     postprocess.pure_functions
+                     postprocess.pure_functions postprocess.interfaces_agree_with_the_decks
                      calibration.slurm_dry_run tillage.slurm_dry_run docs.links_resolve
                      PROPERTIES LABELS unit)
 foreach(case restitution rolling pull_apart shear wall wall_check_types restart bad_input timestep_limit defaults_only

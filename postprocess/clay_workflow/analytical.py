@@ -18,7 +18,6 @@ import os
 from .paths import ROOT
 from .deck_io import read_fragment
 
-PACKING_POROSITY = 0.40  # as clay-soil's default: bulk = particle density (1 - n)
 
 # ASABE D497 implement parameters (A N/cm per tool, B N/(cm km/h), C N/(cm (km/h)^2)),
 # fine-textured soil. Values as listed in D497 for these classes; check them
@@ -64,7 +63,8 @@ def soil_parameters(soil, depth, scale):
     mix = lambda up, lo: (1 - f_pan) * up + f_pan * lo  # noqa: E731
     c = mix(v["clayCohesionUpperKPa"], v["clayCohesionLowerKPa"])
     phi = mix(v["clayFrictionAngleUpperDeg"], v["clayFrictionAngleLowerDeg"])
-    gamma = mix(v["clayDensityUpper"], v["clayDensityLower"]) * (1 - PACKING_POROSITY) * 9.81 / 1000
+    # bulk unit weight, kN/m^3: the particle density times (1 - the porosity it was made for)
+    gamma = mix(v["clayDensityUpper"], v["clayDensityLower"]) * (1 - v["clayPackingPorosity"]) * 9.81 / 1000
     mu_t = mix(props["coefficientFriction"][0][2], props["coefficientFriction"][1][2])
     ca = mix(props["clayCohesion"][0][2], props["clayCohesion"][1][2]) / 1000
     return {"c_kPa": c, "phi_deg": phi, "gamma_kNm3": gamma, "delta_deg": math.degrees(math.atan(mu_t)),

@@ -35,7 +35,7 @@ import os
 import subprocess
 import sys
 
-from .deck_io import property_line, read_fragment
+from .deck_io import fix_prefix, property_line, read_fragment
 from .ucs import read_curve, summarize
 
 from .paths import DEFAULT_EXE, ROOT
@@ -149,6 +149,7 @@ class Runner:
         self.exe = os.path.abspath(args.exe)
         self.soil = os.path.abspath(args.soil)
         _, self.props = read_fragment(self.soil)
+        self.prefix = fix_prefix(self.soil)
         for p in params:
             if p.name not in self.props or not isinstance(self.props[p.name][0], list):
                 raise SystemExit(f"calibrate: {p.name} is not a peratomtypepair property of {args.soil}")
@@ -189,7 +190,7 @@ class Runner:
             for i in (0, 1):
                 for j in (0, 1):
                     m[i][j] = v
-            text += property_line(name, m)
+            text += property_line(name, m, self.prefix)
         return text
 
     def candidate_dir(self, values):

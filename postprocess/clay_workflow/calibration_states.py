@@ -23,7 +23,7 @@ import subprocess
 import sys
 
 from .deck_io import read_fragment
-from .ucs import mohr_coulomb_ucs, read_curve, summarize
+from .ucs import read_curve, summarize
 
 from .paths import ROOT
 PY = sys.executable
@@ -38,7 +38,7 @@ SAME_AS = {"hardpan-lower": "hard-dry"}
 def state_targets(fragment):
     v, props = read_fragment(fragment)
     c, phi = v["clayCohesionUpperKPa"], v["clayFrictionAngleUpperDeg"]
-    return {"c_target_kPa": c, "phi_target_deg": phi, "q_u_target_kPa": mohr_coulomb_ucs(c, phi),
+    return {"c_target_kPa": c, "phi_target_deg": phi, "q_u_target_kPa": v["clayUcsUpperKPa"],
             "E_target_MPa": v["clayYoungsUpper"] / 1e6, "k3_start": props["clayCohesionK3"][0][0]}
 
 

@@ -3,20 +3,14 @@ particles outside the mould against time after the mould is removed, and a
 side view of the final state, for the cohesive and the cohesionless column.
 """
 import argparse
-import csv
 import os
 
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
+from .deck_io import read_csv
 from .vtk_io import dump_files, read_particles
-
-
-def read_csv(path):
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    return {k: [float(r[k]) for r in rows] for k in rows[0]}
 
 
 def main():
@@ -33,7 +27,7 @@ def main():
     ax_f = fig.add_subplot(2, 2, 2)
     summary = []
     for i, (folder, label, colour) in enumerate(cases):
-        d = read_csv(os.path.join(folder, "column.csv"))
+        d = read_csv(os.path.join(folder, "column.csv"), "column")
         h0 = d["centre_of_mass_height_m"][0]
         ax_h.plot(d["time_s"], [h / h0 for h in d["centre_of_mass_height_m"]], color=colour,
                   label=label)

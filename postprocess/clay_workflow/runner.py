@@ -31,6 +31,7 @@ TOOLS = ("cultivator", "chisel", "knife", "combined")
 MATRIX = [("cultivator", "soft-wet"), ("cultivator", "friable"), ("cultivator", "hard-dry"),
           ("chisel", "hard-dry"), ("knife", "hard-dry"),
           ("combined", "hard-dry"), ("combined", "hardpan")]
+from .interface import CSV_COLUMNS
 from .liggghts import mpirun_command, run_logged
 
 
@@ -115,7 +116,7 @@ def merge_parts(folder):
             if line.strip():
                 rows[int(line.split(",")[0])] = line
     with open(os.path.join(folder, "forces.csv"), "w") as f:
-        f.write((header or "step,time_s,displacement_m,draft_N,vertical_N,lateral_N") + "\n")
+        f.write((header or ",".join(CSV_COLUMNS["forces"])) + "\n")
         for s in sorted(rows):
             f.write(rows[s] + "\n")
 

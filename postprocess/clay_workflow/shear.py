@@ -1,24 +1,19 @@
 """Direct shear box results (input/shearbox/): the curve of one run, its peak
 and residual shear stress, and the Mohr-Coulomb fit over several normal
 stresses. Pure functions, no plotting."""
-import csv
 import math
 import os
+
+from .deck_io import read_csv
 
 
 def read_curve(folder):
     """(displacement m, shear stress kPa, normal stress kPa, specimen top m) of
     the run in folder; FileNotFoundError names the missing CSV."""
     path = os.path.join(folder, "shear_raw.csv")
-    if not os.path.exists(path):
-        raise FileNotFoundError(f"no shear box curve: {path} is missing")
-    u, tau, sig, top = [], [], [], []
-    with open(path) as f:
-        for row in csv.DictReader(f):
-            u.append(float(row["shear_displacement_m"]))
-            tau.append(float(row["shear_stress_kPa"]))
-            sig.append(float(row["normal_stress_kPa"]))
-            top.append(float(row["specimen_top_m"]))
+    d = read_csv(path, "shear_raw")
+    u, tau, sig, top = (d[k] for k in ("shear_displacement_m", "shear_stress_kPa", "normal_stress_kPa",
+                                       "specimen_top_m"))
     if len(u) < 5:
         raise ValueError(f"{path}: {len(u)} rows, too few for a peak and a residual")
     return u, tau, sig, top

@@ -13,7 +13,6 @@ the top layer's mean diameter (8.5 mm) and three times the background
 displacement away from the tool's path (docs/tillage.md).
 """
 import argparse
-import csv
 import json
 import math
 import os
@@ -24,35 +23,16 @@ import numpy as np
 
 from .paths import ROOT
 from .analytical import analytical_drafts
+from .deck_io import read_bin_info, read_csv, read_pull_start
 from .vtk_io import dump_files, read_particles
 
 STEADY = (0.4, 1.0)
 DISTURBED_FRACTION = 0.5
-TOP_DIAMETER = 0.0085
 
 
 def read_forces(folder):
-    with open(os.path.join(folder, "forces.csv")) as f:
-        rows = list(csv.DictReader(f))
-    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
-
-
-def read_deck_variables(path):
-    """The 'variable NAME equal VALUE' lines of a file a deck wrote; a missing
-    file is an error that names it."""
-    if not os.path.exists(path):
-        raise FileNotFoundError(f"{path}: missing (written by the deck that ran before)")
-    info = {}
-    for line in open(path):
-        w = line.split()
-        if len(w) == 4 and w[0] == "variable":
-            info[w[1]] = float(w[3])
-    return info
-
-
-def read_bin_info(bin_folder):
-    """The variables of a bin's soilbin_info.liggghts (input/soilbin/soilbin.liggghts writes it)."""
-    return read_deck_variables(os.path.join(bin_folder, "soilbin_info.liggghts"))
+    """forces.csv of a case (pull.liggghts' columns, interface.CSV_COLUMNS) as numpy arrays."""
+    return {k: np.array(v) for k, v in read_csv(os.path.join(folder, "forces.csv"), "forces").items()}
 
 
 def read_case_summary(run_folder, case="chisel-hard-dry"):
@@ -67,7 +47,7 @@ def tool_tip_x(step, start_step, x0, speed, dt):
     return x0 + speed * dt * (step - start_step)
 
 
-def disturbed_section(folder, scale, tool_width, surface, x_window, timing, depth):
+def disturbed_section(folder, scale, tool_width, surface, x_window, timing, depth, *, top_diameter):
     """Disturbed cross-section (m^2): the particles of the steady window's slab
     that the tool moved, their volume over the slab length and the bed's solid
     fraction; plus the points for the picture.
@@ -111,10 +91,10 @@ def disturbed_section(folder, scale, tool_width, surface, x_window, timing, dept
     # reference dump, within the tool's half width and a top-layer diameter of
     # its centre line and within its working depth; their median displacement,
     # to set beside the far field's
-    path = slab & (np.abs(start[:, 1] - yc) <= 0.5 * tool_width + TOP_DIAMETER) & \
+    path = slab & (np.abs(start[:, 1] - yc) <= 0.5 * tool_width + top_diameter) & \
         (start[:, 2] >= surface - depth)
     in_path = float(np.median(dsp[path])) if path.any() else float("nan")
-    threshold = max(DISTURBED_FRACTION * TOP_DIAMETER, 3.0 * background)
+    threshold = max(DISTURBED_FRACTION * top_diameter, 3.0 * background)
     dist = slab & (dsp > threshold)
     below = slab & (p[:, 2] <= surface)
     width = float(np.ptp(p[:, 1])) + 2 * float(r.max()) if len(p) else 0.0
@@ -178,12 +158,8 @@ def case_metrics(folder, tool, soil, scale, travel):
     t = tools[tool]
     depth = t["working_depth_m"] * scale
     width = t["working_width_m"] * scale
-    surface = info.get("soilSurface", float("nan"))
-    pull = read_deck_variables(os.path.join(folder, "pull_start.liggghts"))  # written by pull.liggghts
-    for key in ("pullStartStep", "pullDt", "pullToolStartX", "pullToolY"):
-        if key not in pull:
-            raise RuntimeError(f"{folder}/pull_start.liggghts has no {key}: the case was pulled by an "
-                               "older input/tillage/pull.liggghts; run it again")
+    surface = info["soilSurface"]
+    pull = read_pull_start(folder)
     x0 = pull["pullToolStartX"]  # the tool tip's start, m (the bin's front face - 20 mm x scale)
     start_step = int(pull["pullStartStep"])
     if len(x) < 2:
@@ -191,7 +167,8 @@ def case_metrics(folder, tool, soil, scale, travel):
     speed = (x[-1] - x[0]) / (d["time_s"][-1] - d["time_s"][0])
     timing = (start_step, x0, speed, pull["pullDt"])
     area, section = disturbed_section(folder, scale, width, surface,
-                                      (x0 + window[0], x0 + window[1]), timing, depth)
+                                      (x0 + window[0], x0 + window[1]), timing, depth,
+                                      top_diameter=2 * info["binTopMeanRadius"])
     threshold = section["threshold"] if section else float("nan")
     background = section["background_m"] if section else float("nan")
     mean = float(draft[w].mean()) if w.any() else float("nan")
@@ -201,8 +178,7 @@ def case_metrics(folder, tool, soil, scale, travel):
         "case": f"{tool}-{soil}", "tool": tool, "soil": soil, "scale": scale,
         "travel_m": travel_s, "steady_window_m": list(window), "rows": int(len(x)),
         "dt_s": pull["pullDt"],
-        # density scaling of the pull (1 for cases pulled before it existed)
-        "mass_scale": pull.get("pullMassScale", 1.0),
+        "mass_scale": pull["pullMassScale"],  # density scaling of the pull
         "draft_mean_N": mean, "draft_std_N": std,
         "draft_cv": std / mean if mean and math.isfinite(mean) and mean != 0 else float("nan"),
         "vertical_mean_N": float(d["vertical_N"][w].mean()) if w.any() else float("nan"),
@@ -214,7 +190,7 @@ def case_metrics(folder, tool, soil, scale, travel):
         # median displacement of the slab's particles in the tool's path, m
         "path_displacement_m": section["path_displacement_m"] if section else float("nan"),
         "working_depth_m": depth, "working_width_m": width,
-        "particles": int(info["binParticles"]) if "binParticles" in info else None, "analytical": analytic,
+        "particles": int(info["binParticles"]), "analytical": analytic,
     }
     plot_forces(folder, d, f"{tool} in {soil} (scale {scale:g})", window)
     plot_loosening(folder, section, f"{tool} in {soil}", pull["pullToolY"])

@@ -1,9 +1,10 @@
 """Reads one unconfined-compression run (input/ucs/ucs.liggghts output) and
 computes its summary: peak stress, strain at peak, secant modulus at half
 the peak, particle count, time step, run time."""
-import csv
 import os
 import re
+
+from .deck_io import read_csv
 
 
 def read_curve(folder):
@@ -11,10 +12,8 @@ def read_curve(folder):
     platen's first contact with the specimen (the last record without force):
     the top of a specimen of spheres is rough, so its height H0 from the
     highest particle overstates the height the platen meets."""
-    raw = []
-    with open(os.path.join(folder, "ucs_raw.csv")) as f:
-        for row in csv.DictReader(f):
-            raw.append((float(row["axial_strain"]), float(row["axial_stress_kPa"])))
+    d = read_csv(os.path.join(folder, "ucs_raw.csv"), "ucs_raw")
+    raw = list(zip(d["axial_strain"], d["axial_stress_kPa"]))
     touch = next((k for k, (_, s) in enumerate(raw) if s > 0), None)
     if touch is None:
         return [], []

@@ -208,8 +208,15 @@ std::string liggghtsFragment(const SoilProfile &p, const std::string &commandLin
     << "variable clayFrictionAngleUpperDeg equal " << fmt(u.macro.soilFrictionDeg, "%.6g") << "\n"
     << "variable clayCohesionLowerKPa equal " << fmt(l.macro.cohesionKPa, "%.6g") << "\n"
     << "variable clayFrictionAngleLowerDeg equal " << fmt(l.macro.soilFrictionDeg, "%.6g") << "\n"
+    << "# unconfined compressive strength q_u = 2 c tan(45 + phi/2) of each layer, kPa: the\n"
+    << "# preparation's compaction stress and the calibration's target (computed here only)\n"
+    << "variable clayUcsUpperKPa equal " << fmt(u.unconfinedStrengthKPa, "%.10g") << "\n"
+    << "variable clayUcsLowerKPa equal " << fmt(l.unconfinedStrengthKPa, "%.10g") << "\n"
     << "# depth of the top of the lower layer below the soil surface, m (0: one state)\n"
-    << "variable clayPanTop equal " << fmt(p.layered ? p.panTop : 0.0, "%.6g") << "\n\n";
+    << "variable clayPanTop equal " << fmt(p.layered ? p.panTop : 0.0, "%.6g") << "\n"
+    << "# the prefix of every fix below (a deck replaces one: unfix " << kFragmentFixPrefix
+    << "<property>, then its own fix)\n"
+    << "variable clayFixPrefix string " << kFragmentFixPrefix << "\n\n";
 
   auto pairValue = [&](int i, int j, double ModelParameters::*soilField,
                        double ModelParameters::*toolField) {
@@ -225,7 +232,7 @@ std::string liggghtsFragment(const SoilProfile &p, const std::string &commandLin
   auto matrix = [&](const char *name, const char *comment, double ModelParameters::*soilField,
                     double ModelParameters::*toolField) {
     o << "# " << comment << "\n"
-      << "fix clay_" << name << " all property/global " << name << " peratomtypepair 3";
+      << "fix " << kFragmentFixPrefix << name << " all property/global " << name << " peratomtypepair 3";
     for (int i = 1; i <= 3; ++i) {
       o << " &\n   ";
       for (int j = 1; j <= 3; ++j)
@@ -234,11 +241,11 @@ std::string liggghtsFragment(const SoilProfile &p, const std::string &commandLin
     o << "\n";
   };
   o << "# E, Pa: Table 2 Young's modulus (MPa x 1e6); tool: steel\n"
-    << "fix clay_youngsModulus all property/global youngsModulus peratomtype "
+    << "fix " << kFragmentFixPrefix << "youngsModulus all property/global youngsModulus peratomtype "
     << fmt(u.youngsModulusPa, "%.6g") << " " << fmt(l.youngsModulusPa, "%.6g") << " "
     << fmt(u.toolYoungsModulusPa, "%.6g") << "\n"
     << "# nu, -: assumed for clay (not in Table 2); tool: steel\n"
-    << "fix clay_poissonsRatio all property/global poissonsRatio peratomtype "
+    << "fix " << kFragmentFixPrefix << "poissonsRatio all property/global poissonsRatio peratomtype "
     << fmt(u.poissonsRatio) << " " << fmt(l.poissonsRatio) << " " << fmt(u.toolPoissonsRatio)
     << "\n";
   matrix("coefficientFriction",

@@ -24,6 +24,10 @@ struct SoilProfile {
 
 std::string tableReport(const SoilProfile &p);
 std::string jsonReport(const SoilProfile &p);
+// The ID prefix of the fragment's property fixes (fix clay_<property>): a deck or a
+// calibration replaces one with 'unfix clay_<property>'. The fragment states it as
+// clayFixPrefix, which is where postprocess/ reads it.
+inline constexpr const char *kFragmentFixPrefix = "clay_";
 // Atom types: 1 upper soil, 2 lower soil (= upper for one state), 3 tool.
 std::string liggghtsFragment(const SoilProfile &p, const std::string &commandLine);
 

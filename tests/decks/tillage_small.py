@@ -23,7 +23,7 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 RUNNER = os.path.join(ROOT, "postprocess", "tillage_runner.py")
-from clay_workflow.tillage import read_bin_info
+from clay_workflow.deck_io import fix_prefix, property_line, read_bin_info, read_fragment
 from clay_workflow.runner import COMPACTION_FACTOR, merge_parts  # the deck's own default
 import clay_checks
 from clay_checks import check
@@ -108,16 +108,21 @@ def main():
     deep = pull(exe, bin_dir, os.path.join(work, "deep"), [])
     shallow = pull(exe, bin_dir, os.path.join(work, "shallow"), ["-var", "depth", str(0.5 * 0.18 * 0.3)])
     nocoh = os.path.join(work, "nocohesion.liggghts")
-    open(nocoh, "w").write("unfix clay_clayCohesion\nfix test_c all property/global clayCohesion "
-                           "peratomtypepair 3 0 0 3100 0 0 3100 3100 3100 3100\n")
+    soil = os.path.join(ROOT, "input", "soils", "hard-dry.liggghts")
+    # no soil-soil cohesion, the tool's adhesion kept
+    cohesion = read_fragment(soil)[1]["clayCohesion"]
+    for i in (0, 1):
+        for j in (0, 1):
+            cohesion[i][j] = 0.0
+    open(nocoh, "w").write(property_line("clayCohesion", cohesion, fix_prefix(soil), "test"))
     loose = pull(exe, bin_dir, os.path.join(work, "nocoh"), ["-var", "params", nocoh])
     # the one preparation: the default bin was pressed at the shared factor
-    # (input/common/compaction.liggghts) times q_u of hard-dry soil (c 163 kPa,
-    # phi 6.744 deg), then demoulded and cut back to its footprint; a
+    # (input/common/compaction.liggghts) times q_u of hard-dry soil (the
+    # fragment's), then demoulded and cut back to its footprint; a
     # gravity-settled bin is looser and weaker
     info = read_bin_info(bin_dir)
     factor = COMPACTION_FACTOR
-    qu = 2 * 163e3 * math.tan(math.radians(45 + 6.744 / 2))
+    qu = 1000 * read_fragment(soil)[0]["clayUcsUpperKPa"]
     check(abs(info["binCompactionUpper"] / (factor * qu) - 1) < 1e-6,
           f"the bin was compacted at {factor:g} q_u = {factor * qu / 1e3:.1f} kPa "
           f"({info['binCompactionUpper'] / 1e3:.1f} kPa)")

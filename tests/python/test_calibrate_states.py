@@ -4,7 +4,6 @@ the targets read from a soil fragment, the
 hardpan-upper fragment agreeing with the hardpan profile's upper layer, the
 calibrated fragment's header and fitted lines, and the refusal of an unknown
 state."""
-import math
 import os
 import subprocess
 import sys
@@ -12,7 +11,8 @@ import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 from clay_workflow.calibration_states import calibrated_fragment, state_targets
-from clay_workflow.deck_io import read_fragment
+from clay_workflow.deck_io import fix_prefix, property_line, read_fragment
+from clay_workflow.ucs import mohr_coulomb_ucs
 from clay_checks import check, finish
 
 
@@ -21,8 +21,8 @@ t = state_targets(os.path.join(soils, "hard-dry.liggghts"))
 v, props = read_fragment(os.path.join(soils, "hard-dry.liggghts"))
 check(t["c_target_kPa"] == v["clayCohesionUpperKPa"] and t["E_target_MPa"] == v["clayYoungsUpper"] / 1e6
       and t["k3_start"] == props["clayCohesionK3"][0][0]
-      # q_u = 2 c tan(45 deg + phi/2) of the fragment's own c and phi
-      and abs(t["q_u_target_kPa"] - 2 * 163 * math.tan(math.radians(45 + 6.744 / 2))) < 1e-9,
+      # clay-soil's q_u (the fragment's) is 2 c tan(45 deg + phi/2) of the fragment's own c and phi
+      and abs(t["q_u_target_kPa"] / mohr_coulomb_ucs(v["clayCohesionUpperKPa"], v["clayFrictionAngleUpperDeg"]) - 1) < 1e-9,
       f"hard-dry targets from its fragment: c {t['c_target_kPa']} kPa, E {t['E_target_MPa']} MPa, "
       f"q_u {t['q_u_target_kPa']:.1f} kPa")
 up = state_targets(os.path.join(soils, "hardpan-upper.liggghts"))
@@ -35,15 +35,17 @@ check(low == (v["clayCohesionUpperKPa"], v["clayFrictionAngleUpperDeg"], props["
       "the hardpan's lower layer is the hard-dry state (so its calibration is hard-dry's)")
 work = tempfile.mkdtemp(prefix="clay-cs-")
 best = os.path.join(work, "best.liggghts")
-open(best, "w").write("# best fit\nunfix clay_clayCohesionK3\nfix cal_clayCohesionK3 all property/global "
-                      "clayCohesionK3 peratomtypepair 3 1 1 2 1 1 2 2 2 2\n")
+prefix = fix_prefix(os.path.join(soils, "hard-dry.liggghts"))
+open(best, "w").write("# best fit\n" + property_line("clayCohesionK3", [[1, 1, 2], [1, 1, 2], [2, 2, 2]],
+                                                    prefix))
 summary = {"ucs_peak_kPa": 360.0, "q_u_target_kPa": 366.8, "e50_MPa": 12.0, "E_target_MPa": 119.8,
            "shear_c_kPa": 150.0, "c_target_kPa": 163, "shear_phi_deg": 7.0, "phi_target_deg": 6.744,
            "parameters": {"clayCohesionK3": 1.0}}
 text = calibrated_fragment("hard-dry", os.path.join(soils, "hard-dry.liggghts"), best, "calibrate.py --x", summary)
 lines = text.splitlines()
 check(lines[0].startswith("# calibrated soil state hard-dry") and "# command: calibrate.py --x" in lines
-      and lines[-1].startswith("fix cal_clayCohesionK3") and "# best fit" not in text,
+      and text.split("# fitted values\n")[-1].startswith(f"unfix {prefix}clayCohesionK3\nfix cal_clayCohesionK3")
+      and "# best fit" not in text,
       "the calibrated fragment: header with the command and numbers, the soil fragment, the fitted lines")
 p = subprocess.run([sys.executable, os.path.join(ROOT, "postprocess", "calibrate_states.py"), "--out", work,
                     "--states", "loam"], capture_output=True, text=True)

@@ -164,9 +164,10 @@ class DisturbedSection(unittest.TestCase):
             write_dump(os.path.join(d, "particles_0.vtk"), pts, r)
             write_dump(os.path.join(d, "particles_100.vtk"), moved, r)
             # timing: the tool's tip is at -1 + step m, so only step 0 is before the slab
-            area, sec = tillage.disturbed_section(d, 1.0, 0.02, 0.1, (0.0, 0.1), (0, -1.0, 1.0, 1.0), 0.05)
+            area, sec = tillage.disturbed_section(d, 1.0, 0.02, 0.1, (0.0, 0.1), (0, -1.0, 1.0, 1.0), 0.05,
+                                                  top_diameter=0.0085)
         self.assertAlmostEqual(sec["background_m"], 0.001, places=6)
-        self.assertAlmostEqual(sec["threshold"], 0.5 * tillage.TOP_DIAMETER, places=9)
+        self.assertAlmostEqual(sec["threshold"], 0.5 * 0.0085, places=9)
         self.assertAlmostEqual(area, 0.02 * 0.05, delta=1e-6)
         self.assertEqual(sec["particles_not_in_reference"], 0)
         self.assertGreater(sec["path_displacement_m"], 10 * sec["background_m"])

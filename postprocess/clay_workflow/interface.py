@@ -1,0 +1,37 @@
+"""The names the decks write and postprocess/ reads: the one place on the Python side where
+they are spelled. tests/python/test_interfaces.py reads the decks and fails when a deck and
+this file disagree (a CSV column, an info-file variable, a fragment variable, the fix-ID
+prefix); the readers check what they read against it and name the file when it differs.
+"""
+
+# CSV files: the 'title' of the deck's fix print, column by column
+CSV_COLUMNS = {
+    # input/tillage/pull.liggghts: one row every dxOut of travel (forces on the tool, N)
+    "forces": ("step", "time_s", "displacement_m", "draft_N", "vertical_N", "lateral_N"),
+    # input/ucs/ucs_compress.liggghts
+    "ucs_raw": ("axial_strain", "axial_stress_kPa", "platen_force_N", "time_s"),
+    # input/shearbox/shearbox_shear.liggghts
+    "shear_raw": ("shear_displacement_m", "shear_stress_kPa", "normal_stress_kPa", "specimen_top_m", "time_s"),
+    # input/demo/column.liggghts
+    "column": ("time_s", "centre_of_mass_height_m", "fraction_outside_mould"),
+}
+# which deck writes each CSV (for the error that names it, and for the test)
+CSV_WRITERS = {"forces": "input/tillage/pull.liggghts", "ucs_raw": "input/ucs/ucs_compress.liggghts",
+               "shear_raw": "input/shearbox/shearbox_shear.liggghts", "column": "input/demo/column.liggghts"}
+
+# input/soilbin/soilbin.liggghts -> OUT/bins/<bin>/soilbin_info.liggghts (m, s, Pa, counts)
+BIN_INFO = ("binL", "binW", "binScale", "soilSurface", "binDt", "binParticles", "binSeed",
+            "binCompactionUpper", "binCompactionLower", "binMinRadius", "binTopMeanRadius",
+            "binMaxRadius", "binX0", "binX1", "binY0", "binY1")
+BIN_INFO_WRITER = "input/soilbin/soilbin.liggghts"
+
+# input/tillage/pull.liggghts -> OUT/cases/<case>/pull_start.liggghts
+PULL_START = ("pullStartStep", "pullDt", "pullToolStartX", "pullToolY", "pullMassScale")
+PULL_START_WRITER = "input/tillage/pull.liggghts"
+
+# the soil fragment (clay-soil --liggghts, input/soils/): the variables postprocess/ reads
+FRAGMENT_VARIABLES = ("clayDensityUpper", "clayPackingPorosity", "clayYoungsUpper", "clayYoungsLower",
+                      "clayCohesionUpperKPa", "clayFrictionAngleUpperDeg", "clayUcsUpperKPa",
+                      "clayUcsLowerKPa", "clayPanTop")
+# the prefix of the fragment's property fixes, as the fragment states it (clayFixPrefix)
+FIX_PREFIX_VARIABLE = "clayFixPrefix"

@@ -1,0 +1,58 @@
+"""Unit tier: the decks and postprocess/ agree on the names they share. postprocess/'s side is
+clay_workflow/interface.py; this reads the decks and the committed soil fragments and fails
+when a CSV column, an info-file variable, a fragment variable or the fix-ID prefix differs.
+
+usage: PYTHONPATH=postprocess:tests/support python3 tests/python/test_interfaces.py
+"""
+import glob
+import os
+import re
+
+from clay_checks import check, finish
+from clay_workflow import interface
+from clay_workflow.deck_io import read_fragment
+from clay_workflow.paths import ROOT
+
+
+def text(path):
+    return open(os.path.join(ROOT, path)).read().replace("&\n", " ")
+
+
+# 1. every CSV a deck writes has the columns the Python readers expect
+for kind, columns in interface.CSV_COLUMNS.items():
+    writer = interface.CSV_WRITERS[kind]
+    titles = re.findall(r'title\s+"([^"]*)"', text(writer))
+    check(",".join(columns) in titles,
+          f"{writer} writes the {kind} columns {','.join(columns)} (titles there: {titles})")
+
+# 2. the info files: every variable the Python reads is one the deck prints
+for names, writer, quote in ((interface.BIN_INFO, interface.BIN_INFO_WRITER, '"'),
+                             (interface.PULL_START, interface.PULL_START_WRITER, "'")):
+    written = set(re.findall(rf"print\s+{quote}variable\s+(\w+)\s+equal", text(writer)))
+    missing = [n for n in names if n not in written]
+    check(not missing, f"{writer} writes every variable postprocess/ reads from it (missing: {missing})")
+
+# 3. the soil fragments: the variables the Python reads, and the fix-ID prefix they state
+fragments = sorted(glob.glob(os.path.join(ROOT, "input", "soils", "*.liggghts")))
+check(len(fragments) >= 5, f"{len(fragments)} committed soil fragments")
+for path in fragments:
+    name = os.path.relpath(path, ROOT)
+    variables, _ = read_fragment(path)
+    missing = [v for v in interface.FRAGMENT_VARIABLES if v not in variables]
+    check(not missing, f"{name} has every variable postprocess/ reads (missing: {missing})")
+    prefix = variables.get(interface.FIX_PREFIX_VARIABLE)
+    fixes = re.findall(r"^fix\s+(\S+)\s+all\s+property/global\s+(\S+)", open(path).read(), flags=re.M)
+    wrong = [f for f, prop in fixes if f != f"{prefix}{prop}"]
+    check(prefix is not None and fixes and not wrong,
+          f"{name}: its {len(fixes)} property fixes are named {prefix}<property> (not so: {wrong})")
+
+# 4. every fragment variable a deck uses is one clay-soil writes
+variables, _ = read_fragment(os.path.join(ROOT, "input", "soils", "hardpan.liggghts"))
+for deck in sorted(glob.glob(os.path.join(ROOT, "input", "**", "*.liggghts"), recursive=True)):
+    if os.sep + "soils" + os.sep in deck:
+        continue
+    used = set(re.findall(r"(?:\$\{|v_)(clay[A-Z]\w*)", open(deck).read()))
+    unknown = sorted(u for u in used if u not in variables)
+    check(not unknown, f"{os.path.relpath(deck, ROOT)} uses only fragment variables clay-soil writes "
+                       f"(unknown: {unknown})")
+finish()
