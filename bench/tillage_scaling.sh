@@ -5,7 +5,7 @@
 # full-scale scenario (scale 1, 500 mm at 2 m/min). Each pull is 20 mm of
 # travel (scaled) from the compacted bin; the bins are built once (their
 # build time on 2 ranks, settling and compaction, is listed too).
-# usage: bench/tillage_scaling.sh   (SCALES="0.3 0.4 0.5" TRAVEL=0.04)
+# usage: bench/tillage_scaling.sh   (SCALES="0.3 0.4 0.5" TRAVEL=0.04: m of travel at full scale, x each bin's scale)
 #        SCALES=1 TRAVEL=0.01 bench/tillage_scaling.sh   # the full-scale bin and a 10 mm pull
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -32,7 +32,7 @@ for s in $scales; do
     case=$out/pull-s$s-np$np
     rm -rf "$case"; mkdir -p "$case"
     mpirun --allow-run-as-root -np $np build/liggghts-clay -in input/tillage/pull.liggghts -echo none \
-      -log "$case/log.lammps" -var bin "$bin" -var tool chisel -var out "$case" -var travel "${TRAVEL:-0.04}" \
+      -log "$case/log.lammps" -var bin "$bin" -var tool chisel -var out "$case" -var travel "$(awk -v t="${TRAVEL:-0.04}" -v s="$s" 'BEGIN {print t * s}')" \
       -var dxDump 0 -var dxCheckpoint 0 > /dev/null
     awk -v s="$s" -v np="$np" '/^Loop time of/ {t=$4; n=$9; a=$12} END {print s, np, a, n, t}' \
       "$case/log.lammps" >> "$results"

@@ -154,7 +154,6 @@ class Runner:
             if p.name not in self.props or not isinstance(self.props[p.name][0], list):
                 raise SystemExit(f"calibrate: {p.name} is not a peratomtypepair property of {args.soil}")
         self.common = ["-var", "r", str(args.radius), "-var", "soil", self.soil,
-                       "-var", "here", os.path.join(ROOT, "input", "ucs"),
                        "-var", "strainEnd", str(args.strain_end), "-var", "dstrain", str(args.dstrain),
                        "-var", "vplaten", str(args.vplaten)]
         if args.specimen_height:
@@ -173,11 +172,14 @@ class Runner:
         return restart
 
     def liggghts(self, folder, variables):
-        # (not '-screen none': some LIGGGHTS 3.8 fixes then write to a null screen and crash)
-        cmd = [self.exe, "-in", os.path.join(ROOT, "input", "ucs", "ucs.liggghts"), "-echo", "none",
-               "-log", "none"] + variables
-        p = subprocess.run(cmd, cwd=folder, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+        # (not '-screen none': some LIGGGHTS 3.8 fixes then write to a null screen and crash);
+        # every deck runs from the repository root, its output goes to -var out
+        cmd = [self.exe, "-in", "input/ucs/ucs.liggghts", "-echo", "none", "-log", "none"] + variables
+        p = subprocess.run(cmd, cwd=ROOT, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                            text=True, errors="replace")
+        if p.returncode < 0:  # killed (a signal): not the candidate's fault, nothing to cache
+            raise SystemExit(f"calibrate: LIGGGHTS in {folder} was killed (signal {-p.returncode}); "
+                             "run the calibration again to resume")
         if p.returncode != 0:
             log = os.path.join(folder, "log.lammps")
             tail = open(log, errors="replace").read()[-1500:] if os.path.exists(log) else p.stdout[-1500:]
@@ -243,9 +245,9 @@ def slurm_script(runner, batch, jobs_file):
         "set -euo pipefail",
         f'line=$(sed -n "$((SLURM_ARRAY_TASK_ID + 1))p" {jobs_file})',
         'folder=${line%% *}; vars=${line#* }',
-        'cd "$folder"',
-        f'[ -e result.json ] || srun {runner.exe} -in {os.path.join(ROOT, "input", "ucs", "ucs.liggghts")} '
-        '-echo none -log none $vars > /dev/null && touch done',
+        f'cd {ROOT}  # every deck runs from the repository root; its output goes to -var out',
+        f'[ -e "$folder/result.json" ] || srun {runner.exe} -in input/ucs/ucs.liggghts '
+        '-echo none -log none $vars > /dev/null && touch "$folder/done"',
     ]
     return "\n".join(lines) + "\n"
 
@@ -421,7 +423,16 @@ def main():
         if box < args.tolerance:
             break
 
+    failed = failed_candidates(runner.run_dir)
+    if failed:
+        print(f"calibrate: {len(failed)} candidate(s) failed (misfit inf; their errors are in "
+              "runs/*/result.json):", flush=True)
+        for fc in failed:
+            print("  " + " ".join(f"{k}={x:.4g}" for k, x in fc["params"].items()) + ": "
+                  + fc["error"].strip().splitlines()[-1][:200], flush=True)
     best_u, best_f = min(history, key=lambda h: h[1])
+    if not math.isfinite(best_f):
+        raise SystemExit(f"calibrate: every one of the {len(history)} candidates failed: no fit")
     best = rounded({p.name: p.from_unit(u) for p, u in zip(params, best_u)})
     with open(os.path.join(runner.run_dir, "best.liggghts"), "w") as f:
         f.write(f"# best fit of postprocess/calibrate.py to {exp_name} (misfit {best_f:.4g})\n")
@@ -429,12 +440,26 @@ def main():
         f.write(f"# include after {args.soil}\n")
         f.write(runner.params_fragment(best))
     with open(os.path.join(runner.run_dir, "best.json"), "w") as f:
-        json.dump({"params": best, "objective": best_f, "evaluations": len(history)}, f, indent=1)
+        json.dump({"params": best, "objective": best_f, "evaluations": len(history),
+                   "failed": failed}, f, indent=1)
     plot_fit(runner, best, exp)
     print("calibrate: best " + " ".join(f"{k}={v:.4g}" for k, v in best.items()) +
           f" misfit {best_f:.4g} after {len(history)} runs")
     print(f"calibrate: wrote {runner.run_dir}/best.liggghts, best.json, fit.png")
     return 0
+
+
+def failed_candidates(run_dir):
+    """The candidates of run_dir whose LIGGGHTS run failed: their parameters and error."""
+    out = []
+    runs = os.path.join(run_dir, "runs")
+    for key in sorted(os.listdir(runs)) if os.path.isdir(runs) else []:
+        path = os.path.join(runs, key, "result.json")
+        if os.path.exists(path):
+            r = json.load(open(path))
+            if "error" in r:
+                out.append({"params": r["params"], "error": r["error"]})
+    return out
 
 
 def check_inputs(run_dir, args, exp):

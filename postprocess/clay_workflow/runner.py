@@ -136,7 +136,7 @@ def run_case(args, tool, soil):
                   "-var", "bin", bfolder, "-var", "soil", f"input/soils/{soil}.liggghts",
                   "-var", "tool", tool, "-var", "out", folder, "-var", "toolDepth", str(depth),
                   "-var", "toolWidth", str(width),
-                  "-var", "travel", str(args.travel), "-var", "speed", str(args.speed),
+                  "-var", "travel", str(args.travel * args.scale), "-var", "speed", str(args.speed),
                   "-var", "dxDump", str(args.dx_dump * args.scale),
                   "-var", "dxCheckpoint", str(args.dx_checkpoint * args.scale),
                   "-var", "dxOut", str(args.dx_out * args.scale),

@@ -26,7 +26,14 @@ from clay_workflow.ucs import read_curve
 TRUTH = {"clayCohesionK3": 0.0015}
 RANGES = {"clayCohesionK3": "0.0008:0.008:log"}
 START = {"clayCohesionK3": 0.005}
-TOLERANCE = 0.10
+# The objective of so coarse a specimen (about 1,000 spheres) is noisy: a bonded packing fails
+# along another path when k3 moves a little, and which path depends on the specimen's
+# microstructure. Measured on one specimen: misfits 0.0024-0.0094 all over k3 = 0.0011-0.0017
+# (the truth 0.0015), against 0.13-0.24 outside that basin (0.0008, 0.0019-0.005); on another
+# specimen (the preparation moved at round-off) the same search had recovered k3 within 10 %.
+# So the test asks for the basin: k3 within 25 % and a misfit well inside it.
+TOLERANCE = 0.25
+BASIN_MISFIT = 0.02
 COMMON = ["--radius", "0.004", "--dstrain", "0.0005", "--soil",
           os.path.join(ROOT, "input", "soils", "hard-dry.liggghts")]
 
@@ -60,8 +67,10 @@ def main():
     for k, v in RANGES.items():
         cmd += ["--param", f"{k}={v}", "--start", f"{k}={START[k]}"]
     subprocess.run(cmd, check=True)
-    best = json.load(open(os.path.join(run_dir, "best.json")))["params"]
-    ok = True
+    result = json.load(open(os.path.join(run_dir, "best.json")))
+    best = result["params"]
+    ok = result["objective"] < BASIN_MISFIT
+    print(f"best misfit {result['objective']:.4g} (inside the basin: < {BASIN_MISFIT})")
     for k, v in TRUTH.items():
         err = abs(best[k] / v - 1)
         print(f"{k}: true {v:g}, recovered {best[k]:.4g}, error {err:.1%} (tolerance {TOLERANCE:.0%})")

@@ -41,7 +41,7 @@ def drafts(path, start):
 def pull(exe, bin_dir, out, extra):
     os.makedirs(out, exist_ok=True)
     cmd = [exe, "-in", "input/tillage/pull.liggghts", "-echo", "none", "-log", os.path.join(out, "log.lammps"),
-           "-var", "bin", bin_dir, "-var", "tool", "chisel", "-var", "out", out, "-var", "travel", "0.12",
+           "-var", "bin", bin_dir, "-var", "tool", "chisel", "-var", "out", out, "-var", "travel", "0.036",
            "-var", "speed", "0.1", "-var", "dxDump", "0", "-var", "dxCheckpoint", "0",
            "-var", "dxOut", "0.0006"] + extra
     subprocess.run(cmd, cwd=ROOT, env=ENV, check=True, stdout=subprocess.DEVNULL)
@@ -64,7 +64,7 @@ def mass_scaled_pull(exe, bin_dir, out, factor):
     timing lines of both segments."""
     os.makedirs(out, exist_ok=True)
     cmd = [exe, "-in", "input/tillage/pull.liggghts", "-echo", "none", "-var", "bin", bin_dir,
-           "-var", "tool", "chisel", "-var", "out", out, "-var", "travel", "0.12", "-var", "speed", "0.1",
+           "-var", "tool", "chisel", "-var", "out", out, "-var", "travel", "0.036", "-var", "speed", "0.1",
            "-var", "dxDump", "0", "-var", "dxCheckpoint", "0.018", "-var", "dxOut", "0.0006"]
     subprocess.run(cmd + ["-log", os.path.join(out, "log1.lammps"), "-var", "massScale", str(factor)],
                    cwd=ROOT, env=ENV, check=True, stdout=subprocess.DEVNULL)

@@ -4,6 +4,7 @@ calibration objective, the merge of a case's segment CSVs.
 
 usage: PYTHONPATH=postprocess /usr/bin/python3 tests/python/test_postprocess_units.py
 """
+import json
 import math
 import os
 import tempfile
@@ -117,6 +118,17 @@ class CalibrationObjective(unittest.TestCase):
 
     def test_a_curve_too_short_to_judge_is_infinite(self):
         self.assertEqual(calibration.target_objective((100.0, None), ([0, 0.001], [0, 10]), 0.0), float("inf"))
+
+
+class FailedCandidates(unittest.TestCase):
+    def test_a_failed_run_is_reported_with_its_error(self):
+        run_dir = tempfile.mkdtemp(prefix="clay-failed-")
+        for key, result in (("a", {"params": {"k": 1.0}, "objective": 0.1}),
+                            ("b", {"params": {"k": 2.0}, "objective": float("inf"), "error": "ERROR: k3 out of range"})):
+            os.makedirs(os.path.join(run_dir, "runs", key))
+            json.dump(result, open(os.path.join(run_dir, "runs", key, "result.json"), "w"))
+        failed = calibration.failed_candidates(run_dir)
+        self.assertEqual(failed, [{"params": {"k": 2.0}, "error": "ERROR: k3 out of range"}])
 
 
 class SegmentMerge(unittest.TestCase):
