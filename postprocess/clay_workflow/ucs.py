@@ -57,9 +57,3 @@ def summarize(strain, stress):
             e50 = half / e / 1000.0 if e > 0 else float("nan")
             break
     return {"peak_stress_kPa": peak, "strain_at_peak": strain[i], "secant_modulus_MPa": e50}
-
-
-def mohr_coulomb_ucs(cohesion_kpa, phi_deg):
-    """Unconfined compressive strength of a Mohr-Coulomb material, 2 c tan(45 + phi/2), kPa."""
-    import math
-    return 2 * cohesion_kpa * math.tan(math.radians(45 + phi_deg / 2))

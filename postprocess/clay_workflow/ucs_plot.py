@@ -13,7 +13,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 from .deck_io import read_fragment
-from .ucs import mohr_coulomb_ucs, read_curve, read_log, summarize
+from .ucs import read_curve, read_log, summarize
 
 from .paths import ROOT
 
@@ -26,7 +26,7 @@ def main():
     args = ap.parse_args()
     variables, _ = read_fragment(args.soil)
     c, phi = variables["clayCohesionUpperKPa"], variables["clayFrictionAngleUpperDeg"]
-    qu = mohr_coulomb_ucs(c, phi)
+    qu = variables["clayUcsUpperKPa"]  # 2 c tan(45 + phi/2), as clay-soil computed it
 
     fig, ax = plt.subplots(figsize=(7, 4.5))
     rows = []

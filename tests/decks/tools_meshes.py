@@ -13,6 +13,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 from check_mesh import edge_report
 from stl import read_stl
 from clay_checks import check, finish
+from clay_workflow.liggghts import ENV
 
 exe = os.path.abspath(sys.argv[1])
 
@@ -45,8 +46,7 @@ fix m all mesh/surface file {ROOT}/meshes/{tool}.stl type 1
 run 0
 """)
     p = subprocess.run([exe, "-in", deck, "-log", "none", "-echo", "none"], capture_output=True, text=True,
-                       errors="replace", env=dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1",
-                                                  OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1"))
+                       errors="replace", env=ENV)
     check(p.returncode == 0 and f"Import and parallelization of mesh m containing {len(tris)} triangle(s)"
           in p.stdout, f"{tool}: LIGGGHTS reads it ({len(tris)} triangles)")
 shutil.rmtree(work)

@@ -4,6 +4,7 @@ the targets read from a soil fragment, the
 hardpan-upper fragment agreeing with the hardpan profile's upper layer, the
 calibrated fragment's header and fitted lines, and the refusal of an unknown
 state."""
+import math
 import os
 import subprocess
 import sys
@@ -12,7 +13,6 @@ import tempfile
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 from clay_workflow.calibration_states import calibrated_fragment, state_targets
 from clay_workflow.deck_io import fix_prefix, property_line, read_fragment
-from clay_workflow.ucs import mohr_coulomb_ucs
 from clay_checks import check, finish
 
 
@@ -22,7 +22,8 @@ v, props = read_fragment(os.path.join(soils, "hard-dry.liggghts"))
 check(t["c_target_kPa"] == v["clayCohesionUpperKPa"] and t["E_target_MPa"] == v["clayYoungsUpper"] / 1e6
       and t["k3_start"] == props["clayCohesionK3"][0][0]
       # clay-soil's q_u (the fragment's) is 2 c tan(45 deg + phi/2) of the fragment's own c and phi
-      and abs(t["q_u_target_kPa"] / mohr_coulomb_ucs(v["clayCohesionUpperKPa"], v["clayFrictionAngleUpperDeg"]) - 1) < 1e-9,
+      and abs(t["q_u_target_kPa"] / (2 * v["clayCohesionUpperKPa"]
+                                     * math.tan(math.radians(45 + v["clayFrictionAngleUpperDeg"] / 2))) - 1) < 1e-9,
       f"hard-dry targets from its fragment: c {t['c_target_kPa']} kPa, E {t['E_target_MPa']} MPa, "
       f"q_u {t['q_u_target_kPa']:.1f} kPa")
 up = state_targets(os.path.join(soils, "hardpan-upper.liggghts"))

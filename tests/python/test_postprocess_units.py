@@ -66,10 +66,6 @@ class McKyesSideCrescents(unittest.TestCase):
 
 
 class MohrCoulomb(unittest.TestCase):
-    def test_ucs_is_2c_tan_45_plus_half_phi(self):
-        self.assertAlmostEqual(ucs.mohr_coulomb_ucs(10.0, 30.0), 20.0 * math.sqrt(3.0), places=9)
-        self.assertAlmostEqual(ucs.mohr_coulomb_ucs(10.0, 0.0), 20.0, places=9)
-
     def test_fit_recovers_an_exact_line(self):
         sigma = [25.0, 50.0, 100.0, 200.0]
         tau = [20.0 + s * math.tan(math.radians(30.0)) for s in sigma]
