@@ -39,12 +39,15 @@ def state_targets(fragment):
     v, props = read_fragment(fragment)
     c, phi = v["clayCohesionUpperKPa"], v["clayFrictionAngleUpperDeg"]
     return {"c_target_kPa": c, "phi_target_deg": phi, "q_u_target_kPa": v["clayUcsUpperKPa"],
-            "E_target_MPa": v["clayYoungsUpper"] / 1e6, "k3_start": props["clayCohesionK3"][0][0]}
+            # Table 2's E: the contacts' modulus over the stiffness factor (clay-soil --stiffness-factor)
+            "E_target_MPa": v["clayYoungsUpper"] / v["clayStiffnessFactor"] / 1e6,
+            "stiffness_factor": v["clayStiffnessFactor"], "k3_start": props["clayCohesionK3"][0][0]}
 
 
-def brittle_fragment(soil, dest, clay_soil):
-    """The state's fragment written again by clay-soil with --brittle-bonds 1: the
-    command is the one in the fragment's header, so nothing else can differ."""
+def variant_fragment(soil, dest, clay_soil, extra):
+    """The state's fragment written again by clay-soil with the options `extra` added
+    (--brittle-bonds 1, --stiffness-factor F): the command is the one in the fragment's
+    header, so nothing else can differ."""
     head = open(soil).readline()
     marker = "written by: "
     if marker not in head:
@@ -52,8 +55,7 @@ def brittle_fragment(soil, dest, clay_soil):
     argv = head.split(marker, 1)[1].split()[1:]
     if not os.path.exists(clay_soil):
         raise SystemExit(f"calibrate_states: --clay-soil {clay_soil} does not exist (build it: scripts/build.sh)")
-    subprocess.run([clay_soil] + argv + ["--brittle-bonds", "1", "--liggghts", dest],
-                   check=True, stdout=subprocess.DEVNULL)
+    subprocess.run([clay_soil] + argv + extra + ["--liggghts", dest], check=True, stdout=subprocess.DEVNULL)
     return dest
 
 
@@ -111,8 +113,11 @@ def main():
                                           "STATE=PATH[,STATE=PATH]")
     ap.add_argument("--brittle-bonds", action="store_true",
                     help="calibrate with brittle bonds (clay-soil --brittle-bonds 1): a bond that slides breaks")
+    ap.add_argument("--stiffness-factor", type=float, default=1.0,
+                    help="contacts F times stiffer than Table 2's E (clay-soil --stiffness-factor F; "
+                         "the elastic limit and k3 / F): the route to E50 = E, at dt / sqrt(F)")
     ap.add_argument("--clay-soil", default=os.path.join(ROOT, "build", "clay-soil"),
-                    help="the clay-soil executable (for --brittle-bonds)")
+                    help="the clay-soil executable (for --brittle-bonds, --stiffness-factor)")
     ap.add_argument("--publish", action="store_true",
                     help="write input/soils/calibrated/ and docs/results/calibration/")
     a = ap.parse_args()
@@ -129,8 +134,10 @@ def main():
         t = state_targets(soil)
         folder = os.path.join(a.out, state)
         os.makedirs(folder, exist_ok=True)
-        if a.brittle_bonds:
-            soil = brittle_fragment(soil, os.path.join(folder, "soil-brittle.liggghts"), a.clay_soil)
+        extra = (["--brittle-bonds", "1"] if a.brittle_bonds else []) + \
+            (["--stiffness-factor", f"{a.stiffness_factor:g}"] if a.stiffness_factor != 1.0 else [])
+        if extra:
+            soil = variant_fragment(soil, os.path.join(folder, "soil-variant.liggghts"), a.clay_soil, extra)
         print(f"[{state}] q_u {t['q_u_target_kPa']:.1f} kPa, k3 from {t['k3_start']:.4g}", flush=True)
         ucs_dir = os.path.join(folder, "ucs")
         cal = [PY, "postprocess/calibrate.py", "--target-peak-kpa", f"{t['q_u_target_kPa']:.6g}",
@@ -157,7 +164,7 @@ def main():
              "specimen_bulk_density": bulk_density(os.path.join(ucs_dir, "specimen", "packing.txt")),
              "bin_bulk_density": bulk_density(bins[state]) if state in bins else None,
              "radii_mm": [a.radius * 1000], "parameters": best["params"],
-             "brittle_bonds": a.brittle_bonds}
+             "brittle_bonds": a.brittle_bonds, "stiffness_factor": t["stiffness_factor"]}
         r["checks"] = {"peak_within_10pct": abs(r["ucs_peak_kPa"] / r["q_u_target_kPa"] - 1) <= 0.10,
                        "e50_within_25pct": abs(r["e50_MPa"] / r["E_target_MPa"] - 1) <= 0.25,
                        "c_within_15pct": abs(r["shear_c_kPa"] / r["c_target_kPa"] - 1) <= 0.15,

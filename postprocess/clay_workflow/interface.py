@@ -31,6 +31,7 @@ PULL_START_WRITER = "input/tillage/pull.liggghts"
 
 # the soil fragment (clay-soil --liggghts, input/soils/): the variables postprocess/ reads
 FRAGMENT_VARIABLES = ("clayDensityUpper", "clayPackingPorosity", "clayYoungsUpper", "clayYoungsLower",
+                      "clayStiffnessFactor",
                       "clayCohesionUpperKPa", "clayFrictionAngleUpperDeg", "clayUcsUpperKPa",
                       "clayUcsLowerKPa", "clayPanTop")
 # the prefix of the fragment's property fixes, as the fragment states it (clayFixPrefix)

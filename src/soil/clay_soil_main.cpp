@@ -32,6 +32,9 @@ const char *kUsage =
     "  --damping BETA        damping ratio of eq. 5, [0, 1) (default 0.30)\n"
     "  --brittle-bonds B     1: a bond breaks when its contact slides; 0: it survives\n"
     "                        sliding, the paper's law (default 0)\n"
+    "  --stiffness-factor F  the contacts' modulus is F x Table 2's E, the elastic limit and\n"
+    "                        k3 / F: the same forces, F times smaller deformations, a stiffer\n"
+    "                        packing, a time step / sqrt(F); [0.1, 100] (default 1)\n"
     "  --json                print one JSON object instead of the table\n"
     "  --liggghts FILE       also write a deck fragment of fix property/global lines\n"
     "  --help                this text\n";
@@ -61,7 +64,7 @@ int main(int argc, char **argv) {
     const char *valued[] = {"--density",          "--water",   "--pan-density",  "--pan-water",
                             "--pan-top",          "--name",    "--coefficients", "--gs",
                             "--packing-porosity", "--poisson", "--damping",      "--liggghts",
-                            "--brittle-bonds"};
+                            "--brittle-bonds",    "--stiffness-factor"};
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
       if (a == "--help" || a == "-h") {
@@ -102,7 +105,8 @@ int main(int argc, char **argv) {
                     {"--packing-porosity", &mo.packingPorosity, 0.2, 0.6, false},
                     {"--poisson", &mo.poissonsRatio, 0.0, 0.5, true},
                     {"--damping", &mo.dampingRatio, 0.0, 1.0, true},
-                    {"--brittle-bonds", &mo.brittleBonds, 0.0, 1.0, false}};
+                    {"--brittle-bonds", &mo.brittleBonds, 0.0, 1.0, false},
+                    {"--stiffness-factor", &mo.stiffnessFactor, 0.1, 100.0, false}};
     for (const auto &o : optional)
       if (opt.count(o.name)) {
         *o.target = number(o.name, opt[o.name].c_str());

@@ -83,13 +83,18 @@ ModelParameters mapToModel(const Table2 &table, const SoilState &state, const Ma
   p.particleDensity = p.wetBulkDensity / (1.0 - p.packingPorosity);
 
   // model clay, soil-soil
-  p.youngsModulusPa = m.youngsModulusMPa * 1e6;
+  // the contacts' modulus (Table 2's E, MPa, times the stiffness factor F, -), Pa
+  p.stiffnessFactor = o.stiffnessFactor;
+  p.youngsModulusPa = m.youngsModulusMPa * 1e6 * o.stiffnessFactor;
   p.poissonsRatio = o.poissonsRatio;
   p.frictionSoil = std::tan(deg2rad(m.soilFrictionDeg));
   p.cohesionSoilPa = m.cohesionKPa * 1e3;
   p.unconfinedStrengthKPa = 2.0 * m.cohesionKPa * std::tan(deg2rad(45.0 + m.soilFrictionDeg / 2));
-  p.elasticLimit =
-      m.youngsModulusMPa > 0 ? p.unconfinedStrengthKPa / (m.youngsModulusMPa * 1e3) : 0.0;
+  // eps_e = q_u / E of the contacts (kPa / kPa): the yield force at the elastic limit does
+  // not depend on F, k3 below (proportional to eps_e) keeps k_c/k_n and the bond strength
+  p.elasticLimit = m.youngsModulusMPa > 0
+                       ? p.unconfinedStrengthKPa / (m.youngsModulusMPa * 1e3 * o.stiffnessFactor)
+                       : 0.0;
   if (p.elasticLimit <= 0 || p.elasticLimit >= 1)
     fail("elastic limit q_u/E = " + num(p.elasticLimit) + " is outside (0, 1)");
   // k3 such that F_coh(delta_e) = kappa c A_int for equal spheres (docs):

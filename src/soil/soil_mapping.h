@@ -27,6 +27,10 @@ struct MappingOptions {
   double toolYoungsModulusPa = 200e9; // steel
   double toolPoissonsRatio = 0.30;    // steel
   double brittleBonds = 0.0;          // 1: sliding breaks a bond (clayBrittleBond); 0: the paper's law
+  // F: the contacts' modulus is F times Table 2's E, the elastic limit and k3 divided by F
+  // (docs/soil-properties.md, stiffness factor): every contact force at a given stress is the
+  // same, every deformation F times smaller; 1 is the paper's mapping
+  double stiffnessFactor = 1.0;
 };
 
 struct Finding {
@@ -44,7 +48,8 @@ struct ModelParameters {
   double particleDensity = 0; // kg/m^3, so that the DEM packing has the wet bulk density
   double packingPorosity = 0; // -, the DEM packing's porosity that particleDensity assumes
   // model clay, soil-soil
-  double youngsModulusPa = 0;
+  double youngsModulusPa = 0;        // the contacts' E: stiffnessFactor x Table 2's E
+  double stiffnessFactor = 1.0;      // -
   double poissonsRatio = 0;
   double frictionSoil = 0;          // tan(phi)
   double cohesionSoilPa = 0;        // c

@@ -57,11 +57,12 @@ void tableRows(std::ostringstream &o, const ModelParameters &m) {
   row("particle density", m.particleDensity, "kg/m^3", "wet bulk / (1 - packing porosity)");
   row("unconfined strength q_u", m.unconfinedStrengthKPa, "kPa", "2 c tan(45 + phi/2)");
   o << "  model clay parameters (soil-soil)\n";
-  row("youngsModulus", m.youngsModulusPa, "Pa", "E");
+  row("youngsModulus", m.youngsModulusPa, "Pa", "F x E (Table 2)");
+  row("stiffness factor F", m.stiffnessFactor, "-", "contact E / Table 2 E");
   row("poissonsRatio", m.poissonsRatio, "-", "assumed (clay)");
   row("coefficientFriction", m.frictionSoil, "-", "tan(phi)");
   row("clayCohesion", m.cohesionSoilPa, "Pa", "c");
-  row("clayElasticLimit", m.elasticLimit, "-", "q_u / E");
+  row("clayElasticLimit", m.elasticLimit, "-", "q_u / (F E)");
   row("clayCohesionK3", m.cohesionK3Soil, "-", "2 eps_e tan(phi)^k4 / kappa");
   row("clayCohesionK4", m.cohesionK4, "-", "chosen");
   row("clayDampingRatio", m.dampingRatio, "-", "assumed");
@@ -92,6 +93,7 @@ void jsonFields(std::ostringstream &o, const ModelParameters &m, const std::stri
       {"particle_density_kg_m3", m.particleDensity},
       {"unconfined_strength_kPa", m.unconfinedStrengthKPa},
       {"youngs_modulus_Pa", m.youngsModulusPa},
+      {"stiffness_factor", m.stiffnessFactor},
       {"poissons_ratio", m.poissonsRatio},
       {"coefficient_friction_soil", m.frictionSoil},
       {"clay_cohesion_Pa", m.cohesionSoilPa},
@@ -200,9 +202,11 @@ std::string liggghtsFragment(const SoilProfile &p, const std::string &commandLin
     << "variable clayWaterLower equal " << fmt(l.state.water, "%.6g") << "\n"
     << "# packing porosity n the particle density assumes, -\n"
     << "variable clayPackingPorosity equal " << fmt(u.packingPorosity, "%.6g") << "\n"
-    << "# Young's modulus of the soil, Pa (as youngsModulus below; for time-step estimates)\n"
+    << "# Young's modulus of the contacts, Pa (as youngsModulus below; for time-step estimates):\n"
+    << "# the stiffness factor F, -, times Table 2's E\n"
     << "variable clayYoungsUpper equal " << fmt(u.youngsModulusPa, "%.6g") << "\n"
     << "variable clayYoungsLower equal " << fmt(l.youngsModulusPa, "%.6g") << "\n"
+    << "variable clayStiffnessFactor equal " << fmt(u.stiffnessFactor, "%.6g") << "\n"
     << "# cohesion c and friction angle phi of the soil (Table 2), for Mohr-Coulomb checks\n"
     << "variable clayCohesionUpperKPa equal " << fmt(u.macro.cohesionKPa, "%.6g") << "\n"
     << "variable clayFrictionAngleUpperDeg equal " << fmt(u.macro.soilFrictionDeg, "%.6g") << "\n"
@@ -240,7 +244,7 @@ std::string liggghtsFragment(const SoilProfile &p, const std::string &commandLin
     }
     o << "\n";
   };
-  o << "# E, Pa: Table 2 Young's modulus (MPa x 1e6); tool: steel\n"
+  o << "# E, Pa: the stiffness factor F times Table 2's Young's modulus (MPa x 1e6); tool: steel\n"
     << "fix " << kFragmentFixPrefix << "youngsModulus all property/global youngsModulus peratomtype "
     << fmt(u.youngsModulusPa, "%.6g") << " " << fmt(l.youngsModulusPa, "%.6g") << " "
     << fmt(u.toolYoungsModulusPa, "%.6g") << "\n"
@@ -256,7 +260,7 @@ std::string liggghtsFragment(const SoilProfile &p, const std::string &commandLin
          "c, Pa: soil cohesion (Table 2); tool: Table 2 soil adhesion with w as a fraction "
          "(docs/soil-properties.md)",
          &ModelParameters::cohesionSoilPa, &ModelParameters::adhesionToolPa);
-  matrix("clayElasticLimit", "eps_e, -: q_u/E with q_u = 2 c tan(45 + phi/2)",
+  matrix("clayElasticLimit", "eps_e, -: q_u/(F E) with q_u = 2 c tan(45 + phi/2)",
          &ModelParameters::elasticLimit, &ModelParameters::elasticLimit);
   matrix("clayCohesionK3",
          "k3, -: 2 eps_e tan(phi)^k4 / kappa (F_coh at the elastic limit = kappa c A_int)",

@@ -41,6 +41,13 @@ expect(not bad_keys, f"JSON keys are snake_case with a unit suffix ({bad_keys})"
 for key in ("clay_cohesion_Pa", "youngs_modulus_Pa", "particle_density_kg_m3"):
     expect(key in j, "json has " + key)
 
+rc, out, _ = run("--density", "1.4", "--water", "10", "--json", "--stiffness-factor", "10")
+stiff = json.loads(out) if rc == 0 else {}
+expect(rc == 0 and abs(stiff["youngs_modulus_Pa"] / (10 * j["youngs_modulus_Pa"]) - 1) < 1e-9
+       and stiff["stiffness_factor"] == 10
+       and abs(stiff["clay_cohesion_k3_soil"] * 10 / j["clay_cohesion_k3_soil"] - 1) < 1e-9,
+       "--stiffness-factor 10: E x 10, k3 / 10 (json)")
+
 rc, out, _ = run("--density", "1.2", "--water", "18", "--json")
 expect(rc == 0 and not any("extrapolation" in w for w in json.loads(out)["warnings"]),
        "friable is inside the fitted range")
@@ -72,7 +79,8 @@ for args, what in ((("--density", "0", "--water", "10"), "density 0"),
                    (("--density", "nan", "--water", "10"), "nan"),
                    (("--density", "1.2", "--water", "18", "--frobnicate"), "unknown option"),
                    (("--density", "1.2"), "missing water"),
-                   (("--density", "1.2", "--water", "18", "--pan-top", "0.1"), "half a profile")):
+                   (("--density", "1.2", "--water", "18", "--pan-top", "0.1"), "half a profile"),
+                   (("--density", "1.2", "--water", "18", "--stiffness-factor", "0"), "stiffness factor 0")):
     rc, out, err = run(*args)
     expect(rc == 1 and "error" in err, f"{what}: exit 1 with a message")
 

@@ -94,6 +94,26 @@ TEST(Mapping, ModelParameters) {
   EXPECT_TRUE(hasFinding(p, "questionable magnitude", false));
 }
 
+// The stiffness factor F scales the contacts' modulus by F and the elastic limit and k3 by
+// 1/F: k_c/k_n (2 s/S, s = c tan^k4/k3, S proportional to E) and the yield force k_n eps_e D
+// stay, so every force at a given stress is the same; what the soil state says (q_u, c, the
+// density) does not move.
+TEST(Mapping, StiffnessFactorScalesTheContactsNotTheSoil) {
+  MappingOptions o;
+  const ModelParameters p1 = mapToModel(publishedTable2(), {1.4, 10}, o);
+  o.stiffnessFactor = 10;
+  const ModelParameters p10 = mapToModel(publishedTable2(), {1.4, 10}, o);
+  EXPECT_NEAR(p10.youngsModulusPa / p1.youngsModulusPa, 10, 1e-12);
+  EXPECT_NEAR(p10.elasticLimit * 10 / p1.elasticLimit, 1, 1e-12);
+  EXPECT_NEAR(p10.cohesionK3Soil * 10 / p1.cohesionK3Soil, 1, 1e-12);
+  EXPECT_NEAR(p10.cohesionK3Tool * 10 / p1.cohesionK3Tool, 1, 1e-12);
+  EXPECT_NEAR(p10.youngsModulusPa * p10.elasticLimit, p1.youngsModulusPa * p1.elasticLimit, 1e-6);
+  EXPECT_EQ(p10.unconfinedStrengthKPa, p1.unconfinedStrengthKPa);
+  EXPECT_EQ(p10.cohesionSoilPa, p1.cohesionSoilPa);
+  EXPECT_EQ(p10.particleDensity, p1.particleDensity);
+  EXPECT_EQ(p10.stiffnessFactor, 10);
+}
+
 TEST(Mapping, NonPhysicalValuesAreErrorsNamingTheEquation) {
   // E(0.8, 40) < 0
   const ModelParameters p = mapToModel(publishedTable2(), {0.8, 40}, MappingOptions());
