@@ -23,6 +23,8 @@ import re
 import subprocess
 import time
 
+from .interface import CSV_COLUMNS
+from .liggghts import mpirun_command, run_logged
 from .paths import DEFAULT_EXE, ROOT
 
 SOILS = ("soft-wet", "friable", "hard-dry", "hardpan")
@@ -31,8 +33,6 @@ TOOLS = ("cultivator", "chisel", "knife", "combined")
 MATRIX = [("cultivator", "soft-wet"), ("cultivator", "friable"), ("cultivator", "hard-dry"),
           ("chisel", "hard-dry"), ("knife", "hard-dry"),
           ("combined", "hard-dry"), ("combined", "hardpan")]
-from .interface import CSV_COLUMNS
-from .liggghts import mpirun_command, run_logged
 
 
 def tool_info():
