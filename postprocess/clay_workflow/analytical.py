@@ -13,9 +13,7 @@ assumptions):
   (s/3)^2 (forces of a cohesive soil scale with length^2).
 """
 import math
-import os
 
-from .paths import ROOT
 from .deck_io import read_fragment
 
 
@@ -52,10 +50,11 @@ def mckyes(alpha_deg, w, d, gamma_kNm3, c_kPa, phi_deg, delta_deg, ca_kPa, q_kPa
     return best
 
 
-def soil_parameters(soil, depth, scale):
+def soil_parameters(fragment, depth, scale):
     """Depth-weighted c (kPa), phi (deg), unit weight (kN/m^3), tool friction
-    angle and adhesion over the working depth (two layers for hardpan)."""
-    v, props = read_fragment(os.path.join(ROOT, "input", "soils", f"{soil}.liggghts"))
+    angle and adhesion over the working depth (two layers for hardpan), from a soil
+    fragment (its path)."""
+    v, props = read_fragment(fragment)
     pan_top = v.get("clayPanTop", 0.0) * scale
     f_pan = 0.0
     if pan_top > 0 and depth > pan_top:
@@ -71,11 +70,11 @@ def soil_parameters(soil, depth, scale):
             "ca_kPa": ca, "pan_fraction": f_pan}
 
 
-def analytical_drafts(tool, t, soil, scale, speed_ms):
+def analytical_drafts(tool, t, fragment, scale, speed_ms):
     p = t["parameters"]
     depth = t["working_depth_m"] * scale
     width = t["working_width_m"] * scale
-    s = soil_parameters(soil, depth, scale)
+    s = soil_parameters(fragment, depth, scale)
     h3, beta3 = mckyes(p["rake_angle"], width, depth, s["gamma_kNm3"], s["c_kPa"], s["phi_deg"],
                        s["delta_deg"], s["ca_kPa"], crescent=True)
     h2, _ = mckyes(p["rake_angle"], width, depth, s["gamma_kNm3"], s["c_kPa"], s["phi_deg"],

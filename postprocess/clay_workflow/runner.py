@@ -17,6 +17,7 @@ VTK dumps, summary.json, plots) and OUT/report.md.
 import argparse
 import concurrent.futures
 import glob
+import hashlib
 import json
 import os
 import re
@@ -64,20 +65,39 @@ def bin_dir(out, soil, scale, compaction=COMPACTION_FACTOR, seed=0):
     return os.path.join(out, "bins", f"{soil}-s{scale:g}{tag}")
 
 
+def fragment(args, soil):
+    """The soil fragment of a soil state: <soil>.liggghts in --soils."""
+    return os.path.join(args.soils, f"{soil}.liggghts")
+
+
+def fragment_hash(path):
+    return hashlib.sha256(open(path, "rb").read()).hexdigest()
+
+
 def build_bin(args, soil):
     folder = bin_dir(args.out, soil, args.scale, args.compaction, args.seed)
+    # the fragment a bin was built from: a bin is reused only with the same one
+    stamp = os.path.join(folder, "fragment.sha256")
     if os.path.exists(os.path.join(folder, "soilbin.restart")):
         info = open(os.path.join(folder, "soilbin_info.liggghts")).read()
         if "binDemoulded" not in info:
             raise RuntimeError(f"soil bin {folder} was built by an older preparation (not "
                                "demoulded, docs/calibration.md): delete it or use another --out")
+        if not os.path.exists(stamp):
+            raise RuntimeError(f"soil bin {folder} does not say which soil fragment it was built from "
+                               "(built before the runner recorded it): delete it or use another --out")
+        if open(stamp).read().split()[0] != fragment_hash(fragment(args, soil)):
+            raise RuntimeError(f"soil bin {folder} was built from another soil fragment than "
+                               f"{fragment(args, soil)}: delete it or use another --out")
         return folder
     os.makedirs(folder, exist_ok=True)
+    with open(stamp, "w") as f:
+        f.write(f"{fragment_hash(fragment(args, soil))}  {fragment(args, soil)}\n")
     print(f"[bin] {soil}, scale {args.scale:g}: filling, settling, compacting to {args.compaction:g} q_u",
           flush=True)
     rc = mpirun(args.exe, args.np_per_case, ["-in", "input/soilbin/soilbin.liggghts", "-echo", "none",
                                    "-log", os.path.join(folder, "log.lammps"),
-                                   "-var", "soil", f"input/soils/{soil}.liggghts",
+                                   "-var", "soil", fragment(args, soil),
                                    "-var", "scale", str(args.scale), "-var", "out", folder,
                                    "-var", "compactionFactor", str(args.compaction),
                                    "-var", "seed", str(args.seed)],
@@ -133,7 +153,7 @@ def run_case(args, tool, soil):
         width = tool_info()[tool]["working_width_m"]
         common = ["-in", "input/tillage/pull.liggghts", "-echo", "none",
                   "-log", os.path.join(folder, "log.lammps"),
-                  "-var", "bin", bfolder, "-var", "soil", f"input/soils/{soil}.liggghts",
+                  "-var", "bin", bfolder, "-var", "soil", fragment(args, soil),
                   "-var", "tool", tool, "-var", "out", folder, "-var", "toolDepth", str(depth),
                   "-var", "toolWidth", str(width),
                   "-var", "travel", str(args.travel * args.scale), "-var", "speed", str(args.speed),
@@ -180,7 +200,7 @@ def run_case(args, tool, soil):
                 os.remove(old)
         merge_parts(folder)
     from .tillage import case_metrics
-    summary = case_metrics(folder, tool, soil, args.scale, args.travel)
+    summary = case_metrics(folder, tool, soil, args.scale, args.travel, fragment(args, soil))
     segments = [line.split() for line in open(os.path.join(folder, "wall_s.txt"))] \
         if os.path.exists(os.path.join(folder, "wall_s.txt")) else []
     summary["wall_s"] = round(sum(float(w[0]) for w in segments), 1) if segments else None
@@ -226,6 +246,9 @@ def main():
     ap.add_argument("--pull-var", action="append", default=[], metavar="NAME=VALUE",
                     help="a variable of input/tillage/pull.liggghts for every pull (repeatable), "
                          "e.g. stepsPerContact=10, skin=0.002, px=2")
+    ap.add_argument("--soils", default=os.path.join(ROOT, "input", "soils"),
+                    help="the folder of the soil fragments <soil>.liggghts (default: input/soils; "
+                         "for example input/soils/calibrated)")
     ap.add_argument("--seed", type=int, default=0,
                     help="bins with another random radius assignment (0: the default bins)")
     ap.add_argument("--jobs", type=int, default=None, help="cases side by side (default: cores / np-per-case)")
@@ -259,6 +282,10 @@ def main():
     if not (0 <= args.compaction <= 50):
         raise SystemExit("tillage_runner: --compaction (multiple of q_u, -) must be in [0, 50]")
     args.out = os.path.abspath(args.out)
+    args.soils = os.path.abspath(args.soils)
+    missing = sorted({fragment(args, s) for _, s in cases if not os.path.exists(fragment(args, s))})
+    if missing:
+        raise SystemExit(f"tillage_runner: no soil fragment {', '.join(missing)} (--soils {args.soils})")
     jobs = args.jobs or max(1, (os.cpu_count() or 1) // args.np_per_case)
     soils = sorted({s for _, s in cases})
     if args.slurm:

@@ -22,7 +22,8 @@ def _forwarded(args):
             "--dx-checkpoint", repr(args.dx_checkpoint), "--compaction", repr(args.compaction),
             "--seed", str(args.seed), "--mass-scale", repr(args.mass_scale),
             "--np-per-case", str(args.np_per_case), "--jobs", "1",
-            "--out", args.out, "--exe", args.exe] + [x for v in args.pull_var for x in ("--pull-var", v)]
+            "--out", args.out, "--exe", args.exe, "--soils", args.soils] + \
+        [x for v in args.pull_var for x in ("--pull-var", v)]
 
 
 def _array(name, items, ntasks, time, log_dir, task_args):

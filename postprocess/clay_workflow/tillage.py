@@ -144,7 +144,10 @@ def plot_loosening(folder, section, name, ycentre):
     plt.close(fig)
 
 
-def case_metrics(folder, tool, soil, scale, travel):
+def case_metrics(folder, tool, soil, scale, travel, fragment=None):
+    """The summary of one pull; fragment: the soil fragment it ran with (default
+    input/soils/<soil>.liggghts), for the analytical drafts."""
+    fragment = fragment or os.path.join(ROOT, "input", "soils", f"{soil}.liggghts")
     d = read_forces(folder)
     info = read_bin_info(open(os.path.join(folder, "bin.txt")).read().strip())  # bin.txt: from pull.liggghts
     x = d["displacement_m"]
@@ -173,7 +176,7 @@ def case_metrics(folder, tool, soil, scale, travel):
     background = section["background_m"] if section else float("nan")
     mean = float(draft[w].mean()) if w.any() else float("nan")
     std = float(draft[w].std()) if w.any() else float("nan")
-    analytic = analytical_drafts(tool, t, soil, scale, speed)
+    analytic = analytical_drafts(tool, t, fragment, scale, speed)
     summary = {
         "case": f"{tool}-{soil}", "tool": tool, "soil": soil, "scale": scale,
         "travel_m": travel_s, "steady_window_m": list(window), "rows": int(len(x)),
@@ -204,6 +207,7 @@ def main():
     ap.add_argument("soil")
     ap.add_argument("--scale", type=float, default=1.0)
     ap.add_argument("--travel", type=float, default=0.5)
+    ap.add_argument("--fragment", help="the soil fragment the pull ran with (default: input/soils/SOIL.liggghts)")
     a = ap.parse_args()
-    s = case_metrics(a.case, a.tool, a.soil, a.scale, a.travel)
+    s = case_metrics(a.case, a.tool, a.soil, a.scale, a.travel, a.fragment)
     print(json.dumps(s, indent=1))

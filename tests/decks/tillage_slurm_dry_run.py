@@ -12,7 +12,7 @@ out = os.path.join(tempfile.mkdtemp(prefix="clay-tillage-slurm-"), "m")
 p = subprocess.run([sys.executable, os.path.join(ROOT, "postprocess", "tillage_runner.py"), "--slurm", "--dry-run",
                     "--out", out, "--np-per-case", "4", "--scale", "0.5", "--speed", str(2.0 / 60.0),
                     "--pull-var", "stepsPerContact=10", "--seed", "2", "--compaction", "2",
-                    "--mass-scale", "4"],
+                    "--mass-scale", "4", "--soils", os.path.join(ROOT, "input", "soils")],
                    capture_output=True, text=True)
 print(p.stdout, p.stderr)
 d = os.path.join(out, "slurm")
@@ -30,10 +30,16 @@ checks = [
     ("--pull-var stepsPerContact=10" in text["cases"] and "--seed 2" in text["cases"],
      "the pull variables and the bin seed go too"),
     ("--mass-scale 4.0" in text["cases"], "the density scaling goes too"),
+    (f"--soils {os.path.join(ROOT, 'input', 'soils')}" in text["cases"], "the soil fragments' folder goes too"),
     ("--dependency=afterok:$bins" in text["submit"], "the pulls wait for the bins"),
     ("--dependency=afterok:$pulls" in text["submit"], "the report waits for the pulls"),
     (not os.path.exists(os.path.join(out, "bins")), "nothing ran"),
 ]
+# a soil state without a fragment in --soils is an error before anything runs
+bad = subprocess.run([sys.executable, os.path.join(ROOT, "postprocess", "tillage_runner.py"), "--cases", "chisel:hard-dry",
+                      "--soils", "/nonexistent", "--out", out + "-bad", "--exe", "/bin/true"], capture_output=True, text=True)
+checks.append((bad.returncode != 0 and "no soil fragment /nonexistent/hard-dry.liggghts" in bad.stderr
+               and not os.path.exists(out + "-bad"), f"a missing fragment is refused: {bad.stderr.strip()[-100:]!r}"))
 for ok, w in checks:
     print(("ok   " if ok else "FAIL ") + w)
 sys.exit(1 if any(not ok for ok, _ in checks) else 0)
