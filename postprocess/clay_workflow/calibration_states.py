@@ -23,6 +23,7 @@ import subprocess
 import sys
 
 from .deck_io import read_fragment
+from .shear import read_curve as shear_curve, summarize as shear_summarize
 from .ucs import read_curve, summarize
 
 from .paths import ROOT
@@ -165,10 +166,18 @@ def main():
              "bin_bulk_density": bulk_density(bins[state]) if state in bins else None,
              "radii_mm": [a.radius * 1000], "parameters": best["params"],
              "brittle_bonds": a.brittle_bonds, "stiffness_factor": t["stiffness_factor"]}
+        # a shear box that did not fail (the stress still rising at the end of the test)
+        # gives lower bounds of c and phi, not a measured strength: its checks fail
+        # (read from the curves: a summary written before 'failed' existed does not say)
+        fails = {f"{run['sigma_target_kPa']:g}": shear_summarize(*shear_curve(
+            os.path.join(shear_dir, f"sigma_{run['sigma_target_kPa']:g}")))["failed"] for run in sh["runs"]}
+        r["shear_failed_at_kPa"] = fails
+        failed = all(fails.values())
         r["checks"] = {"peak_within_10pct": abs(r["ucs_peak_kPa"] / r["q_u_target_kPa"] - 1) <= 0.10,
                        "e50_within_25pct": abs(r["e50_MPa"] / r["E_target_MPa"] - 1) <= 0.25,
-                       "c_within_15pct": abs(r["shear_c_kPa"] / r["c_target_kPa"] - 1) <= 0.15,
-                       "phi_within_3deg": abs(r["shear_phi_deg"] - r["phi_target_deg"]) <= 3.0}
+                       "shear_box_failed": failed,
+                       "c_within_15pct": failed and abs(r["shear_c_kPa"] / r["c_target_kPa"] - 1) <= 0.15,
+                       "phi_within_3deg": failed and abs(r["shear_phi_deg"] - r["phi_target_deg"]) <= 3.0}
         results[state] = r
         r["command"] = " ".join(cal)
         print(f"[{state}] peak {r['ucs_peak_kPa']:.1f} kPa (q_u {r['q_u_target_kPa']:.1f}), E50 {r['e50_MPa']:.2f} MPa "

@@ -23,11 +23,14 @@ def summarize(u, tau, sig, top, residual_fraction=0.2):
     """Peak shear stress (kPa) and the displacement at it, the residual shear
     stress (the mean over the last residual_fraction of the displacement), the
     mean normal stress (kPa) and the vertical displacement of the top at the
-    end (m, > 0: dilation)."""
+    end (m, > 0: dilation). failed: whether the peak lies before the last
+    residual_fraction of the test; a curve still rising at the end has not failed, its
+    "peak" is a lower bound of the strength."""
     i = max(range(len(tau)), key=lambda k: tau[k])
     u_end = u[-1]
     tail = [t for x, t in zip(u, tau) if x >= (1 - residual_fraction) * u_end]
     return {"peak_kPa": tau[i], "displacement_at_peak_m": u[i],
+            "failed": u[i] < (1 - residual_fraction) * u_end,
             "residual_kPa": sum(tail) / len(tail),
             "normal_stress_kPa": sum(sig) / len(sig),
             "dilation_m": top[-1] - top[0]}

@@ -116,6 +116,18 @@ class CalibrationObjective(unittest.TestCase):
         self.assertEqual(calibration.target_objective((100.0, None), ([0, 0.001], [0, 10]), 0.0), float("inf"))
 
 
+class ShearSummary(unittest.TestCase):
+    def test_a_peak_before_the_end_is_a_failure_a_rising_curve_is_not(self):
+        u = [0.001 * k for k in range(100)]
+        peaked = [min(k, 30) - 0.1 * max(k - 30, 0) for k in range(100)]
+        rising = [0.5 * k for k in range(100)]
+        flat = [0.0] * 100
+        s = shear.summarize(u, peaked, flat, flat)
+        self.assertTrue(s["failed"])
+        self.assertAlmostEqual(s["displacement_at_peak_m"], 0.030)
+        self.assertFalse(shear.summarize(u, rising, flat, flat)["failed"])
+
+
 class FailedCandidates(unittest.TestCase):
     def test_a_failed_run_is_reported_with_its_error(self):
         run_dir = tempfile.mkdtemp(prefix="clay-failed-")
