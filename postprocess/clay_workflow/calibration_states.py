@@ -23,6 +23,7 @@ import subprocess
 import sys
 
 from .deck_io import read_fragment
+from .packing import coordination, read_dump
 from .shear import read_curve as shear_curve, summarize as shear_summarize
 from .ucs import read_curve, summarize
 
@@ -80,8 +81,17 @@ def best_run(run_dir):
 
 
 def bulk_density(packing_txt):
+    return packing_state(packing_txt)["bulk_density_dry_g_cm3"]
+
+
+def packing_state(packing_txt):
+    """Dry bulk density (g/cm^3) and porosity (-) of input/common/packing.liggghts' report, and
+    the mean coordination number (contacts per sphere) of the dump beside it."""
     words = open(packing_txt).read().split()
-    return float(words[words.index("bulk_density_dry_g_cm3") + 1])
+    _, radius, pos = read_dump(packing_txt + ".dump")
+    return {"bulk_density_dry_g_cm3": float(words[words.index("bulk_density_dry_g_cm3") + 1]),
+            "porosity": float(words[words.index("porosity") + 1]),
+            "coordination": coordination(radius, pos)[0]}
 
 
 def calibrated_fragment(state, soil, best_liggghts, command, summary):
@@ -164,6 +174,8 @@ def main():
              "c_target_kPa": t["c_target_kPa"], "phi_target_deg": t["phi_target_deg"],
              "specimen_bulk_density": bulk_density(os.path.join(ucs_dir, "specimen", "packing.txt")),
              "bin_bulk_density": bulk_density(bins[state]) if state in bins else None,
+             "specimen_packing": packing_state(os.path.join(ucs_dir, "specimen", "packing.txt")),
+             "bin_packing": packing_state(bins[state]) if state in bins else None,
              "radii_mm": [a.radius * 1000], "parameters": best["params"],
              "brittle_bonds": a.brittle_bonds, "stiffness_factor": t["stiffness_factor"]}
         # a shear box that did not fail (the stress still rising at the end of the test)
