@@ -61,12 +61,18 @@ def variant_fragment(soil, dest, clay_soil, extra):
     return dest
 
 
+class StateFailed(Exception):
+    """A step of one state's calibration failed: the others go on, the summary says so."""
+
+
 def run(cmd, log):
     print("  $ " + " ".join(cmd), flush=True)
     with open(log, "a") as f:
         rc = subprocess.run(cmd, cwd=ROOT, stdout=f, stderr=subprocess.STDOUT).returncode
     if rc != 0:
-        raise SystemExit(f"calibrate_states: failed ({rc}), see {log}")
+        errors = [line.strip() for line in open(log, errors="replace") if "ERROR" in line or "Error" in line]
+        raise StateFailed(f"{os.path.basename(cmd[1])} failed ({rc}), see {log}: "
+                          + (errors[-1] if errors else "no error line"))
 
 
 def best_run(run_dir):
@@ -103,7 +109,11 @@ def calibrated_fragment(state, soil, best_liggghts, command, summary):
              f"E50 {summary['e50_MPa']:.2f} MPa against E {summary['E_target_MPa']:.1f} MPa",
              f"# shear box c {summary['shear_c_kPa']:.1f} kPa (state {summary['c_target_kPa']:g}), "
              f"phi {summary['shear_phi_deg']:.2f} deg (state {summary['phi_target_deg']:g})",
-             f"# parameters: {json.dumps(summary['parameters'])}", ""]
+             f"# parameters: {json.dumps(summary['parameters'])}"]
+    if "checks" in summary:
+        failed = [k for k, ok in summary["checks"].items() if not ok]
+        lines.append("# checks failed (docs/calibration.md): " + (", ".join(failed) if failed else "none"))
+    lines.append("")
     return "\n".join(lines) + open(soil).read() + "\n# fitted values\n" + \
         "".join(l + "\n" for l in fitted.splitlines() if not l.startswith("#"))
 
@@ -157,14 +167,21 @@ def main():
                "--start", f"clayCohesionK3={t['k3_start']:.6g}", "--soil", soil,
                "--radius", str(a.radius), "--diameter", str(a.diameter), "--specimen-height", str(a.height),
                "--run-dir", ucs_dir, "--jobs", str(a.jobs), "--batch", "3", "--rounds", str(a.rounds)]
-        if not os.path.exists(os.path.join(ucs_dir, "best.json")):
-            run(cal, os.path.join(folder, "calibrate.txt"))
-        best, ucs, best_dir = best_run(ucs_dir)
         shear_dir = os.path.join(folder, "shear")
         shear = [PY, "postprocess/shear_box.py", "--soil", soil, "--params", os.path.join(ucs_dir, "best.liggghts"),
                  "--radius", str(a.radius), "--out", shear_dir, "--jobs", str(a.jobs)]
-        if not os.path.exists(os.path.join(shear_dir, "summary.json")):
-            run(shear, os.path.join(folder, "shear.txt"))
+        try:
+            if not os.path.exists(os.path.join(ucs_dir, "best.json")):
+                run(cal, os.path.join(folder, "calibrate.txt"))
+            if not os.path.exists(os.path.join(shear_dir, "summary.json")):
+                run(shear, os.path.join(folder, "shear.txt"))
+        except StateFailed as e:
+            print(f"[{state}] not calibrated: {e}", flush=True)
+            results[state] = {"calibrated": False, "error": str(e), "q_u_target_kPa": t["q_u_target_kPa"],
+                              "E_target_MPa": t["E_target_MPa"], "c_target_kPa": t["c_target_kPa"],
+                              "phi_target_deg": t["phi_target_deg"], "command": " ".join(cal)}
+            continue
+        best, ucs, best_dir = best_run(ucs_dir)
         sh = json.load(open(os.path.join(shear_dir, "summary.json")))
         fit = sh["peak_fit"]
         r = {"ucs_peak_kPa": ucs["peak_stress_kPa"], "q_u_target_kPa": t["q_u_target_kPa"],
@@ -177,7 +194,7 @@ def main():
              "specimen_packing": packing_state(os.path.join(ucs_dir, "specimen", "packing.txt")),
              "bin_packing": packing_state(bins[state]) if state in bins else None,
              "radii_mm": [a.radius * 1000], "parameters": best["params"],
-             "brittle_bonds": a.brittle_bonds, "stiffness_factor": t["stiffness_factor"]}
+             "brittle_bonds": a.brittle_bonds, "stiffness_factor": t["stiffness_factor"], "calibrated": True}
         # a shear box that did not fail (the stress still rising at the end of the test)
         # gives lower bounds of c and phi, not a measured strength: its checks fail
         # (read from the curves: a summary written before 'failed' existed does not say)
@@ -217,4 +234,8 @@ def main():
     if a.publish:
         json.dump(old, open(os.path.join(ROOT, "docs", "results", "calibration", "summary.json"), "w"), indent=1)
     print(f"calibrate_states: {path}")
+    not_done = [k for k, v in results.items() if not v.get("calibrated", True)]
+    if not_done:
+        print(f"calibrate_states: not calibrated: {', '.join(not_done)} (the summary says why)", file=sys.stderr)
+        return 1
     return 0
