@@ -32,7 +32,9 @@ def start_xvfb():
     if xvfb is None:
         fail("Xvfb not found (Debian package xvfb; scripts/install-deps.sh installs it)")
     r, w = os.pipe()
-    proc = subprocess.Popen([xvfb, "-displayfd", str(w), "-screen", "0", "1600x1000x24",
+    # -noreset: Xvfb resets when its last client disconnects, and ParaView opens the display
+    # twice (a capability probe, then the view): a connection during the reset fails
+    proc = subprocess.Popen([xvfb, "-displayfd", str(w), "-noreset", "-screen", "0", "1600x1000x24",
                              "-nolisten", "tcp"], pass_fds=(w,),
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     os.close(w)
@@ -42,6 +44,18 @@ def start_xvfb():
         proc.kill()
         fail("Xvfb did not start")
     return proc, ":" + number
+
+
+def stop_xvfb(proc):
+    """SIGTERM, so that Xvfb removes its socket and lock: a server killed outright leaves
+    /tmp/.X11-unix/X<n> behind, the next Xvfb takes the same display, and a client then
+    connects to the dead socket and ParaView aborts (seen as a flaky SIGABRT)."""
+    proc.terminate()
+    try:
+        proc.wait(timeout=10)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.wait()
 
 
 def main():
@@ -65,8 +79,7 @@ def main():
                              "--screenshot", shot], env=env, capture_output=True, text=True,
                             timeout=600)
     finally:
-        xvfb.kill()
-        xvfb.wait()
+        stop_xvfb(xvfb)
     if pv.returncode != 0 or not os.path.exists(shot):
         fail(f"pvpython exited with {pv.returncode} and wrote {'a' if os.path.exists(shot) else 'no'} picture:\n"
              + pv.stdout[-2000:] + pv.stderr[-3000:])
