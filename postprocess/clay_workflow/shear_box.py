@@ -129,11 +129,13 @@ def plot(args, folders, runs, peak, c_t, phi_t):
     a2.plot(xs, [c_t + x * math.tan(math.radians(phi_t)) for x in xs], "--",
             label=f"soil state (Table 2): c = {c_t:.0f} kPa, φ = {phi_t:.1f}°")
     a2.set_xlabel("normal stress, kPa")
-    a2.set_ylabel("shear stress at failure, kPa")
+    failed = all(r.get("failed") for r in runs)
+    # a box that did not fail gives the largest stress it reached, a lower bound of the strength
+    a2.set_ylabel("shear stress at failure, kPa" if failed else "largest shear stress (no failure), kPa")
     a2.set_xlim(0, smax)
     a2.set_ylim(0, None)
     a2.legend(fontsize=8)
-    a2.set_title("Mohr-Coulomb")
+    a2.set_title("Mohr-Coulomb" if failed else "Mohr-Coulomb: lower bounds, the box did not fail")
     fig.tight_layout()
     fig.savefig(os.path.join(args.out, "shear.png"), dpi=120)
 
