@@ -55,7 +55,7 @@ def soil_parameters(fragment, depth, scale):
     angle and adhesion over the working depth (two layers for hardpan), from a soil
     fragment (its path)."""
     v, props = read_fragment(fragment)
-    pan_top = v.get("clayPanTop", 0.0) * scale
+    pan_top = v["clayPanTop"] * scale
     f_pan = 0.0
     if pan_top > 0 and depth > pan_top:
         f_pan = (depth - pan_top) / depth

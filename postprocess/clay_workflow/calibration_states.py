@@ -24,10 +24,10 @@ import sys
 
 from .deck_io import read_fragment
 from .packing import coordination, read_dump
+from .paths import ROOT
 from .shear import read_curve as shear_curve, summarize as shear_summarize
 from .ucs import read_curve, summarize
 
-from .paths import ROOT
 PY = sys.executable
 # the paper's states (section 2.2) and the soil fragments they start from; the
 # hardpan's lower layer is the hard-dry state (1.4 g/cm3, 10 %), so its
@@ -86,10 +86,6 @@ def best_run(run_dir):
     raise SystemExit(f"calibrate_states: {run_dir}/best.json names no run of runs/")
 
 
-def bulk_density(packing_txt):
-    return packing_state(packing_txt)["bulk_density_dry_g_cm3"]
-
-
 def packing_state(packing_txt):
     """Dry bulk density (g/cm^3) and porosity (-) of input/common/packing.liggghts' report, and
     the mean coordination number (contacts per sphere) of the dump beside it."""
@@ -136,7 +132,7 @@ def main():
                     help="calibrate with brittle bonds (clay-soil --brittle-bonds 1): a bond that slides breaks")
     ap.add_argument("--stiffness-factor", type=float, default=1.0,
                     help="contacts F times stiffer than Table 2's E (clay-soil --stiffness-factor F; "
-                         "the elastic limit and k3 / F): the route to E50 = E, at dt / sqrt(F)")
+                         "the elastic limit and k3 / F), at dt / sqrt(F)")
     ap.add_argument("--clay-soil", default=os.path.join(ROOT, "build", "clay-soil"),
                     help="the clay-soil executable (for --brittle-bonds, --stiffness-factor)")
     ap.add_argument("--publish", action="store_true",
@@ -182,6 +178,8 @@ def main():
                               "phi_target_deg": t["phi_target_deg"], "command": " ".join(cal).replace(ROOT + os.sep, "")}
             continue
         best, ucs, best_dir = best_run(ucs_dir)
+        specimen = packing_state(os.path.join(ucs_dir, "specimen", "packing.txt"))
+        bin_packing = packing_state(bins[state]) if state in bins else None
         sh = json.load(open(os.path.join(shear_dir, "summary.json")))
         fit = sh["peak_fit"]
         r = {"ucs_peak_kPa": ucs["peak_stress_kPa"], "q_u_target_kPa": t["q_u_target_kPa"],
@@ -189,10 +187,9 @@ def main():
              "shear_c_kPa": fit["c_kPa"], "shear_c_se_kPa": fit["c_se_kPa"],
              "shear_phi_deg": fit["phi_deg"], "shear_phi_se_deg": fit["phi_se_deg"],
              "c_target_kPa": t["c_target_kPa"], "phi_target_deg": t["phi_target_deg"],
-             "specimen_bulk_density": bulk_density(os.path.join(ucs_dir, "specimen", "packing.txt")),
-             "bin_bulk_density": bulk_density(bins[state]) if state in bins else None,
-             "specimen_packing": packing_state(os.path.join(ucs_dir, "specimen", "packing.txt")),
-             "bin_packing": packing_state(bins[state]) if state in bins else None,
+             "specimen_bulk_density": specimen["bulk_density_dry_g_cm3"],
+             "bin_bulk_density": bin_packing["bulk_density_dry_g_cm3"] if bin_packing else None,
+             "specimen_packing": specimen, "bin_packing": bin_packing,
              "radii_mm": [a.radius * 1000], "parameters": best["params"],
              "brittle_bonds": a.brittle_bonds, "stiffness_factor": t["stiffness_factor"], "calibrated": True}
         # a shear box that did not fail (the stress still rising at the end of the test)
@@ -234,7 +231,7 @@ def main():
     if a.publish:
         json.dump(old, open(os.path.join(ROOT, "docs", "results", "calibration", "summary.json"), "w"), indent=1)
     print(f"calibrate_states: {path}")
-    not_done = [k for k, v in results.items() if not v.get("calibrated", True)]
+    not_done = [k for k, v in results.items() if not v["calibrated"]]
     if not_done:
         print(f"calibrate_states: not calibrated: {', '.join(not_done)} (the summary says why)", file=sys.stderr)
         return 1

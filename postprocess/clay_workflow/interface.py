@@ -30,9 +30,9 @@ PULL_START = ("pullStartStep", "pullDt", "pullToolStartX", "pullToolY", "pullMas
 PULL_START_WRITER = "input/tillage/pull.liggghts"
 
 # the soil fragment (clay-soil --liggghts, input/soils/): the variables postprocess/ reads
-FRAGMENT_VARIABLES = ("clayDensityUpper", "clayPackingPorosity", "clayYoungsUpper", "clayYoungsLower",
-                      "clayStiffnessFactor",
-                      "clayCohesionUpperKPa", "clayFrictionAngleUpperDeg", "clayUcsUpperKPa",
-                      "clayUcsLowerKPa", "clayPanTop")
+FRAGMENT_VARIABLES = ("clayDensityUpper", "clayDensityLower", "clayPackingPorosity", "clayYoungsUpper",
+                      "clayStiffnessFactor", "clayCohesionUpperKPa", "clayCohesionLowerKPa",
+                      "clayFrictionAngleUpperDeg", "clayFrictionAngleLowerDeg", "clayUcsUpperKPa",
+                      "clayPanTop")
 # the prefix of the fragment's property fixes, as the fragment states it (clayFixPrefix)
 FIX_PREFIX_VARIABLE = "clayFixPrefix"
