@@ -1,10 +1,15 @@
 """Calibrates the paper's soil states and checks them on the shear box.
 
-For every state: postprocess/calibrate.py fits clayCohesionK3 so that the
-unconfined-compression peak of a specimen of the bin's top-layer spheres is
-the state's q_u = 2 c tan(45 deg + phi/2) (Table 2's c and phi); then,
-without refitting, postprocess/shear_box.py shears the calibrated set at four
-normal stresses and fits c and phi. Writes
+For every state: postprocess/calibrate.py prepares a specimen of the bin's
+top-layer spheres pressed until it has the state's dry bulk density (the one
+preparation, input/common/compaction.liggghts), which measures the state's
+compaction stress, and fits clayCohesionK3 so that the specimen's
+unconfined-compression peak is the state's q_u = 2 c tan(45 deg + phi/2)
+(Table 2's c and phi); then, without refitting, postprocess/shear_box.py
+shears the calibrated set, pressed to that stress, at four normal stresses and
+fits c and phi. The fragments it writes carry the stress
+(clayCompactionStressUpper/Lower), so that every bin of the state is pressed
+to it: the same bonds as the specimen's. Writes
 
   input/soils/calibrated/<state>.liggghts   the soil fragment with the fitted
                                             values, headed by the command and data
@@ -23,6 +28,7 @@ import subprocess
 import sys
 
 from .deck_io import read_fragment
+from .interface import CALIBRATED_VARIABLES
 from .packing import coordination, read_dump
 from .paths import ROOT
 from .shear import read_curve as shear_curve, summarize as shear_summarize
@@ -87,13 +93,32 @@ def best_run(run_dir):
 
 
 def packing_state(packing_txt):
-    """Dry bulk density (g/cm^3) and porosity (-) of input/common/packing.liggghts' report, and
-    the mean coordination number (contacts per sphere) of the dump beside it."""
+    """Dry bulk density (g/cm^3) and porosity (-) of input/common/packing.liggghts' report, the
+    mean coordination number (contacts per sphere) of the dump beside it, and for a lab
+    specimen how it was pressed: the stress the press stopped at (Pa) and the dry bulk
+    density under the platen then (kg/m^3), which the preparation decks append."""
     words = open(packing_txt).read().split()
     _, radius, pos = read_dump(packing_txt + ".dump")
-    return {"bulk_density_dry_g_cm3": float(words[words.index("bulk_density_dry_g_cm3") + 1]),
-            "porosity": float(words[words.index("porosity") + 1]),
-            "coordination": coordination(radius, pos)[0]}
+    state = {"bulk_density_dry_g_cm3": float(words[words.index("bulk_density_dry_g_cm3") + 1]),
+             "porosity": float(words[words.index("porosity") + 1]),
+             "coordination": coordination(radius, pos)[0]}
+    for key in ("compaction_stress_Pa", "pressed_dry_density_kg_m3"):
+        if key in words:
+            state[key] = float(words[words.index(key) + 1])
+    return state
+
+
+def prepared_fragment(soil, dest, stress):
+    """The soil fragment with the state's compaction stress (Pa) that its UCS specimen was
+    pressed to when it reached the state's density: every deck that includes it presses
+    its soil to that stress (input/common/compaction.liggghts), whatever its radii."""
+    text = open(soil).read() + (
+        "\n# the state's compaction stress, Pa: its UCS specimen reached the state's dry bulk density\n"
+        "# at it (postprocess/calibrate_states.py); every deck presses this soil to it\n"
+        + "".join(f"variable {name} equal {stress:.10g}\n" for name in CALIBRATED_VARIABLES))
+    if not os.path.exists(dest) or open(dest).read() != text:
+        open(dest, "w").write(text)
+    return dest
 
 
 def calibrated_fragment(state, soil, best_liggghts, command, summary):
@@ -105,7 +130,9 @@ def calibrated_fragment(state, soil, best_liggghts, command, summary):
              f"E50 {summary['e50_MPa']:.2f} MPa against E {summary['E_target_MPa']:.1f} MPa",
              f"# shear box c {summary['shear_c_kPa']:.1f} kPa (state {summary['c_target_kPa']:g}), "
              f"phi {summary['shear_phi_deg']:.2f} deg (state {summary['phi_target_deg']:g})",
-             f"# parameters: {json.dumps(summary['parameters'])}"]
+             f"# parameters: {json.dumps(summary['parameters'])}",
+             f"# pressed to {summary['compaction_stress_kPa']:.1f} kPa, where the UCS specimen reached "
+             f"{summary['specimen_pressed_density']:.3f} g/cm^3 dry (the one preparation, docs/calibration.md)"]
     if "checks" in summary:
         failed = [k for k, ok in summary["checks"].items() if not ok]
         lines.append("# checks failed (docs/calibration.md): " + (", ".join(failed) if failed else "none"))
@@ -164,11 +191,19 @@ def main():
                "--radius", str(a.radius), "--diameter", str(a.diameter), "--specimen-height", str(a.height),
                "--run-dir", ucs_dir, "--jobs", str(a.jobs), "--batch", "3", "--rounds", str(a.rounds)]
         shear_dir = os.path.join(folder, "shear")
-        shear = [PY, "postprocess/shear_box.py", "--soil", soil, "--params", os.path.join(ucs_dir, "best.liggghts"),
-                 "--radius", str(a.radius), "--out", shear_dir, "--jobs", str(a.jobs)]
+        shear = None
         try:
             if not os.path.exists(os.path.join(ucs_dir, "best.json")):
                 run(cal, os.path.join(folder, "calibrate.txt"))
+            pressed = packing_state(os.path.join(ucs_dir, "specimen", "packing.txt"))
+            if "compaction_stress_Pa" not in pressed:
+                raise StateFailed(f"{ucs_dir}/specimen/packing.txt does not say how the specimen was pressed "
+                                  "(compaction_stress_Pa): prepared by decks older than the density criterion")
+            soil = prepared_fragment(soil, os.path.join(folder, "soil-prepared.liggghts"),
+                                     pressed["compaction_stress_Pa"])
+            shear = [PY, "postprocess/shear_box.py", "--soil", soil,
+                     "--params", os.path.join(ucs_dir, "best.liggghts"),
+                     "--radius", str(a.radius), "--out", shear_dir, "--jobs", str(a.jobs)]
             if not os.path.exists(os.path.join(shear_dir, "summary.json")):
                 run(shear, os.path.join(folder, "shear.txt"))
         except StateFailed as e:
@@ -188,6 +223,8 @@ def main():
              "shear_phi_deg": fit["phi_deg"], "shear_phi_se_deg": fit["phi_se_deg"],
              "c_target_kPa": t["c_target_kPa"], "phi_target_deg": t["phi_target_deg"],
              "specimen_bulk_density": specimen["bulk_density_dry_g_cm3"],
+             "compaction_stress_kPa": specimen["compaction_stress_Pa"] / 1000,
+             "specimen_pressed_density": specimen["pressed_dry_density_kg_m3"] / 1000,
              "bin_bulk_density": bin_packing["bulk_density_dry_g_cm3"] if bin_packing else None,
              "specimen_packing": specimen, "bin_packing": bin_packing,
              "radii_mm": [a.radius * 1000], "parameters": best["params"],

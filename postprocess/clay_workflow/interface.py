@@ -21,8 +21,8 @@ CSV_WRITERS = {"forces": "input/tillage/pull.liggghts", "ucs_raw": "input/ucs/uc
 
 # input/soilbin/soilbin.liggghts -> OUT/bins/<bin>/soilbin_info.liggghts (m, s, Pa, counts)
 BIN_INFO = ("binL", "binW", "binScale", "soilSurface", "binDt", "binParticles", "binSeed",
-            "binCompactionUpper", "binCompactionLower", "binMinRadius", "binTopMeanRadius",
-            "binMaxRadius", "binX0", "binX1", "binY0", "binY1")
+            "binCompactionUpper", "binCompactionLower", "binPressedDensityUpper", "binPressedDensityLower",
+            "binMinRadius", "binTopMeanRadius", "binMaxRadius", "binX0", "binX1", "binY0", "binY1")
 BIN_INFO_WRITER = "input/soilbin/soilbin.liggghts"
 
 # input/tillage/pull.liggghts -> OUT/cases/<case>/pull_start.liggghts
@@ -34,5 +34,9 @@ FRAGMENT_VARIABLES = ("clayDensityUpper", "clayDensityLower", "clayPackingPorosi
                       "clayStiffnessFactor", "clayCohesionUpperKPa", "clayCohesionLowerKPa",
                       "clayFrictionAngleUpperDeg", "clayFrictionAngleLowerDeg", "clayUcsUpperKPa",
                       "clayPanTop")
+# what a calibrated fragment (input/soils/calibrated/) adds: the state's compaction stress
+# per layer, Pa, which input/common/compaction.liggghts presses every deck's soil to
+CALIBRATED_VARIABLES = ("clayCompactionStressUpper", "clayCompactionStressLower")
+CALIBRATED_WRITER = "postprocess/clay_workflow/calibration_states.py"
 # the prefix of the fragment's property fixes, as the fragment states it (clayFixPrefix)
 FIX_PREFIX_VARIABLE = "clayFixPrefix"

@@ -54,7 +54,7 @@ def deck_default(path, name):
     raise RuntimeError(f"tillage_runner: no 'variable {name} index' in {path}")
 
 
-# the bins' compaction stress / q_u: the shared preparation's (docs/calibration.md)
+# the bound on the bins' compaction stress / q_u: the shared preparation's (docs/calibration.md)
 COMPACTION_FACTOR = deck_default("input/common/compaction.liggghts", "compactionFactor")
 
 
@@ -93,7 +93,8 @@ def build_bin(args, soil):
     os.makedirs(folder, exist_ok=True)
     with open(stamp, "w") as f:
         f.write(f"{fragment_hash(fragment(args, soil))}  {fragment(args, soil)}\n")
-    print(f"[bin] {soil}, scale {args.scale:g}: filling, settling, compacting to {args.compaction:g} q_u",
+    print(f"[bin] {soil}, scale {args.scale:g}: filling, settling, compacting (the one preparation, "
+          f"bound {args.compaction:g} q_u)",
           flush=True)
     rc = mpirun(args.exe, args.np_per_case, ["-in", "input/soilbin/soilbin.liggghts", "-echo", "none",
                                    "-log", os.path.join(folder, "log.lammps"),
@@ -238,8 +239,10 @@ def main():
     ap.add_argument("--dx-dump", type=float, default=0.05, help="m between VTK dumps (scaled)")
     ap.add_argument("--dx-checkpoint", type=float, default=0.05, help="m between checkpoints (scaled)")
     ap.add_argument("--compaction", type=float, default=COMPACTION_FACTOR,
-                    help="bin compaction stress as a multiple of each soil state's unconfined strength q_u "
-                         "(0: gravity-settled only; default %(default)g)")
+                    help="the bound on the bins' compaction stress as a multiple of each soil state's "
+                         "unconfined strength q_u: a bin is pressed to its fragment's compaction stress or "
+                         "else to its state's dry density, never beyond the bound "
+                         "(input/common/compaction.liggghts; 0: gravity-settled only; default %(default)g)")
     ap.add_argument("--mass-scale", type=float, default=1.0,
                     help="density scaling of the pull (densities x F, gravity / F, time step x sqrt F; "
                          "docs/tillage.md, density scaling); a resumed case keeps its first segment's")

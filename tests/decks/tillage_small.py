@@ -116,16 +116,21 @@ def main():
             cohesion[i][j] = 0.0
     open(nocoh, "w").write(property_line("clayCohesion", cohesion, fix_prefix(soil), "test"))
     loose = pull(exe, bin_dir, os.path.join(work, "nocoh"), ["-var", "params", nocoh])
-    # the one preparation: the default bin was pressed at the shared factor
-    # (input/common/compaction.liggghts) times q_u of hard-dry soil (the
-    # fragment's), then demoulded and cut back to its footprint; a
+    # the one preparation: the default bin was pressed until its soil had the
+    # hard-dry state's dry bulk density (input/common/compaction.liggghts),
+    # at a stress below the bound, the shared factor times q_u of the state
+    # (the fragment's), then demoulded and cut back to its footprint; a
     # gravity-settled bin is looser and weaker
     info = read_bin_info(bin_dir)
     factor = COMPACTION_FACTOR
-    qu = 1000 * read_fragment(soil)[0]["clayUcsUpperKPa"]
-    check(abs(info["binCompactionUpper"] / (factor * qu) - 1) < 1e-6,
-          f"the bin was compacted at {factor:g} q_u = {factor * qu / 1e3:.1f} kPa "
-          f"({info['binCompactionUpper'] / 1e3:.1f} kPa)")
+    variables = read_fragment(soil)[0]
+    qu, gamma = 1000 * variables["clayUcsUpperKPa"], 1000 * variables["clayDryDensityUpper"]
+    check(0 < info["binCompactionUpper"] < factor * qu,
+          f"the bin was compacted at {info['binCompactionUpper'] / 1e3:.1f} kPa, "
+          f"below the bound {factor:g} q_u = {factor * qu / 1e3:.1f} kPa")
+    check(abs(info["binPressedDensityUpper"] / gamma - 1) < 0.01,
+          f"to the state's dry bulk density {gamma:.0f} kg/m^3 ({info['binPressedDensityUpper']:.1f} kg/m^3 "
+          "under the platen when the press stopped)")
     check(info.get("binDemoulded") == 1 and info.get("binTrimmed", 0) > 0,
           f"the bin was demoulded and {info.get('binTrimmed', 0):g} spheres beyond its footprint cut away")
     pack = open(os.path.join(bin_dir, "packing.txt")).read().split()

@@ -11,7 +11,8 @@ import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from clay_workflow.calibration_states import calibrated_fragment, state_targets
+from clay_workflow.calibration_states import calibrated_fragment, prepared_fragment, state_targets
+from clay_workflow.interface import CALIBRATED_VARIABLES
 from clay_workflow.deck_io import fix_prefix, property_line, read_fragment
 from clay_checks import check, finish
 
@@ -41,12 +42,19 @@ open(best, "w").write("# best fit\n" + property_line("clayCohesionK3", [[1, 1, 2
                                                     prefix))
 summary = {"ucs_peak_kPa": 360.0, "q_u_target_kPa": 366.8, "e50_MPa": 12.0, "E_target_MPa": 119.8,
            "shear_c_kPa": 150.0, "c_target_kPa": 163, "shear_phi_deg": 7.0, "phi_target_deg": 6.744,
-           "parameters": {"clayCohesionK3": 1.0}}
-text = calibrated_fragment("hard-dry", os.path.join(soils, "hard-dry.liggghts"), best, "calibrate.py --x", summary)
+           "parameters": {"clayCohesionK3": 1.0}, "compaction_stress_kPa": 1955.0, "specimen_pressed_density": 1.4}
+prepared = prepared_fragment(os.path.join(soils, "hard-dry.liggghts"), os.path.join(work, "prepared.liggghts"),
+                             1955123.456)
+pv, _ = read_fragment(prepared)
+check(all(pv[name] == 1955123.456 for name in CALIBRATED_VARIABLES) and pv["clayUcsUpperKPa"] == v["clayUcsUpperKPa"],
+      "the prepared fragment is the state's with its measured compaction stress for both layers "
+      f"({', '.join(CALIBRATED_VARIABLES)})")
+text = calibrated_fragment("hard-dry", prepared, best, "calibrate.py --x", summary)
 lines = text.splitlines()
 check(lines[0].startswith("# calibrated soil state hard-dry") and "# command: calibrate.py --x" in lines
       and text.split("# fitted values\n")[-1].startswith(f"unfix {prefix}clayCohesionK3\nfix cal_clayCohesionK3")
-      and "# best fit" not in text,
+      and "# best fit" not in text and "# pressed to 1955.0 kPa" in text
+      and "variable clayCompactionStressUpper equal 1955123.456" in text,
       "the calibrated fragment: header with the command and numbers, the soil fragment, the fitted lines")
 p = subprocess.run([sys.executable, os.path.join(ROOT, "postprocess", "calibrate_states.py"), "--out", work,
                     "--states", "loam"], capture_output=True, text=True)

@@ -46,8 +46,16 @@ for path in fragments:
     check(prefix is not None and fixes and not wrong,
           f"{name}: its {len(fixes)} property fixes are named {prefix}<property> (not so: {wrong})")
 
-# 4. every fragment variable a deck uses is one clay-soil writes
+# 3b. a calibrated fragment carries its state's compaction stress
+for path in sorted(glob.glob(os.path.join(ROOT, "input", "soils", "calibrated", "*.liggghts"))):
+    variables, _ = read_fragment(path)
+    missing = [v for v in interface.FRAGMENT_VARIABLES + interface.CALIBRATED_VARIABLES if v not in variables]
+    check(not missing, f"{os.path.relpath(path, ROOT)} has every variable of a calibrated fragment "
+                       f"(missing: {missing})")
+
+# 4. every fragment variable a deck uses is one clay-soil writes, or a calibrated fragment adds
 variables, _ = read_fragment(os.path.join(ROOT, "input", "soils", "hardpan.liggghts"))
+variables = dict(variables, **{v: 0 for v in interface.CALIBRATED_VARIABLES})
 for deck in sorted(glob.glob(os.path.join(ROOT, "input", "**", "*.liggghts"), recursive=True)):
     if os.sep + "soils" + os.sep in deck:
         continue
