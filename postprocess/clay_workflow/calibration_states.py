@@ -152,6 +152,9 @@ def main():
     ap.add_argument("--height", type=float, default=0.2, help="UCS specimen height, m")
     ap.add_argument("--k3-range", default="0.3:3", help="search range of clayCohesionK3 as factors of the start")
     ap.add_argument("--rounds", type=int, default=5)
+    ap.add_argument("--shear-end", type=float, default=0.3,
+                    help="shear box: final displacement / box side (0.3: the first calibration's boxes had "
+                         "not failed at 0.15)")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--bin-packing", help="packing.txt of a bin of this soil (for bin_bulk_density), "
                                           "STATE=PATH[,STATE=PATH]")
@@ -203,7 +206,8 @@ def main():
                                      pressed["compaction_stress_Pa"])
             shear = [PY, "postprocess/shear_box.py", "--soil", soil,
                      "--params", os.path.join(ucs_dir, "best.liggghts"),
-                     "--radius", str(a.radius), "--out", shear_dir, "--jobs", str(a.jobs)]
+                     "--radius", str(a.radius), "--shear-end", f"{a.shear_end:g}", "--out", shear_dir,
+                     "--jobs", str(a.jobs)]
             if not os.path.exists(os.path.join(shear_dir, "summary.json")):
                 run(shear, os.path.join(folder, "shear.txt"))
         except StateFailed as e:
