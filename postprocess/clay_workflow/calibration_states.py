@@ -23,11 +23,12 @@ Resumable: both tools skip what they finished (same OUT, same inputs).
 import argparse
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
 
-from .deck_io import read_fragment
+from .deck_io import fix_prefix, property_line, read_fragment
 from .interface import CALIBRATED_VARIABLES
 from .packing import coordination, read_dump
 from .paths import ROOT
@@ -41,6 +42,8 @@ PY = sys.executable
 STATES = {"soft-wet": "soft-wet", "friable": "friable", "hard-dry": "hard-dry",
           "hardpan-upper": "hardpan-upper"}
 SAME_AS = {"hardpan-lower": "hard-dry"}
+# the calibrated states of the hardpan profile's upper and lower layer (input/soils/hardpan.liggghts)
+PROFILE_LAYERS = ("hardpan-upper", "hard-dry")
 
 
 def state_targets(fragment):
@@ -119,6 +122,41 @@ def prepared_fragment(soil, dest, stress):
     if not os.path.exists(dest) or open(dest).read() != text:
         open(dest, "w").write(text)
     return dest
+
+
+def profile_fragment(profile, upper, lower):
+    """The calibrated two-layer profile (input/soils/hardpan.liggghts) from the calibrated
+    fragments of its two states: each layer's fitted soil-soil k3 and compaction stress; the
+    pair across the layer boundary takes the upper (weaker) layer's k3, as clay-soil does
+    for the profile (src/soil/soil_report.cpp); the tool pairs keep the profile's. Only k3
+    is fitted by this calibration: a calibrated fragment with other fitted properties is
+    refused rather than half carried over."""
+    _, pp = read_fragment(profile)
+    fitted = {}
+    for layer, path in (("upper", upper), ("lower", lower)):
+        v, props = read_fragment(path)
+        text = open(path).read()
+        names = sorted(set(re.findall(r"^fix cal_(\w+) ", text, flags=re.M)))
+        if names != ["clayCohesionK3"]:
+            raise SystemExit(f"calibrate_states: {path} fits {names}; the profile composer carries only "
+                             "clayCohesionK3")
+        missing = [n for n in CALIBRATED_VARIABLES if n not in v]
+        if missing:
+            raise SystemExit(f"calibrate_states: {path} has no {', '.join(missing)} (not a calibrated fragment)")
+        fitted[layer] = (props["clayCohesionK3"][0][0], v["clayCompactionStressUpper"])
+    k3 = [row[:] for row in pp["clayCohesionK3"]]
+    k3[0][0] = k3[0][1] = k3[1][0] = fitted["upper"][0]
+    k3[1][1] = fitted["lower"][0]
+    return (f"# calibrated two-layer profile (postprocess/calibrate_states.py): {os.path.relpath(profile, ROOT)}\n"
+            f"# with the upper layer of {os.path.relpath(upper, ROOT)} and the lower layer of "
+            f"{os.path.relpath(lower, ROOT)}\n"
+            f"# (their headers give the fits and the checks they fail)\n\n"
+            + open(profile).read()
+            + "\n# fitted values: soil-soil k3 of each layer (across the boundary: the upper's)\n"
+            + property_line("clayCohesionK3", k3, fix_prefix(profile))
+            + "# each layer's compaction stress, Pa (the one preparation, docs/calibration.md)\n"
+            + f"variable {CALIBRATED_VARIABLES[0]} equal {fitted['upper'][1]:.10g}\n"
+            + f"variable {CALIBRATED_VARIABLES[1]} equal {fitted['lower'][1]:.10g}\n")
 
 
 def calibrated_fragment(state, soil, best_liggghts, command, summary):
@@ -271,6 +309,12 @@ def main():
     json.dump(old, open(path, "w"), indent=1)
     if a.publish:
         json.dump(old, open(os.path.join(ROOT, "docs", "results", "calibration", "summary.json"), "w"), indent=1)
+        # the hardpan profile of the runner's combined-tool case, from its two calibrated layers
+        dest = os.path.join(ROOT, "input", "soils", "calibrated")
+        layers = [os.path.join(dest, f"{s}.liggghts") for s in PROFILE_LAYERS]
+        if all(os.path.exists(p) for p in layers):
+            with open(os.path.join(dest, "hardpan.liggghts"), "w") as f:
+                f.write(profile_fragment(os.path.join(ROOT, "input", "soils", "hardpan.liggghts"), *layers))
     print(f"calibrate_states: {path}")
     not_done = [k for k, v in results.items() if not v["calibrated"]]
     if not_done:

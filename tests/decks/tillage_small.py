@@ -116,21 +116,22 @@ def main():
             cohesion[i][j] = 0.0
     open(nocoh, "w").write(property_line("clayCohesion", cohesion, fix_prefix(soil), "test"))
     loose = pull(exe, bin_dir, os.path.join(work, "nocoh"), ["-var", "params", nocoh])
-    # the one preparation: the default bin was pressed until its soil had the
-    # hard-dry state's dry bulk density (input/common/compaction.liggghts),
-    # at a stress below the bound, the shared factor times q_u of the state
-    # (the fragment's), then demoulded and cut back to its footprint; a
-    # gravity-settled bin is looser and weaker
+    # the one preparation: a bin of a fragment without a measured compaction
+    # stress (input/soils/hard-dry.liggghts) is pressed to the bound, the shared
+    # factor (input/common/compaction.liggghts) times q_u of the state (the
+    # fragment's): the press stops at 0.97 of its force, then holds it; then
+    # demoulded and cut back to its footprint; a gravity-settled bin is looser
+    # and weaker
     info = read_bin_info(bin_dir)
     factor = COMPACTION_FACTOR
     variables = read_fragment(soil)[0]
     qu, gamma = 1000 * variables["clayUcsUpperKPa"], 1000 * variables["clayDryDensityUpper"]
-    check(0 < info["binCompactionUpper"] < factor * qu,
+    check(0.97 <= info["binCompactionUpper"] / (factor * qu) < 1.01,
           f"the bin was compacted at {info['binCompactionUpper'] / 1e3:.1f} kPa, "
-          f"below the bound {factor:g} q_u = {factor * qu / 1e3:.1f} kPa")
-    check(abs(info["binPressedDensityUpper"] / gamma - 1) < 0.01,
-          f"to the state's dry bulk density {gamma:.0f} kg/m^3 ({info['binPressedDensityUpper']:.1f} kg/m^3 "
-          "under the platen when the press stopped)")
+          f"0.97-1 of the bound {factor:g} q_u = {factor * qu / 1e3:.1f} kPa")
+    check(info["binPressedDensityUpper"] > gamma,
+          f"denser than the state's {gamma:.0f} kg/m^3 under the platen then "
+          f"({info['binPressedDensityUpper']:.1f} kg/m^3)")
     check(info.get("binDemoulded") == 1 and info.get("binTrimmed", 0) > 0,
           f"the bin was demoulded and {info.get('binTrimmed', 0):g} spheres beyond its footprint cut away")
     pack = open(os.path.join(bin_dir, "packing.txt")).read().split()

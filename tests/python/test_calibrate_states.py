@@ -11,7 +11,7 @@ import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from clay_workflow.calibration_states import calibrated_fragment, prepared_fragment, state_targets
+from clay_workflow.calibration_states import calibrated_fragment, prepared_fragment, profile_fragment, state_targets
 from clay_workflow.interface import CALIBRATED_VARIABLES
 from clay_workflow.deck_io import fix_prefix, property_line, read_fragment
 from clay_checks import check, finish
@@ -56,6 +56,26 @@ check(lines[0].startswith("# calibrated soil state hard-dry") and "# command: ca
       and "# best fit" not in text and "# pressed to 1955.0 kPa" in text
       and "variable clayCompactionStressUpper equal 1955123.456" in text,
       "the calibrated fragment: header with the command and numbers, the soil fragment, the fitted lines")
+# the calibrated hardpan profile: each layer's fitted k3 and compaction stress
+layer_files = {}
+for layer, k3, stress in (("upper", 0.0021, 1.0e6), ("lower", 0.0011, 2.0e6)):
+    fitted = os.path.join(work, f"best-{layer}.liggghts")
+    open(fitted, "w").write(property_line("clayCohesionK3", [[k3, k3, 9], [k3, k3, 9], [9, 9, 9]], prefix))
+    state = "hardpan-upper" if layer == "upper" else "hard-dry"
+    prep = prepared_fragment(os.path.join(soils, f"{state}.liggghts"), os.path.join(work, f"prep-{layer}.liggghts"),
+                             stress)
+    layer_files[layer] = os.path.join(work, f"cal-{layer}.liggghts")
+    open(layer_files[layer], "w").write(calibrated_fragment(state, prep, fitted, "calibrate.py --x", summary))
+profile = os.path.join(work, "hardpan.liggghts")
+open(profile, "w").write(profile_fragment(os.path.join(soils, "hardpan.liggghts"), layer_files["upper"],
+                                          layer_files["lower"]))
+fv, fp = read_fragment(profile)
+k = fp["clayCohesionK3"]
+check(k[0][0] == k[0][1] == k[1][0] == 0.0021 and k[1][1] == 0.0011 and k[0][2] == hp["clayCohesionK3"][0][2]
+      and fv["clayCompactionStressUpper"] == 1.0e6 and fv["clayCompactionStressLower"] == 2.0e6
+      and fv["clayPanTop"] == hv["clayPanTop"],
+      "the calibrated profile: each layer's fitted k3 (across the boundary the upper's, the tool pairs the "
+      "profile's) and each layer's compaction stress")
 p = subprocess.run([sys.executable, os.path.join(ROOT, "postprocess", "calibrate_states.py"), "--out", work,
                     "--states", "loam"], capture_output=True, text=True)
 check(p.returncode != 0 and "unknown state loam" in p.stderr, "an unknown state is refused before anything runs")
