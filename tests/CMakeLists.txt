@@ -43,6 +43,8 @@ add_test(NAME postprocess.pure_functions COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DI
 add_test(NAME postprocess.interfaces_agree_with_the_decks
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_interfaces.py)
 add_test(NAME calibration.states_driver_unit COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_calibrate_states.py)
+add_test(NAME tillage.report_judges_against_the_seed_spread
+         COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_report.py)
 add_test(NAME calibration.slurm_dry_run COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/calibration_slurm_dry_run.py)
 
 # --- tillage: tool meshes; a tiny bin and short pulls (physical sense, resume)
@@ -74,7 +76,7 @@ add_test(NAME paraview.case_picture
 # workflow), -LE slow (all but the runs of a minute or more)
 set_tests_properties(soil.cli soil.committed_states_are_current calibration.states_driver_unit
                      postprocess.pure_functions postprocess.interfaces_agree_with_the_decks
-                     calibration.slurm_dry_run tillage.slurm_dry_run docs.links_resolve
+                     calibration.slurm_dry_run tillage.slurm_dry_run tillage.report_judges_against_the_seed_spread docs.links_resolve
                      PROPERTIES LABELS unit)
 foreach(case restitution rolling pull_apart shear wall wall_check_types restart bad_input timestep_limit defaults_only
              unequal_spheres)

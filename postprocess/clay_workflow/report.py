@@ -1,6 +1,11 @@
-"""Markdown report of a tillage matrix: one summary table, the plots, and for
-each of the paper's findings whether this model reproduces it. Disagreement
-is reported as disagreement; nothing is tuned per scenario."""
+"""Markdown report of a tillage study: one summary table, the paper's figures, and
+for each of the paper's five findings whether this model reproduces it, judged
+against the run-to-run spread of the same case in bins of another seed (the
+runner's spread cases): a difference smaller than that spread is "not
+significant". Disagreement is reported as disagreement; nothing is tuned per
+case."""
+import glob
+import json
 import math
 import os
 
@@ -8,62 +13,115 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
+from .report_plots import study_figures
+
 
 def fmt(v, f="{:.3g}"):
     return f.format(v) if isinstance(v, (int, float)) and math.isfinite(v) else "n/a"
 
 
-def verdict(ok):
-    if ok is None:
-        return "not run"
-    return "**reproduced**" if ok else "**not reproduced**"
+def finished_cases(out_dir):
+    """{case: summary} of every case in OUT/cases that finished (its 'done' marker)."""
+    res = {}
+    for path in sorted(glob.glob(os.path.join(out_dir, "cases", "*", "summary.json"))):
+        folder = os.path.dirname(path)
+        if os.path.exists(os.path.join(folder, "done")):
+            res[os.path.basename(folder)] = json.load(open(path))
+    return res
+
+
+def relative_difference(a, b):
+    """(b - a) over their mean, -: symmetric, so a spread and a difference compare alike."""
+    return (b - a) / (0.5 * (a + b))
+
+
+def seed_spread(res, key="draft_mean_N", relative=True):
+    """The largest difference of `key` between a case and the same case in a bin of another
+    seed (TOOL-SOIL and TOOL-SOIL-seedN), relative (for drafts) or absolute (for CVs), and
+    the pairs it was taken from; (None, []) when no case was run twice."""
+    pairs = []
+    for n in res:
+        if "-seed" in n:
+            base = n.split("-seed")[0]
+            if base in res:
+                a, b = res[base][key], res[n][key]
+                pairs.append((base, n, abs(relative_difference(a, b)) if relative else abs(b - a)))
+    return (max(p[2] for p in pairs), pairs) if pairs else (None, [])
+
+
+def judge(diff, spread, expected):
+    """A finding about a difference `diff`, against the seed spread: 'expected' is a function
+    of diff that says whether its sign and size are what the paper found. A difference
+    within the spread is not significant; without a spread it is judged as it stands."""
+    if spread is not None and abs(diff) <= spread:
+        return "**not significant**"
+    return "**reproduced**" if expected(diff) else "**not reproduced**"
 
 
 def findings(res, scale):
+    """The paper's five findings: (finding, verdict, the numbers)."""
     g = lambda name, key: res.get(name, {}).get(key)  # noqa: E731
+    have = lambda *v: all(x is not None and math.isfinite(x) for x in v)  # noqa: E731
+    spread, _ = seed_spread(res)
+    cv_spread, _ = seed_spread(res, "draft_cv", relative=False)
+    sp = f"seed spread {fmt(100 * spread, '{:.0f}')} %" if spread is not None else "no seed spread measured"
     out = []
     # 1. cultivator: soft-wet < friable < hard-dry, about 0.25 kN per step (paper, 1:3 tools)
     d = [g(f"cultivator-{s}", "draft_mean_N") for s in ("soft-wet", "friable", "hard-dry")]
-    if all(x is not None and math.isfinite(x) for x in d):
-        ok = d[0] < d[1] < d[2]
-        steps = [(d[1] - d[0]) / scale ** 2 / 1000, (d[2] - d[1]) / scale ** 2 / 1000]
-        out.append(("Cultivator draft rises from soft-wet to friable to hard-dry, by about 0.25 kN per step",
-                    verdict(ok), f"drafts {fmt(d[0])}, {fmt(d[1])}, {fmt(d[2])} N; steps scaled to the "
-                    f"paper's bin by 1/s^2: {fmt(steps[0])} and {fmt(steps[1])} kN"))
+    f1 = "Cultivator draft rises from soft-wet to friable to hard-dry, by about 0.25 kN per step"
+    if have(*d):
+        steps = [relative_difference(d[0], d[1]), relative_difference(d[1], d[2])]
+        verdicts = [judge(x, spread, lambda x: x > 0) for x in steps]
+        v = ("**not reproduced**" if "**not reproduced**" in verdicts else
+             "**not significant**" if "**not significant**" in verdicts else "**reproduced**")
+        kn = [(d[1] - d[0]) / scale ** 2 / 1000, (d[2] - d[1]) / scale ** 2 / 1000]
+        out.append((f1, v, f"drafts {fmt(d[0])}, {fmt(d[1])}, {fmt(d[2])} N; steps {fmt(100 * steps[0], '{:+.0f}')} "
+                    f"and {fmt(100 * steps[1], '{:+.0f}')} % ({sp}); scaled to the paper's bin by 1/s^2: "
+                    f"{fmt(kn[0])} and {fmt(kn[1])} kN"))
     else:
-        out.append(("Cultivator draft rises soft-wet < friable < hard-dry", verdict(None), ""))
+        out.append((f1, "not run", ""))
     # 2. larger fluctuation in hard-dry soil
     cv = [g(f"cultivator-{s}", "draft_cv") for s in ("soft-wet", "hard-dry")]
-    if all(x is not None and math.isfinite(x) for x in cv):
-        out.append(("Larger force fluctuation in hard-dry soil", verdict(cv[1] > cv[0]),
-                    f"coefficient of variation of draft: soft-wet {fmt(cv[0])}, hard-dry {fmt(cv[1])}"))
+    f2 = "Larger force fluctuation in hard-dry soil"
+    if have(*cv):
+        out.append((f2, judge(cv[1] - cv[0], cv_spread, lambda x: x > 0),
+                    f"coefficient of variation of draft: soft-wet {fmt(cv[0])}, hard-dry {fmt(cv[1])} "
+                    f"(seed spread of the CV: {fmt(cv_spread) if cv_spread is not None else 'not measured'})"))
     else:
-        out.append(("Larger force fluctuation in hard-dry soil", verdict(None), ""))
+        out.append((f2, "not run", ""))
     # 3. chisel and knife close, knife slightly higher
     c, k = g("chisel-hard-dry", "draft_mean_N"), g("knife-hard-dry", "draft_mean_N")
-    if c and k and math.isfinite(c) and math.isfinite(k):
-        ok = k >= c and abs(k - c) <= 0.25 * c
-        out.append(("Chisel and knife subsoilers need close drafts, the knife slightly more",
-                    verdict(ok), f"chisel {fmt(c)} N, knife {fmt(k)} N ({fmt(100 * (k - c) / c, '{:+.0f}')} %)"))
+    f3 = "Chisel and knife subsoilers need close drafts, the knife slightly more"
+    if have(c, k):
+        x = relative_difference(c, k)
+        out.append((f3, judge(x, spread, lambda x: 0 < x <= 0.25),
+                    f"chisel {fmt(c)} N, knife {fmt(k)} N ({fmt(100 * x, '{:+.0f}')} %; {sp})"))
     else:
-        out.append(("Chisel and knife close, knife slightly higher", verdict(None), ""))
+        out.append((f3, "not run", ""))
     # 4. combined: higher draft, lower specific draft
     cb, cbs = g("combined-hard-dry", "draft_mean_N"), g("combined-hard-dry", "specific_draft_kPa")
     cs = g("chisel-hard-dry", "specific_draft_kPa")
-    if cb and c and cbs and cs and all(math.isfinite(x) for x in (cb, c, cbs, cs)):
-        out.append(("The combined subsoiler needs more draft but less specific draft than the chisel",
-                    verdict(cb > c and cbs < cs), f"draft {fmt(cb)} vs {fmt(c)} N; specific draft "
-                    f"{fmt(cbs)} vs {fmt(cs)} kPa"))
+    f4 = "The combined subsoiler needs more draft but less specific draft than the chisel"
+    if have(cb, c, cbs, cs):
+        x, y = relative_difference(c, cb), relative_difference(cs, cbs)
+        vx, vy = judge(x, spread, lambda x: x > 0), judge(y, spread, lambda y: y < 0)
+        v = ("**not reproduced**" if "**not reproduced**" in (vx, vy) else
+             "**not significant**" if "**not significant**" in (vx, vy) else "**reproduced**")
+        out.append((f4, v, f"draft {fmt(cb)} vs {fmt(c)} N ({fmt(100 * x, '{:+.0f}')} %); specific draft "
+                    f"{fmt(cbs)} vs {fmt(cs)} kPa ({fmt(100 * y, '{:+.0f}')} %; {sp})"))
     else:
-        out.append(("Combined: higher draft, lower specific draft", verdict(None), ""))
-    # 5. hardpan about the same as fully hard soil
+        out.append((f4, "not run", ""))
+    # 5. hardpan about the same as fully hard soil: a finding of no difference
     hp, hd = g("combined-hardpan", "draft_mean_N"), g("combined-hard-dry", "draft_mean_N")
-    if hp and hd and math.isfinite(hp) and math.isfinite(hd):
-        out.append(("About the same draft in the hardpan profile as in fully hard soil",
-                    verdict(abs(hp - hd) <= 0.2 * hd), f"hardpan {fmt(hp)} N, hard-dry {fmt(hd)} N "
-                    f"({fmt(100 * (hp - hd) / hd, '{:+.0f}')} %)"))
+    f5 = "About the same draft in the hardpan profile as in fully hard soil"
+    if have(hp, hd):
+        x = relative_difference(hd, hp)
+        limit = spread if spread is not None else 0.2
+        v = "**reproduced**" if abs(x) <= limit else "**not reproduced**"
+        out.append((f5, v, f"hardpan {fmt(hp)} N, hard-dry {fmt(hd)} N ({fmt(100 * x, '{:+.0f}')} %; the same "
+                    f"within {'the ' + sp if spread is not None else '20 % (no seed spread measured)'})"))
     else:
-        out.append(("Hardpan about the same as hard soil", verdict(None), ""))
+        out.append((f5, "not run", ""))
     return out
 
 
@@ -71,11 +129,12 @@ def comparison_plot(out_dir, res):
     names = sorted(res)
     fig, ax = plt.subplots(figsize=(8, 4))
     x = range(len(names))
-    ax.bar([i - 0.25 for i in x], [res[n]["draft_mean_N"] for n in names], 0.25,
+    ax.bar([i - 0.3 for i in x], [res[n]["draft_mean_N"] for n in names], 0.2,
            yerr=[res[n]["draft_std_N"] for n in names], label="DEM, mean ± sd (steady window)")
-    ax.bar([i for i in x], [res[n]["analytical"]["mckyes_ali_N"] for n in names], 0.25,
-           label="McKyes-Ali")
-    ax.bar([i + 0.25 for i in x], [res[n]["analytical"]["asabe_d497_model_N"] for n in names], 0.25,
+    ax.bar([i - 0.1 for i in x], [res[n]["analytical"]["mckyes_2d_N"] for n in names], 0.2, label="McKyes 2-D")
+    ax.bar([i + 0.1 for i in x], [res[n]["analytical"]["mckyes_ali_N"] for n in names], 0.2,
+           label="McKyes-Ali (side crescents)")
+    ax.bar([i + 0.3 for i in x], [res[n]["analytical"]["asabe_d497_model_N"] for n in names], 0.2,
            label="ASABE D497 (scaled)")
     ax.set_xticks(list(x))
     ax.set_xticklabels(names, rotation=30, ha="right", fontsize=8)
@@ -88,26 +147,63 @@ def comparison_plot(out_dir, res):
     return path
 
 
-def write_report(out_dir, res, scale):
-    lines = [f"# Tillage matrix (bin scale {scale:g})", "",
-             "Generated by `postprocess/tillage_runner.py`. Forces are on the model tools (1:3 "
-             f"implements, further scaled by {scale:g} with the bin). Steady window: 40-100 % of the "
-             "travel (the paper's 200-500 mm of 500 mm). See docs/tillage.md.", "",
-             "| case | particles | draft mean N | draft sd N | CV | vertical N | lateral N | work J | "
-             "disturbed area cm² | specific draft kPa | McKyes-Ali N | ASABE D497 N |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+def wall_time_lines(res):
+    """Per case the pull's wall time and ranks, per bin its build time, and the total."""
+    lines = ["| case | pull wall h | ranks | bin build min |", "|---|---|---|---|"]
+    total = 0.0
+    bins = {}
     for n in sorted(res):
         s = res[n]
+        w, b = s.get("wall_s"), s.get("bin_wall_s")
+        total += w or 0.0
+        if b is not None:
+            bins[(s["soil"], s.get("seed"))] = b
+        lines.append(f"| {n} | {fmt(w / 3600, '{:.2f}') if w else 'n/a'} | {s.get('ranks') or 'n/a'} | "
+                     f"{fmt(b / 60, '{:.1f}') if b else 'n/a'} |")
+    total += sum(bins.values())
+    lines += ["", f"Total: {total / 3600:.1f} h of wall time for {len(res)} pulls and {len(bins)} bins "
+              "(each bin counted once)."]
+    return lines
+
+
+def write_report(out_dir, res, scale):
+    spread, pairs = seed_spread(res)
+    lines = [f"# Tillage study (bin scale {scale:g})", "",
+             "Generated by `postprocess/tillage_runner.py` from every finished case in this folder. Forces "
+             f"are on the model tools (1:3 implements, further scaled by {scale:g} with the bin). Steady "
+             "window: 40-100 % of the travel (the paper's 200-500 mm of 500 mm). See docs/tillage.md.", "",
+             "| case | particles | draft mean N | draft sd N | CV | vertical N | lateral N | work J | "
+             "disturbed area cm² | specific draft kPa | McKyes 2-D N | McKyes-Ali N | ASABE D497 N |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for n in sorted(res):
+        s = res[n]
+        a = s["analytical"]
         lines.append(f"| {n} | {s.get('particles') or 'n/a'} | {fmt(s['draft_mean_N'])} | {fmt(s['draft_std_N'])} | "
                      f"{fmt(s['draft_cv'])} | {fmt(s['vertical_mean_N'])} | {fmt(s['lateral_mean_N'])} | "
                      f"{fmt(s['work_J'])} | {fmt(s['disturbed_area_m2'] * 1e4)} | {fmt(s['specific_draft_kPa'])} | "
-                     f"{fmt(s['analytical']['mckyes_ali_N'])} | {fmt(s['analytical']['asabe_d497_model_N'])} |")
+                     f"{fmt(a.get('mckyes_2d_N'))} | {fmt(a['mckyes_ali_N'])} | {fmt(a['asabe_d497_model_N'])} |")
+    lines += ["", "## Run-to-run spread", ""]
+    if pairs:
+        lines += [f"- {b} against {n}: mean drafts {fmt(res[b]['draft_mean_N'])} and {fmt(res[n]['draft_mean_N'])} N, "
+                  f"{fmt(100 * x, '{:.1f}')} % apart (CV {fmt(res[b]['draft_cv'])} and {fmt(res[n]['draft_cv'])})"
+                  for b, n, x in pairs]
+        lines += ["", f"A difference between cases smaller than {fmt(100 * spread, '{:.1f}')} % is not significant."]
+    else:
+        lines += ["No case was run in a bin of a second seed: the findings are judged without a spread."]
     lines += ["", "## The paper's findings", "", "| finding | this model | numbers |", "|---|---|---|"]
     for f, v, num in findings(res, scale):
         lines.append(f"| {f} | {v} | {num} |")
     lines += ["", f"![drafts]({os.path.basename(comparison_plot(out_dir, res))})", ""]
+    for title, name in study_figures(out_dir, res):
+        lines += [f"### {title}", "", f"![{title}]({name})", ""]
+    lines += ["## Wall time", ""] + wall_time_lines(res) + [""]
+    lines += ["## Cases", ""]
     for n in sorted(res):
-        lines += [f"### {n}", "", f"![forces](cases/{n}/forces.png) ![loosening](cases/{n}/loosening.png)", ""]
+        lines += [f"### {n}", "", f"![forces](cases/{n}/forces.png) ![loosening](cases/{n}/loosening.png)"]
+        picture = os.path.join(out_dir, "cases", n, "paraview.png")
+        if os.path.exists(picture):
+            lines.append(f"![ParaView](cases/{n}/paraview.png)")
+        lines.append("")
     path = os.path.join(out_dir, "report.md")
     with open(path, "w", encoding="utf-8") as f:
         f.write("\n".join(lines) + "\n")

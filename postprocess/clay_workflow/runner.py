@@ -11,8 +11,9 @@ Independent cases run side by side (--jobs processes, each case under
 reused; finished cases are skipped; a case that was killed resumes from its
 last checkpoint and its CSV parts are merged into one that matches an
 uninterrupted run. An unknown tool, soil or case is an error before anything
-runs. Output: OUT/bins/<soil>-s<scale>/, OUT/cases/<tool>-<soil>/ (forces.csv,
-VTK dumps, summary.json, plots) and OUT/report.md.
+runs. Output: OUT/bins/<soil>-s<scale>[-seedN]/, OUT/cases/<tool>-<soil>[-seedN]/
+(forces.csv, VTK dumps, summary.json, plots) and OUT/report.md, which covers every
+case finished in OUT (a study may run its cases over several sessions).
 """
 import argparse
 import concurrent.futures
@@ -34,6 +35,9 @@ TOOLS = ("cultivator", "chisel", "knife", "combined")
 MATRIX = [("cultivator", "soft-wet"), ("cultivator", "friable"), ("cultivator", "hard-dry"),
           ("chisel", "hard-dry"), ("knife", "hard-dry"),
           ("combined", "hard-dry"), ("combined", "hardpan")]
+# and two of them again in a bin of the next seed (insertion and radius assignment): the
+# run-to-run spread against which the report judges the findings' differences
+SPREAD = [("chisel", "hard-dry"), ("knife", "hard-dry")]
 
 
 def tool_info():
@@ -74,8 +78,13 @@ def fragment_hash(path):
     return hashlib.sha256(open(path, "rb").read()).hexdigest()
 
 
-def build_bin(args, soil):
-    folder = bin_dir(args.out, soil, args.scale, args.compaction, args.seed)
+def case_name(args, tool, soil, seed):
+    """OUT/cases/<name>: TOOL-SOIL, and -seedN for a bin of another seed than the run's."""
+    return f"{tool}-{soil}" + ("" if seed == args.seed else f"-seed{seed}")
+
+
+def build_bin(args, soil, seed):
+    folder = bin_dir(args.out, soil, args.scale, args.compaction, seed)
     # the fragment a bin was built from: a bin is reused only with the same one
     stamp = os.path.join(folder, "fragment.sha256")
     if os.path.exists(os.path.join(folder, "soilbin.restart")):
@@ -93,6 +102,7 @@ def build_bin(args, soil):
     os.makedirs(folder, exist_ok=True)
     with open(stamp, "w") as f:
         f.write(f"{fragment_hash(fragment(args, soil))}  {fragment(args, soil)}\n")
+    t0 = time.time()
     print(f"[bin] {soil}, scale {args.scale:g}: filling, settling, compacting (the one preparation, "
           f"bound {args.compaction:g} q_u)",
           flush=True)
@@ -101,10 +111,14 @@ def build_bin(args, soil):
                                    "-var", "soil", fragment(args, soil),
                                    "-var", "scale", str(args.scale), "-var", "out", folder,
                                    "-var", "compactionFactor", str(args.compaction),
-                                   "-var", "seed", str(args.seed)],
+                                   "-var", "seed", str(seed)],
                 ROOT, os.path.join(folder, "screen.txt"))
     if rc != 0 or not os.path.exists(os.path.join(folder, "soilbin.restart")):
         raise RuntimeError(f"soil bin {soil} failed: see {folder}/log.lammps")
+    # the build's wall time, its ranks and the machine's load average at its end
+    load = open("/proc/loadavg").read().split()[:3] if os.path.exists("/proc/loadavg") else []
+    with open(os.path.join(folder, "build_wall_s.txt"), "w") as f:
+        f.write(f"{time.time() - t0:.1f} {args.np_per_case} {' '.join(load)}\n")
     return folder
 
 
@@ -142,14 +156,14 @@ def merge_parts(folder):
             f.write(rows[s] + "\n")
 
 
-def run_case(args, tool, soil):
-    name = f"{tool}-{soil}"
+def run_case(args, tool, soil, seed):
+    name = case_name(args, tool, soil, seed)
     folder = os.path.join(args.out, "cases", name)
     os.makedirs(folder, exist_ok=True)
     if os.path.exists(os.path.join(folder, "done")):
         print(f"[case] {name}: finished earlier, skipped", flush=True)
     else:
-        bfolder = bin_dir(args.out, soil, args.scale, args.compaction, args.seed)
+        bfolder = bin_dir(args.out, soil, args.scale, args.compaction, seed)
         depth = tool_info()[tool]["working_depth_m"]
         width = tool_info()[tool]["working_width_m"]
         common = ["-in", "input/tillage/pull.liggghts", "-echo", "none",
@@ -206,32 +220,41 @@ def run_case(args, tool, soil):
         if os.path.exists(os.path.join(folder, "wall_s.txt")) else []
     summary["wall_s"] = round(sum(float(w[0]) for w in segments), 1) if segments else None
     summary["ranks"] = sorted({int(w[1]) for w in segments}) if segments else None
+    summary["seed"] = seed
+    bwall = os.path.join(bin_dir(args.out, soil, args.scale, args.compaction, seed), "build_wall_s.txt")
+    summary["bin_wall_s"] = float(open(bwall).read().split()[0]) if os.path.exists(bwall) else None
     with open(os.path.join(folder, "summary.json"), "w") as f:
         json.dump(summary, f, indent=1)
     print(f"[case] {name}: mean draft {summary['draft_mean_N']:.3g} N", flush=True)
     return name, summary
 
 
-def parse_cases(spec):
+def parse_cases(spec, seed=0):
+    """(tool, soil, bin seed) of every case: 'all' (default) is the paper's matrix in a bin of
+    the run's seed and the spread cases in a bin of the next one; TOOL:SOIL[:SEED]."""
     if spec in (None, "all"):
-        return list(MATRIX)
+        return [(t, s, seed) for t, s in MATRIX] + [(t, s, seed + 1) for t, s in SPREAD]
     cases = []
     for item in spec.split(","):
-        if ":" not in item:
-            raise SystemExit(f"tillage_runner: case '{item}' is not TOOL:SOIL")
-        tool, soil = item.split(":", 1)
+        parts = item.split(":")
+        if len(parts) not in (2, 3):
+            raise SystemExit(f"tillage_runner: case '{item}' is not TOOL:SOIL or TOOL:SOIL:SEED")
+        tool, soil = parts[:2]
         if tool not in TOOLS:
             raise SystemExit(f"tillage_runner: unknown tool '{tool}' (known: {', '.join(TOOLS)})")
         if soil not in SOILS:
             raise SystemExit(f"tillage_runner: unknown soil '{soil}' (known: {', '.join(SOILS)})")
-        cases.append((tool, soil))
+        if len(parts) == 3 and not re.fullmatch(r"\d+", parts[2]):
+            raise SystemExit(f"tillage_runner: case '{item}': the bin seed must be a whole number >= 0")
+        cases.append((tool, soil, int(parts[2]) if len(parts) == 3 else seed))
     return cases
 
 
 def main():
     ap = argparse.ArgumentParser(description="Run the paper's tillage matrix.",
                                  formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
-    ap.add_argument("--cases", help="TOOL:SOIL[,TOOL:SOIL...] (default: the paper's matrix)")
+    ap.add_argument("--cases", help="TOOL:SOIL[:SEED][,...] (default: the paper's matrix in a bin of --seed, "
+                                    "and chisel and knife in hard-dry again in a bin of --seed + 1)")
     ap.add_argument("--scale", type=float, default=1.0, help="bin and tool scale (1: 650 x 400 x 300 mm)")
     ap.add_argument("--travel", type=float, default=0.5, help="travel at scale 1, m (scaled)")
     ap.add_argument("--speed", type=float, default=2.0 / 60.0, help="tool speed, m/s (2 m/min)")
@@ -267,10 +290,10 @@ def main():
     ap.add_argument("--slurm-time", default="24:00:00", help="time limit of each SLURM task")
     ap.add_argument("--dry-run", action="store_true", help="with --slurm: write and print the scripts, submit nothing")
     args = ap.parse_args()
-    cases = parse_cases(args.cases)
+    cases = parse_cases(args.cases, args.seed)
     if args.list:
-        for t, s in cases:
-            print(f"{t}:{s}")
+        for t, s, seed in cases:
+            print(f"{t}:{s}:{seed}")
         return 0
     if not (0 < args.scale <= 1.0):
         raise SystemExit("tillage_runner: --scale must be in (0, 1]")
@@ -286,14 +309,14 @@ def main():
         raise SystemExit("tillage_runner: --compaction (multiple of q_u, -) must be in [0, 50]")
     args.out = os.path.abspath(args.out)
     args.soils = os.path.abspath(args.soils)
-    missing = sorted({fragment(args, s) for _, s in cases if not os.path.exists(fragment(args, s))})
+    missing = sorted({fragment(args, s) for _, s, _ in cases if not os.path.exists(fragment(args, s))})
     if missing:
         raise SystemExit(f"tillage_runner: no soil fragment {', '.join(missing)} (--soils {args.soils})")
     jobs = args.jobs or max(1, (os.cpu_count() or 1) // args.np_per_case)
-    soils = sorted({s for _, s in cases})
+    bins = sorted({(s, seed) for _, s, seed in cases})
     if args.slurm:
         from .slurm import write_slurm
-        submit = write_slurm(args, cases, soils)
+        submit = write_slurm(args, cases, bins)
         folder = os.path.dirname(submit)
         if args.dry_run:
             for name in ("bins", "cases", "report", "submit"):
@@ -301,14 +324,15 @@ def main():
             return 0
         return subprocess.run(["sh", submit], check=False).returncode
     with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
-        list(pool.map(lambda s: build_bin(args, s), soils))
+        list(pool.map(lambda b: build_bin(args, *b), bins))
         if args.bins_only:
             return 0
         results = dict(pool.map(lambda c: run_case(args, *c), cases))
     if any(r is None for r in results.values()):
         return 3  # paused by OUT/STOP: no report yet
     if not args.no_report:
-        from .report import write_report
-        path = write_report(args.out, results, args.scale)
+        from .report import finished_cases, write_report
+        # every case finished in OUT so far (a study runs its cases over several sessions)
+        path = write_report(args.out, dict(finished_cases(args.out), **results), args.scale)
         print(f"report: {path}")
     return 0

@@ -39,19 +39,21 @@ def _array(name, items, ntasks, time, log_dir, task_args):
     return "\n".join(lines)
 
 
-def write_slurm(args, cases, soils):
-    """Writes OUT/slurm/{bins,cases,report,submit}.sh; returns the submit script's path."""
+def write_slurm(args, cases, bins):
+    """Writes OUT/slurm/{bins,cases,report,submit}.sh; returns the submit script's path.
+    cases: (tool, soil, bin seed); bins: (soil, seed), one task each."""
     d = os.path.join(args.out, "slurm")
     os.makedirs(d, exist_ok=True)
     fw = _forwarded(args)
-    by_soil = {s: ",".join(f"{t}:{s2}" for t, s2 in cases if s2 == s) for s in soils}
+    spec = lambda t, s, seed: f"{t}:{s}:{seed}"  # noqa: E731
+    by_bin = {b: ",".join(spec(*c) for c in cases if (c[1], c[2]) == b) for b in bins}
     scripts = {
-        "bins": _array("clay-bins", soils, args.np_per_case, args.slurm_time, d,
-                       lambda s: ["--cases", by_soil[s], "--bins-only"] + fw),
-        "cases": _array("clay-pulls", [f"{t}:{s}" for t, s in cases], args.np_per_case, args.slurm_time, d,
+        "bins": _array("clay-bins", bins, args.np_per_case, args.slurm_time, d,
+                       lambda b: ["--cases", by_bin[b], "--bins-only"] + fw),
+        "cases": _array("clay-pulls", [spec(*c) for c in cases], args.np_per_case, args.slurm_time, d,
                         lambda c: ["--cases", c, "--no-report"] + fw),
     }
-    all_cases = ",".join(f"{t}:{s}" for t, s in cases)
+    all_cases = ",".join(spec(*c) for c in cases)
     runner = shlex.quote(os.path.join(POSTPROCESS, "tillage_runner.py"))
     scripts["report"] = "\n".join([
         "#!/bin/sh", "#SBATCH --job-name=clay-report", "#SBATCH --ntasks=1", "#SBATCH --time=00:30:00",
