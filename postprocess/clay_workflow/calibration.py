@@ -39,7 +39,7 @@ from .deck_io import fix_prefix, property_line, read_fragment
 from .ucs import read_curve, summarize
 
 from .paths import DEFAULT_EXE, ROOT
-from .liggghts import ENV
+from .liggghts import ENV, error_line
 
 
 # ------------------------------------------------------------ parameters
@@ -429,7 +429,7 @@ def main():
               "runs/*/result.json):", flush=True)
         for fc in failed:
             print("  " + " ".join(f"{k}={x:.4g}" for k, x in fc["params"].items()) + ": "
-                  + fc["error"].strip().splitlines()[-1][:200], flush=True)
+                  + error_line(fc["error"])[:300], flush=True)
     best_u, best_f = min(history, key=lambda h: h[1])
     if not math.isfinite(best_f):
         raise SystemExit(f"calibrate: every one of the {len(history)} candidates failed: no fit")

@@ -30,6 +30,7 @@ import sys
 
 from .deck_io import fix_prefix, property_line, read_fragment
 from .interface import CALIBRATED_VARIABLES
+from .liggghts import error_line
 from .packing import coordination, read_dump
 from .paths import ROOT
 from .shear import read_curve as shear_curve, summarize as shear_summarize
@@ -79,9 +80,10 @@ def run(cmd, log):
     with open(log, "a") as f:
         rc = subprocess.run(cmd, cwd=ROOT, stdout=f, stderr=subprocess.STDOUT).returncode
     if rc != 0:
-        errors = [line.strip() for line in open(log, errors="replace") if "ERROR" in line or "Error" in line]
+        text = open(log, errors="replace").read()
         raise StateFailed(f"{os.path.basename(cmd[1])} failed ({rc}), see {log}: "
-                          + (errors[-1] if errors else "no error line"))
+                          + (error_line(text) if "ERROR" in text or "error" in text else
+                             text.strip().splitlines()[-1] if text.strip() else "no output"))
 
 
 def best_run(run_dir):

@@ -14,6 +14,15 @@ def mpirun_command(exe, ranks, args):
     return cmd
 
 
+def error_line(text):
+    """The last 'ERROR' line of a LIGGGHTS log or output, or its last line when it has none.
+    (Debian's LIGGGHTS 3.8 follows every error with a second line from its special-message
+    generator that holds garbage bytes: the last line is not the error.)"""
+    lines = [line.strip() for line in text.strip().splitlines()]
+    errors = [line for line in lines if "ERROR" in line]
+    return errors[-1] if errors else (lines[-1] if lines else "")
+
+
 def run_logged(cmd, cwd, log):
     """Runs cmd in cwd, appending its output to log after the line that repeats it by hand;
     returns the exit code."""

@@ -139,6 +139,16 @@ class FailedCandidates(unittest.TestCase):
         self.assertEqual(failed, [{"params": {"k": 2.0}, "error": "ERROR: k3 out of range"}])
 
 
+class ErrorLine(unittest.TestCase):
+    def test_the_error_not_the_garbage_line_after_it(self):
+        from clay_workflow.liggghts import error_line
+        log = ("Setting up run\nERROR: model clay: cohesion too strong for types 1-1 (x.h:51)\n"
+               " \t\ufffd\ufffdU (x.h:51)\n")
+        self.assertEqual(error_line(log), "ERROR: model clay: cohesion too strong for types 1-1 (x.h:51)")
+        self.assertEqual(error_line("calibrate: no fit\n"), "calibrate: no fit")
+        self.assertEqual(error_line(""), "")
+
+
 class SegmentMerge(unittest.TestCase):
     def test_rows_in_step_order_and_the_boundary_row_once(self):
         header = "step,time_s,displacement_m,draft_N,vertical_N,lateral_N"
