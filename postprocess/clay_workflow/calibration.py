@@ -8,7 +8,10 @@ process per free core, or as a SLURM job array (--slurm). Finished candidates
 are never run again: each lives in RUN_DIR/runs/<hash of its parameters>/ and
 an interrupted calibration resumes where it stopped when started again with
 the same arguments. The best set is written as a deck fragment
-(RUN_DIR/best.liggghts) and plotted against the experiment (RUN_DIR/fit.png).
+(RUN_DIR/best.liggghts) and plotted against the experiment (RUN_DIR/fit.png);
+RUN_DIR/calibrated.liggghts is the soil fragment with the fit and the compaction
+stress at which the specimen reached the state's density (use it in place of the
+soil fragment everywhere: the bin is then pressed as the specimen was).
 
   postprocess/calibrate.py --experiment exp.csv \
       --param clayCohesionK3=0.0003:0.01:log --param clayElasticLimit=0.001:0.01 \
@@ -443,10 +446,30 @@ def main():
         json.dump({"params": best, "objective": best_f, "evaluations": len(history),
                    "failed": failed}, f, indent=1)
     plot_fit(runner, best, exp)
+    calibrated = write_calibrated(runner.run_dir, args.soil)
     print("calibrate: best " + " ".join(f"{k}={v:.4g}" for k, v in best.items()) +
           f" misfit {best_f:.4g} after {len(history)} runs")
-    print(f"calibrate: wrote {runner.run_dir}/best.liggghts, best.json, fit.png")
+    print(f"calibrate: wrote {runner.run_dir}/best.liggghts, best.json, fit.png, {os.path.basename(calibrated)}")
     return 0
+
+
+def write_calibrated(run_dir, soil):
+    """RUN_DIR/calibrated.liggghts: the soil fragment, the compaction stress at which the
+    specimen reached the state's density (the one preparation: every deck that includes
+    the fragment presses its soil to it, the bin included) and the fitted values. The
+    fragment to use in place of the soil's everywhere (tillage_runner.py --soils)."""
+    from .calibration_states import prepared_fragment
+    words = open(os.path.join(run_dir, "specimen", "packing.txt")).read().split()
+    if "compaction_stress_Pa" not in words:
+        raise SystemExit(f"calibrate: {run_dir}/specimen/packing.txt does not say how the specimen was pressed: "
+                         "prepared by decks older than the density criterion; use another --run-dir")
+    stress = float(words[words.index("compaction_stress_Pa") + 1])
+    path = os.path.join(run_dir, "calibrated.liggghts")
+    prepared_fragment(soil, path, stress)
+    fitted = "".join(line for line in open(os.path.join(run_dir, "best.liggghts")) if not line.startswith("#"))
+    with open(path, "a") as f:
+        f.write("\n# fitted values (best.liggghts)\n" + fitted)
+    return path
 
 
 def failed_candidates(run_dir):

@@ -17,6 +17,7 @@ import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 from clay_workflow import calibration as calibrate
+from clay_workflow.deck_io import read_fragment
 from clay_workflow.ucs import read_curve
 
 # clayCohesionK3 sets the bond strength and so the curve; the elastic limit
@@ -75,6 +76,16 @@ def main():
         err = abs(best[k] / v - 1)
         print(f"{k}: true {v:g}, recovered {best[k]:.4g}, error {err:.1%} (tolerance {TOLERANCE:.0%})")
         ok = ok and err <= TOLERANCE
+    # the calibrated fragment: the soil's, the stress the specimen reached its density at, the fit
+    cal, cal_props = read_fragment(os.path.join(run_dir, "calibrated.liggghts"))
+    words = open(os.path.join(run_dir, "specimen", "packing.txt")).read().split()
+    stress = float(words[words.index("compaction_stress_Pa") + 1])
+    same = abs(cal["clayCompactionStressUpper"] / stress - 1) < 1e-9 and \
+        abs(cal_props["clayCohesionK3"][0][0] / best["clayCohesionK3"] - 1) < 1e-6
+    print(f"calibrated.liggghts: compaction stress {cal['clayCompactionStressUpper'] / 1e3:.1f} kPa "
+          f"(the specimen's {stress / 1e3:.1f} kPa), k3 {cal_props['clayCohesionK3'][0][0]:.4g}: "
+          + ("ok" if same else "FAIL"))
+    ok = ok and same
     # 3. resuming does not redo finished runs
     before = len(os.listdir(os.path.join(run_dir, "runs")))
     subprocess.run(cmd, check=True, capture_output=True, text=True)
