@@ -21,11 +21,8 @@ for v in ${PULL_VARS:-}; do pullvars="$pullvars --pull-var $v"; done
 runner="/usr/bin/python3 $here/postprocess/tillage_runner.py --scale 1 --travel 0.5
   --cases chisel:hard-dry --np-per-case $ranks --jobs 1 --out $out --dx-checkpoint 0.025"
 bin=$out/bins/hard-dry-s1
-if [ ! -f "$bin/soilbin.restart" ]; then
-  t0=$(date +%s)
-  $runner --bins-only
-  echo "$(( $(date +%s) - t0 )) $ranks $(cat /proc/loadavg)" >"$bin/build_wall_s.txt"
-fi
+# the runner times the bin's build (bins/.../build_wall_s.txt: s, ranks, load average)
+$runner --bins-only
 # shellcheck disable=SC2086
 $runner $pullvars
 /usr/bin/python3 - "$out" "$bin" <<'PY'
