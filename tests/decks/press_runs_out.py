@@ -8,7 +8,9 @@ finishes:
   bound (-var compactionFactor 0.5: half of q_u, where the default reaches the
   density at about 6 q_u): the error names the density and the bound;
 - a density ratio outside its range (-var compactionDensityRatio 2): the
-  error names compactionDensityRatio and its range, before anything runs.
+  error names compactionDensityRatio and its range, before anything runs;
+- a servo gain that overshoots the stress (-var pressGain 0.05, pressed to
+  the stress): the error names pressGain.
 
 usage: press_runs_out.py build/liggghts-clay
 """
@@ -45,5 +47,9 @@ if not check(failed and "UCS: compacting: the packing cannot reach the dry densi
 failed, text = prepare(["-var", "compactionDensityRatio", "2"])
 if not check(failed and "compactionDensityRatio = 2" in text and "[0.8, 1.3]" in text and "compacting" not in text,
              "a density ratio out of range stops with an error naming it and its range before the press"):
+    print(text[-1500:])
+failed, text = prepare(["-var", "pressGain", "0.05", "-var", "compactionDensityRatio", "0"])
+if not check(failed and "UCS: compacting: the press overshot its stress" in text and "lower pressGain" in text,
+             "a servo gain that overshoots the stress (0.05) stops with an error naming pressGain"):
     print(text[-1500:])
 finish()
