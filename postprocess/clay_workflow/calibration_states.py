@@ -192,6 +192,9 @@ def main():
     ap.add_argument("--height", type=float, default=0.2, help="UCS specimen height, m")
     ap.add_argument("--k3-range", default="0.3:3", help="search range of clayCohesionK3 as factors of the start")
     ap.add_argument("--rounds", type=int, default=5)
+    ap.add_argument("--strain-end", type=float, default=0.08,
+                    help="UCS: axial strain at the end of each test (0.08: the softer states had not "
+                         "failed at 0.04, their curves still rising)")
     ap.add_argument("--shear-end", type=float, default=0.3,
                     help="shear box: final displacement / box side (0.3: the first calibration's boxes had "
                          "not failed at 0.15)")
@@ -228,7 +231,7 @@ def main():
         print(f"[{state}] q_u {t['q_u_target_kPa']:.1f} kPa, k3 from {t['k3_start']:.4g}", flush=True)
         ucs_dir = os.path.join(folder, "ucs")
         cal = [PY, "postprocess/calibrate.py", "--target-peak-kpa", f"{t['q_u_target_kPa']:.6g}",
-               "--e50-weight", "0", "--strain-target", "0.04",
+               "--e50-weight", "0", "--strain-target", f"{a.strain_end:g}",
                "--param", f"clayCohesionK3={lo * t['k3_start']:.4g}:{hi * t['k3_start']:.4g}:log",
                "--start", f"clayCohesionK3={t['k3_start']:.6g}", "--soil", soil,
                "--radius", str(a.radius), "--diameter", str(a.diameter), "--specimen-height", str(a.height),
@@ -280,7 +283,10 @@ def main():
             os.path.join(shear_dir, f"sigma_{run['sigma_target_kPa']:g}")))["failed"] for run in sh["runs"]}
         r["shear_failed_at_kPa"] = fails
         failed = all(fails.values())
-        r["checks"] = {"peak_within_10pct": abs(r["ucs_peak_kPa"] / r["q_u_target_kPa"] - 1) <= 0.10,
+        # a UCS curve still rising at the end of the test gives a lower bound of the peak
+        r["ucs_failed"] = ucs["failed"]
+        r["checks"] = {"ucs_failed": ucs["failed"],
+                       "peak_within_10pct": ucs["failed"] and abs(r["ucs_peak_kPa"] / r["q_u_target_kPa"] - 1) <= 0.10,
                        "e50_within_25pct": abs(r["e50_MPa"] / r["E_target_MPa"] - 1) <= 0.25,
                        "shear_box_failed": failed,
                        "c_within_15pct": failed and abs(r["shear_c_kPa"] / r["c_target_kPa"] - 1) <= 0.15,

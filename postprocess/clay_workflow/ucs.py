@@ -42,11 +42,13 @@ def read_log(folder):
     return info
 
 
-def summarize(strain, stress):
-    """Peak stress (kPa), strain at peak, secant modulus at half the peak (MPa)."""
+def summarize(strain, stress, tail=0.1):
+    """Peak stress (kPa), strain at peak, secant modulus at half the peak (MPa), and whether
+    the specimen failed: its peak lies before the last `tail` of the test's strain; a curve
+    still rising at its end has not failed, and its "peak" is a lower bound of the strength."""
     if not stress:
         return {"peak_stress_kPa": float("nan"), "strain_at_peak": float("nan"),
-                "secant_modulus_MPa": float("nan")}
+                "secant_modulus_MPa": float("nan"), "failed": False}
     i = max(range(len(stress)), key=lambda k: stress[k])
     peak = stress[i]
     half = peak / 2
@@ -56,4 +58,5 @@ def summarize(strain, stress):
             e = strain[k - 1] + (half - stress[k - 1]) * (strain[k] - strain[k - 1]) / (stress[k] - stress[k - 1])
             e50 = half / e / 1000.0 if e > 0 else float("nan")
             break
-    return {"peak_stress_kPa": peak, "strain_at_peak": strain[i], "secant_modulus_MPa": e50}
+    return {"peak_stress_kPa": peak, "strain_at_peak": strain[i], "secant_modulus_MPa": e50,
+            "failed": strain[i] < (1 - tail) * strain[-1]}

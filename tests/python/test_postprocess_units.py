@@ -101,6 +101,14 @@ class UcsSummary(unittest.TestCase):
         self.assertAlmostEqual(s["peak_stress_kPa"], 100.0, places=9)
         self.assertAlmostEqual(s["strain_at_peak"], 0.01, places=12)
         self.assertAlmostEqual(s["secant_modulus_MPa"], 10.0, places=9)
+        self.assertTrue(s["failed"])
+
+    def test_a_curve_still_rising_at_its_end_has_not_failed(self):
+        strain = [i * 0.001 for i in range(41)]
+        rising = ucs.summarize(strain, [1e4 * e for e in strain])
+        self.assertFalse(rising["failed"])  # its "peak" is the last point: a lower bound
+        late = ucs.summarize(strain, [1e4 * e if e <= 0.037 else 370.0 - 1e3 * (e - 0.037) for e in strain])
+        self.assertFalse(late["failed"])  # a peak in the last tenth of the test is not one
 
 
 class CalibrationObjective(unittest.TestCase):
