@@ -237,7 +237,6 @@ def main():
                "--radius", str(a.radius), "--diameter", str(a.diameter), "--specimen-height", str(a.height),
                "--run-dir", ucs_dir, "--jobs", str(a.jobs), "--batch", "3", "--rounds", str(a.rounds)]
         shear_dir = os.path.join(folder, "shear")
-        shear = None
         try:
             if not os.path.exists(os.path.join(ucs_dir, "best.json")):
                 run(cal, os.path.join(folder, "calibrate.txt"))
@@ -316,7 +315,11 @@ def main():
     old.update(results)
     json.dump(old, open(path, "w"), indent=1)
     if a.publish:
-        json.dump(old, open(os.path.join(ROOT, "docs", "results", "calibration", "summary.json"), "w"), indent=1)
+        # the published summary keeps the states published before (by other calls)
+        docs_summary = os.path.join(ROOT, "docs", "results", "calibration", "summary.json")
+        published = json.load(open(docs_summary)) if os.path.exists(docs_summary) else {}
+        published.update(results)
+        json.dump(published, open(docs_summary, "w"), indent=1)
         # the hardpan profile of the runner's combined-tool case, from its two calibrated layers
         dest = os.path.join(ROOT, "input", "soils", "calibrated")
         layers = [os.path.join(dest, f"{s}.liggghts") for s in PROFILE_LAYERS]
