@@ -116,11 +116,16 @@ def packing_state(packing_txt):
 def prepared_fragment(soil, dest, stress):
     """The soil fragment with the state's compaction stress (Pa) that its UCS specimen was
     pressed to when it reached the state's density: every deck that includes it presses
-    its soil to that stress (input/common/compaction.liggghts), whatever its radii."""
-    text = open(soil).read() + (
-        "\n# the state's compaction stress, Pa: its UCS specimen reached the state's dry bulk density\n"
-        "# at it (postprocess/calibrate_states.py); every deck presses this soil to it\n"
-        + "".join(f"variable {name} equal {stress:.10g}\n" for name in CALIBRATED_VARIABLES))
+    its soil to that stress (input/common/compaction.liggghts), whatever its radii. A soil
+    fragment that carries its compaction stress already was pressed to it, and keeps it."""
+    variables, _ = read_fragment(soil)
+    if all(name in variables for name in CALIBRATED_VARIABLES):
+        text = open(soil).read()
+    else:
+        text = open(soil).read() + (
+            "\n# the state's compaction stress, Pa: its UCS specimen reached the state's dry bulk density\n"
+            "# at it (postprocess/calibrate_states.py); every deck presses this soil to it\n"
+            + "".join(f"variable {name} equal {stress:.10g}\n" for name in CALIBRATED_VARIABLES))
     if not os.path.exists(dest) or open(dest).read() != text:
         open(dest, "w").write(text)
     return dest

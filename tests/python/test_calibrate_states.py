@@ -49,6 +49,9 @@ pv, _ = read_fragment(prepared)
 check(all(pv[name] == 1955123.456 for name in CALIBRATED_VARIABLES) and pv["clayUcsUpperKPa"] == v["clayUcsUpperKPa"],
       "the prepared fragment is the state's with its measured compaction stress for both layers "
       f"({', '.join(CALIBRATED_VARIABLES)})")
+again = prepared_fragment(prepared, os.path.join(work, "again.liggghts"), 1.0e6)
+check(open(again).read() == open(prepared).read(),
+      "a fragment that carries its compaction stress keeps it (its specimen was pressed to it)")
 text = calibrated_fragment("hard-dry", prepared, best, "calibrate.py --x", summary)
 lines = text.splitlines()
 check(lines[0].startswith("# calibrated soil state hard-dry") and "# command: calibrate.py --x" in lines
