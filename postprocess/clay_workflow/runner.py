@@ -226,6 +226,12 @@ def run_case(args, tool, soil, seed):
     with open(os.path.join(folder, "summary.json"), "w") as f:
         json.dump(summary, f, indent=1)
     print(f"[case] {name}: mean draft {summary['draft_mean_N']:.3g} N", flush=True)
+    picture = os.path.join(folder, "paraview.png")
+    if args.pictures and not os.path.exists(picture):
+        # the report shows it; a render that fails is an error, not a missing picture
+        from .paraview_render import case_picture
+        case_picture(folder, picture)
+        print(f"[case] {name}: {picture}", flush=True)
     return name, summary
 
 
@@ -284,6 +290,9 @@ def main():
                     help="the liggghts-clay executable (default: this repository's build/)")
     ap.add_argument("--list", action="store_true", help="print the matrix and exit")
     ap.add_argument("--no-report", action="store_true")
+    ap.add_argument("--pictures", action="store_true",
+                    help="render each finished case with ParaView offscreen (pvpython, Xvfb) to "
+                         "OUT/cases/<case>/paraview.png, which the report shows")
     ap.add_argument("--bins-only", action="store_true", help="build the cases' soil bins and stop")
     ap.add_argument("--slurm", action="store_true",
                     help="write SLURM job arrays (bins, pulls, report) to OUT/slurm/ and submit them")

@@ -23,6 +23,7 @@ def _forwarded(args):
             "--seed", str(args.seed), "--mass-scale", repr(args.mass_scale),
             "--np-per-case", str(args.np_per_case), "--jobs", "1",
             "--out", args.out, "--exe", args.exe, "--soils", args.soils] + \
+        (["--pictures"] if args.pictures else []) + \
         [x for v in args.pull_var for x in ("--pull-var", v)]
 
 

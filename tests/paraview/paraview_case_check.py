@@ -5,7 +5,8 @@ and the tool, not a blank view.
 usage: paraview_case_check.py LIGGGHTS_CLAY
 The tiny case (tests/paraview/tiny_case.liggghts) is dumped by LIGGGHTS itself,
 in the formats the pull deck writes. Debian's ParaView renders through X: the
-test starts its own Xvfb server for the run and stops it afterwards.
+test starts its own Xvfb server for the run and stops it afterwards
+(clay_workflow.paraview_render, which the runner's --pictures uses too).
 """
 import glob
 import os
@@ -17,6 +18,8 @@ import tempfile
 import numpy as np
 import matplotlib.image
 
+from clay_workflow.paraview_render import RenderError, case_picture
+
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 
 
@@ -24,45 +27,8 @@ def fail(msg):
     sys.exit("FAIL: " + msg)
 
 
-def start_xvfb():
-    """An Xvfb server on a free display; returns (process, display) once it accepts
-    connections (-displayfd: Xvfb picks the display and writes its number when ready;
-    its socket appears earlier, and a client that connects then is refused)."""
-    xvfb = shutil.which("Xvfb")
-    if xvfb is None:
-        fail("Xvfb not found (Debian package xvfb; scripts/install-deps.sh installs it)")
-    r, w = os.pipe()
-    # -noreset: Xvfb resets when its last client disconnects, and ParaView opens the display
-    # twice (a capability probe, then the view): a connection during the reset fails
-    proc = subprocess.Popen([xvfb, "-displayfd", str(w), "-noreset", "-screen", "0", "1600x1000x24",
-                             "-nolisten", "tcp"], pass_fds=(w,),
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    os.close(w)
-    with os.fdopen(r) as ready:
-        number = ready.readline().strip()
-    if not number.isdigit():
-        proc.kill()
-        fail("Xvfb did not start")
-    return proc, ":" + number
-
-
-def stop_xvfb(proc):
-    """SIGTERM, so that Xvfb removes its socket and lock: a server killed outright leaves
-    /tmp/.X11-unix/X<n> behind, the next Xvfb takes the same display, and a client then
-    connects to the dead socket and ParaView aborts (seen as a flaky SIGABRT)."""
-    proc.terminate()
-    try:
-        proc.wait(timeout=10)
-    except subprocess.TimeoutExpired:
-        proc.kill()
-        proc.wait()
-
-
 def main():
     exe = sys.argv[1]
-    pvpython = shutil.which("pvpython")
-    if pvpython is None:
-        fail("pvpython not found (Debian package python3-paraview; scripts/install-deps.sh installs it)")
     tmp = tempfile.mkdtemp(prefix="clay-paraview-")
     run = subprocess.run([exe, "-in", "tests/paraview/tiny_case.liggghts", "-var", "out", tmp,
                           "-log", os.path.join(tmp, "log.lammps")], cwd=ROOT,
@@ -72,17 +38,10 @@ def main():
     if not glob.glob(os.path.join(tmp, "particles_*.vtk")) or not glob.glob(os.path.join(tmp, "tool_*.vtk")):
         fail("the tiny case wrote no particle or tool dumps")
     shot = os.path.join(tmp, "view.png")
-    xvfb, display = start_xvfb()
     try:
-        env = dict(os.environ, DISPLAY=display)
-        pv = subprocess.run([pvpython, os.path.join(ROOT, "postprocess", "paraview_case.py"), tmp,
-                             "--screenshot", shot], env=env, capture_output=True, text=True,
-                            timeout=600)
-    finally:
-        stop_xvfb(xvfb)
-    if pv.returncode != 0 or not os.path.exists(shot):
-        fail(f"pvpython exited with {pv.returncode} and wrote {'a' if os.path.exists(shot) else 'no'} picture:\n"
-             + pv.stdout[-2000:] + pv.stderr[-3000:])
+        case_picture(tmp, shot)
+    except RenderError as e:
+        fail(str(e))
     img = matplotlib.image.imread(shot)[:, :, :3]
     background = img[2, 2]
     differs = np.any(np.abs(img - background) > 0.05, axis=2)
