@@ -160,7 +160,7 @@ def case_shear(args, tmp):
         check(law[-1][3] == (2 if brittle else 1),
               f"{label}: bond state after sliding is {law[-1][3]:g}")
         plateaus[brittle] = (abs(rows[-1][4]), -rows[-1][3], law[-1][1], law[2][2])
-    (s0, n0, rep, coh), (s1, n1, _, _) = plateaus[0], plateaus[1]
+    (s0, _, rep, coh), (s1, n1, _, _) = plateaus[0], plateaus[1]
     check(abs(s0 - (0.5 * rep + coh)) < 1e-6 * s0,
           f"ductile: slides at mu F_rep + F_coh = {0.5 * rep + coh:.4g} N ({s0:.4g} N)")
     check(abs(s1 - 0.5 * rep) < 1e-6 * s1 and abs(n1 - rep) < 1e-6 * rep,
@@ -322,7 +322,7 @@ def case_bad_input(args, tmp):
         check(p.returncode != 0 and err and name in err[0],
               f"bad input ({what}) stops with an error naming {name}: {err[0] if err else out[-300:]!r}")
         if name in {s for s in ("youngsModulus", "poissonsRatio", "clayDampingRatio", "clayCohesion")}:
-            check("unit" in err[0] and "range" in err[0], f"  ... and gives unit and range")
+            check("unit" in err[0] and "range" in err[0], "  ... and gives unit and range")
 
 
 def case_timestep_limit(args, tmp):
