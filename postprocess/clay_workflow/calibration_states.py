@@ -43,6 +43,9 @@ PY = sys.executable
 STATES = {"soft-wet": "soft-wet", "friable": "friable", "hard-dry": "hard-dry",
           "hardpan-upper": "hardpan-upper"}
 SAME_AS = {"hardpan-lower": "hard-dry"}
+# ASTM D2166: the unconfined compressive strength is the peak stress, or the stress at 15 %
+# axial strain where the specimen has not failed by then
+ASTM_STRAIN = 0.15
 # the calibrated states of the hardpan profile's upper and lower layer (input/soils/hardpan.liggghts)
 PROFILE_LAYERS = ("hardpan-upper", "hard-dry")
 
@@ -197,9 +200,9 @@ def main():
     ap.add_argument("--height", type=float, default=0.2, help="UCS specimen height, m")
     ap.add_argument("--k3-range", default="0.3:3", help="search range of clayCohesionK3 as factors of the start")
     ap.add_argument("--rounds", type=int, default=5)
-    ap.add_argument("--strain-end", type=float, default=0.08,
-                    help="UCS: axial strain at the end of each test (0.08: the softer states had not "
-                         "failed at 0.04, their curves still rising)")
+    ap.add_argument("--strain-end", type=float, default=ASTM_STRAIN,
+                    help="UCS: axial strain at the end of each test (default 0.15, ASTM D2166's strength "
+                         "of a specimen that does not fail: friable's curve still rose at 0.04 and 0.08)")
     ap.add_argument("--shear-end", type=float, default=0.3,
                     help="shear box: final displacement / box side (0.3: the first calibration's boxes had "
                          "not failed at 0.15)")
@@ -287,10 +290,13 @@ def main():
             os.path.join(shear_dir, f"sigma_{run['sigma_target_kPa']:g}")))["failed"] for run in sh["runs"]}
         r["shear_failed_at_kPa"] = fails
         failed = all(fails.values())
-        # a UCS curve still rising at the end of the test gives a lower bound of the peak
+        # the unconfined compressive strength as ASTM D2166 defines it: the largest stress up
+        # to 15 % axial strain; a curve still rising at the end of a shorter test gives only a
+        # lower bound of it
         r["ucs_failed"] = ucs["failed"]
-        r["checks"] = {"ucs_failed": ucs["failed"],
-                       "peak_within_10pct": ucs["failed"] and abs(r["ucs_peak_kPa"] / r["q_u_target_kPa"] - 1) <= 0.10,
+        measured = ucs["failed"] or ucs["strain_end"] >= ASTM_STRAIN
+        r["checks"] = {"ucs_strength_measured": measured,
+                       "peak_within_10pct": measured and abs(r["ucs_peak_kPa"] / r["q_u_target_kPa"] - 1) <= 0.10,
                        "e50_within_25pct": abs(r["e50_MPa"] / r["E_target_MPa"] - 1) <= 0.25,
                        "shear_box_failed": failed,
                        "c_within_15pct": failed and abs(r["shear_c_kPa"] / r["c_target_kPa"] - 1) <= 0.15,

@@ -48,7 +48,7 @@ def summarize(strain, stress, tail=0.1):
     still rising at its end has not failed, and its "peak" is a lower bound of the strength."""
     if not stress:
         return {"peak_stress_kPa": float("nan"), "strain_at_peak": float("nan"),
-                "secant_modulus_MPa": float("nan"), "failed": False}
+                "secant_modulus_MPa": float("nan"), "failed": False, "strain_end": float("nan")}
     i = max(range(len(stress)), key=lambda k: stress[k])
     peak = stress[i]
     half = peak / 2
@@ -59,4 +59,4 @@ def summarize(strain, stress, tail=0.1):
             e50 = half / e / 1000.0 if e > 0 else float("nan")
             break
     return {"peak_stress_kPa": peak, "strain_at_peak": strain[i], "secant_modulus_MPa": e50,
-            "failed": strain[i] < (1 - tail) * strain[-1]}
+            "failed": strain[i] < (1 - tail) * strain[-1], "strain_end": strain[-1]}
