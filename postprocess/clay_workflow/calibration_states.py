@@ -264,7 +264,7 @@ def main():
             print(f"[{state}] not calibrated: {e}", flush=True)
             results[state] = {"calibrated": False, "error": str(e), "q_u_target_kPa": t["q_u_target_kPa"],
                               "E_target_MPa": t["E_target_MPa"], "c_target_kPa": t["c_target_kPa"],
-                              "phi_target_deg": t["phi_target_deg"], "command": " ".join(cal).replace(ROOT + os.sep, "")}
+                              "phi_target_deg": t["phi_target_deg"], "command": " ".join(cal).replace(os.path.abspath(a.out) + os.sep, "OUT/").replace(ROOT + os.sep, "")}
             continue
         best, ucs, best_dir = best_run(ucs_dir)
         specimen = packing_state(os.path.join(ucs_dir, "specimen", "packing.txt"))
@@ -302,7 +302,8 @@ def main():
                        "c_within_15pct": failed and abs(r["shear_c_kPa"] / r["c_target_kPa"] - 1) <= 0.15,
                        "phi_within_3deg": failed and abs(r["shear_phi_deg"] - r["phi_target_deg"]) <= 3.0}
         results[state] = r
-        r["command"] = " ".join(cal).replace(ROOT + os.sep, "")  # paths relative to the repository
+        # paths relative to the repository, the output folder as OUT (it is the user's)
+        r["command"] = " ".join(cal).replace(os.path.abspath(a.out) + os.sep, "OUT/").replace(ROOT + os.sep, "")
         print(f"[{state}] peak {r['ucs_peak_kPa']:.1f} kPa (q_u {r['q_u_target_kPa']:.1f}), E50 {r['e50_MPa']:.2f} MPa "
               f"(E {r['E_target_MPa']:.1f}), shear c {r['shear_c_kPa']:.1f} kPa (c {r['c_target_kPa']:g}), "
               f"phi {r['shear_phi_deg']:.2f} deg (phi {r['phi_target_deg']:g}); checks {r['checks']}", flush=True)
