@@ -38,6 +38,7 @@ import os
 import subprocess
 import sys
 
+from .calibration_states import prepared_fragment
 from .deck_io import fix_prefix, property_line, read_fragment
 from .ucs import read_curve, summarize
 
@@ -458,7 +459,6 @@ def write_calibrated(run_dir, soil):
     specimen reached the state's density (the one preparation: every deck that includes
     the fragment presses its soil to it, the bin included) and the fitted values. The
     fragment to use in place of the soil's everywhere (tillage_runner.py --soils)."""
-    from .calibration_states import prepared_fragment
     words = open(os.path.join(run_dir, "specimen", "packing.txt")).read().split()
     if "compaction_stress_Pa" not in words:
         raise SystemExit(f"calibrate: {run_dir}/specimen/packing.txt does not say how the specimen was pressed: "

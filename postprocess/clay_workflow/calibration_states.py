@@ -29,7 +29,7 @@ import subprocess
 import sys
 
 from .deck_io import fix_prefix, property_line, read_fragment
-from .interface import CALIBRATED_VARIABLES
+from .interface import CALIBRATED_VARIABLES, CALIBRATED_WRITER
 from .liggghts import error_line
 from .packing import coordination, read_dump
 from .paths import ROOT
@@ -152,7 +152,8 @@ def profile_fragment(profile, upper, lower):
                              "clayCohesionK3")
         missing = [n for n in CALIBRATED_VARIABLES if n not in v]
         if missing:
-            raise SystemExit(f"calibrate_states: {path} has no {', '.join(missing)} (not a calibrated fragment)")
+            raise SystemExit(f"calibrate_states: {path} has no {', '.join(missing)}: not a calibrated fragment "
+                             f"(written by {CALIBRATED_WRITER})")
         fitted[layer] = (props["clayCohesionK3"][0][0], v["clayCompactionStressUpper"])
     k3 = [row[:] for row in pp["clayCohesionK3"]]
     k3[0][0] = k3[0][1] = k3[1][0] = fitted["upper"][0]

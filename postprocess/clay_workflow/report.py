@@ -58,6 +58,15 @@ def judge(diff, spread, expected):
     return "**reproduced**" if expected(diff) else "**not reproduced**"
 
 
+def combined(verdicts):
+    """One verdict for a finding made of several differences: not reproduced if any is, else
+    not significant if any is, else reproduced."""
+    for v in ("**not reproduced**", "**not significant**"):
+        if v in verdicts:
+            return v
+    return "**reproduced**"
+
+
 def findings(res, scale):
     """The paper's five findings: (finding, verdict, the numbers)."""
     g = lambda name, key: res.get(name, {}).get(key)  # noqa: E731
@@ -71,9 +80,7 @@ def findings(res, scale):
     f1 = "Cultivator draft rises from soft-wet to friable to hard-dry, by about 0.25 kN per step"
     if have(*d):
         steps = [relative_difference(d[0], d[1]), relative_difference(d[1], d[2])]
-        verdicts = [judge(x, spread, lambda x: x > 0) for x in steps]
-        v = ("**not reproduced**" if "**not reproduced**" in verdicts else
-             "**not significant**" if "**not significant**" in verdicts else "**reproduced**")
+        v = combined([judge(x, spread, lambda x: x > 0) for x in steps])
         kn = [(d[1] - d[0]) / scale ** 2 / 1000, (d[2] - d[1]) / scale ** 2 / 1000]
         out.append((f1, v, f"drafts {fmt(d[0])}, {fmt(d[1])}, {fmt(d[2])} N; steps {fmt(100 * steps[0], '{:+.0f}')} "
                     f"and {fmt(100 * steps[1], '{:+.0f}')} % ({sp}); scaled to the paper's bin by 1/s^2: "
@@ -104,9 +111,7 @@ def findings(res, scale):
     f4 = "The combined subsoiler needs more draft but less specific draft than the chisel"
     if have(cb, c, cbs, cs):
         x, y = relative_difference(c, cb), relative_difference(cs, cbs)
-        vx, vy = judge(x, spread, lambda x: x > 0), judge(y, spread, lambda y: y < 0)
-        v = ("**not reproduced**" if "**not reproduced**" in (vx, vy) else
-             "**not significant**" if "**not significant**" in (vx, vy) else "**reproduced**")
+        v = combined([judge(x, spread, lambda x: x > 0), judge(y, spread, lambda y: y < 0)])
         out.append((f4, v, f"draft {fmt(cb)} vs {fmt(c)} N ({fmt(100 * x, '{:+.0f}')} %); specific draft "
                     f"{fmt(cbs)} vs {fmt(cs)} kPa ({fmt(100 * y, '{:+.0f}')} %; {sp})"))
     else:

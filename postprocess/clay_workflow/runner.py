@@ -78,6 +78,13 @@ def fragment_hash(path):
     return hashlib.sha256(open(path, "rb").read()).hexdigest()
 
 
+def wall_record(seconds, ranks):
+    """A line of wall_s.txt / build_wall_s.txt: the wall time (s), the ranks, and the machine's
+    load averages at the end (1, 5, 15 min), so that a time is read with how busy the host was."""
+    load = open("/proc/loadavg").read().split()[:3] if os.path.exists("/proc/loadavg") else []
+    return f"{seconds:.1f} {ranks} {' '.join(load)}\n"
+
+
 def case_name(args, tool, soil, seed):
     """OUT/cases/<name>: TOOL-SOIL, and -seedN for a bin of another seed than the run's."""
     return f"{tool}-{soil}" + ("" if seed == args.seed else f"-seed{seed}")
@@ -115,10 +122,8 @@ def build_bin(args, soil, seed):
                 ROOT, os.path.join(folder, "screen.txt"))
     if rc != 0 or not os.path.exists(os.path.join(folder, "soilbin.restart")):
         raise RuntimeError(f"soil bin {soil} failed: see {folder}/log.lammps")
-    # the build's wall time, its ranks and the machine's load average at its end
-    load = open("/proc/loadavg").read().split()[:3] if os.path.exists("/proc/loadavg") else []
     with open(os.path.join(folder, "build_wall_s.txt"), "w") as f:
-        f.write(f"{time.time() - t0:.1f} {args.np_per_case} {' '.join(load)}\n")
+        f.write(wall_record(time.time() - t0, args.np_per_case))
     return folder
 
 
@@ -205,8 +210,7 @@ def run_case(args, tool, soil, seed):
             # the pull's wall time, summed over its segments (kept across resumes),
             # with the machine's load average at the segment's end
             with open(os.path.join(folder, "wall_s.txt"), "a") as f:
-                load = open("/proc/loadavg").read().split()[:3] if os.path.exists("/proc/loadavg") else []
-                f.write(f"{time.time() - t0:.1f} {args.np_per_case} {' '.join(load)}\n")
+                f.write(wall_record(time.time() - t0, args.np_per_case))
             now = checkpoints(folder)
             moved_on = os.path.exists(os.path.join(folder, "done")) or (now and step_of(now[-1]) > last)
             if rc != 0 or not moved_on:
