@@ -29,7 +29,6 @@ $runner $pullvars
 import json, sys
 out, bin_ = sys.argv[1:]
 s = json.load(open(f"{out}/cases/chisel-hard-dry/summary.json"))
-info = {l.split()[1]: float(l.split()[3]) for l in open(f"{bin_}/soilbin_info.liggghts") if l.startswith("variable")}
 pull = {l.split()[1]: float(l.split()[3]) for l in open(f"{out}/cases/chisel-hard-dry/pull_start.liggghts")}
 bin_s = float(open(f"{bin_}/build_wall_s.txt").read().split()[0])
 print(f"density scaling {s['mass_scale']:g}, dt {s['dt_s']:.4g} s, on {s['ranks']} ranks")

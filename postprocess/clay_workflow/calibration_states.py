@@ -29,7 +29,7 @@ import subprocess
 import sys
 
 from .deck_io import fix_prefix, property_line, read_fragment
-from .interface import CALIBRATED_VARIABLES, CALIBRATED_WRITER
+from .interface import CALIBRATED_VARIABLES, CALIBRATED_WRITER, STANDIN_HEADER
 from .liggghts import error_line
 from .packing import coordination, read_dump
 from .paths import ROOT
@@ -190,6 +190,34 @@ def calibrated_fragment(state, soil, best_liggghts, command, summary):
         "".join(l + "\n" for l in fitted.splitlines() if not l.startswith("#"))
 
 
+def standin_fragment(state, soil, reason):
+    """The stand-in for a state that could not be calibrated: its uncalibrated fragment under a
+    header that says so and why. It carries no compaction stress, so its bins are pressed as an
+    uncalibrated fragment's (to the bound, compactionFactor x q_u), and the runner marks every
+    case with it (deck_io.calibration_status)."""
+    return (f"{STANDIN_HEADER}: {state} (postprocess/calibrate_states.py)\n"
+            f"# why: {reason}\n"
+            "# This is the uncalibrated fragment below, unchanged, so that the paper's matrix runs with\n"
+            "# every state; results with it are marked 'stand-in' (docs/calibration.md).\n\n"
+            + open(soil).read())
+
+
+def publish_standins(summary, soils_dir, dest):
+    """Writes dest/<state>.liggghts for every state of the published summary that is not
+    calibrated (calibrated: false) and has no calibrated fragment there; returns their names."""
+    written = []
+    for state, r in sorted(summary.items()):
+        path = os.path.join(dest, f"{state}.liggghts")
+        if r.get("calibrated") is False and state in STATES:
+            if os.path.exists(path) and not open(path).readline().startswith(STANDIN_HEADER):
+                raise SystemExit(f"calibrate_states: {path} is a calibrated fragment but the summary says "
+                                 f"{state} is not calibrated: publish its calibration again")
+            with open(path, "w") as f:
+                f.write(standin_fragment(state, os.path.join(soils_dir, f"{STATES[state]}.liggghts"), r["error"]))
+            written.append(state)
+    return written
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0],
                                  formatter_class=argparse.RawDescriptionHelpFormatter,
@@ -219,8 +247,13 @@ def main():
                     help="the clay-soil executable (for --brittle-bonds, --stiffness-factor)")
     ap.add_argument("--publish", action="store_true",
                     help="write input/soils/calibrated/ and docs/results/calibration/")
+    ap.add_argument("--publish-only", action="store_true",
+                    help="run nothing: write the stand-ins of the states docs/results/calibration/summary.json "
+                         "says are not calibrated, and the calibrated hardpan profile")
     a = ap.parse_args()
-    states = a.states.split(",")
+    if a.publish_only:
+        a.publish, a.states = True, ""
+    states = [s for s in a.states.split(",") if s]
     for s in states:
         if s not in STATES:
             ap.error(f"--states: unknown state {s} (known: {', '.join(STATES)})")
@@ -333,8 +366,11 @@ def main():
         published = json.load(open(docs_summary)) if os.path.exists(docs_summary) else {}
         published.update(results)
         json.dump(published, open(docs_summary, "w"), indent=1)
-        # the hardpan profile of the runner's combined-tool case, from its two calibrated layers
         dest = os.path.join(ROOT, "input", "soils", "calibrated")
+        os.makedirs(dest, exist_ok=True)
+        for state in publish_standins(published, os.path.join(ROOT, "input", "soils"), dest):
+            print(f"calibrate_states: {state} is not calibrated: {dest}/{state}.liggghts is its stand-in")
+        # the hardpan profile of the runner's combined-tool case, from its two calibrated layers
         layers = [os.path.join(dest, f"{s}.liggghts") for s in PROFILE_LAYERS]
         if all(os.path.exists(p) for p in layers):
             with open(os.path.join(dest, "hardpan.liggghts"), "w") as f:

@@ -7,8 +7,8 @@ import csv
 import os
 import re
 
-from .interface import (BIN_INFO, BIN_INFO_WRITER, CSV_COLUMNS, CSV_WRITERS, FIX_PREFIX_VARIABLE,
-                        PULL_START, PULL_START_WRITER)
+from .interface import (BIN_INFO, BIN_INFO_WRITER, CALIBRATED_VARIABLES, CSV_COLUMNS, CSV_WRITERS,
+                        FIX_PREFIX_VARIABLE, PULL_START, PULL_START_WRITER, STANDIN_HEADER)
 
 
 def read_fragment(path):
@@ -36,6 +36,17 @@ def read_fragment(path):
     return variables, props
 
 
+def calibration_status(path):
+    """'calibrated' for a fragment that carries its state's compaction stress (written by the
+    calibration), 'stand-in' for a state that could not be calibrated (input/soils/calibrated/,
+    headed by the reason), 'uncalibrated' for clay-soil's fragments (input/soils/)."""
+    variables, _ = read_fragment(path)
+    if all(name in variables for name in CALIBRATED_VARIABLES):
+        return "calibrated"
+    with open(path) as f:
+        return "stand-in" if f.readline().startswith(STANDIN_HEADER) else "uncalibrated"
+
+
 def fix_prefix(path):
     """The prefix of a fragment's property fixes, as the fragment states it."""
     variables, _ = read_fragment(path)
@@ -56,15 +67,16 @@ def property_line(name, matrix, prefix, new_id="cal"):
 
 
 def read_deck_variables(path, required=(), writer="the deck that ran before"):
-    """The 'variable NAME equal VALUE' lines of a file a deck wrote. A missing file, or one
-    without a required name, is an error that names the file, the names and the writer."""
+    """The 'variable NAME equal VALUE' (a float) and 'variable NAME string VALUE' (a str) lines
+    of a file a deck wrote. A missing file, or one without a required name, is an error that
+    names the file, the names and the writer."""
     if not os.path.exists(path):
         raise FileNotFoundError(f"{path}: missing (written by {writer})")
     info = {}
     for line in open(path):
         w = line.split()
         if len(w) == 4 and w[0] == "variable":
-            info[w[1]] = float(w[3])
+            info[w[1]] = float(w[3]) if w[2] == "equal" else w[3]
     missing = [k for k in required if k not in info]
     if missing:
         raise ValueError(f"{path}: no {', '.join(missing)}: written by an older {writer}; run it again")

@@ -22,7 +22,8 @@ CSV_WRITERS = {"forces": "input/tillage/pull.liggghts", "ucs_raw": "input/ucs/uc
 # input/soilbin/soilbin.liggghts -> OUT/bins/<bin>/soilbin_info.liggghts (m, s, Pa, counts)
 BIN_INFO = ("binL", "binW", "binScale", "soilSurface", "binDt", "binParticles", "binSeed",
             "binCompactionUpper", "binCompactionLower", "binPressedDensityUpper", "binPressedDensityLower",
-            "binMinRadius", "binTopMeanRadius", "binMaxRadius", "binX0", "binX1", "binY0", "binY1")
+            "binMinRadius", "binTopMeanRadius", "binMaxRadius", "binX0", "binX1", "binY0", "binY1",
+            "binSoil")  # binSoil: the soil fragment the bin was built from (a path; the pull's default)
 BIN_INFO_WRITER = "input/soilbin/soilbin.liggghts"
 
 # input/tillage/pull.liggghts -> OUT/cases/<case>/pull_start.liggghts
@@ -38,5 +39,10 @@ FRAGMENT_VARIABLES = ("clayDensityUpper", "clayDensityLower", "clayPackingPorosi
 # per layer, Pa, which input/common/compaction.liggghts presses every deck's soil to
 CALIBRATED_VARIABLES = ("clayCompactionStressUpper", "clayCompactionStressLower")
 CALIBRATED_WRITER = "postprocess/clay_workflow/calibration_states.py"
+# the first line of a stand-in in input/soils/calibrated/: a state that could not be calibrated
+# (docs/calibration.md), its uncalibrated fragment under this header with the reason, so that
+# the paper's matrix runs with every state; it carries no compaction stress (its bins are
+# pressed as an uncalibrated fragment's), and the runner's summaries and report mark its cases
+STANDIN_HEADER = "# soil state NOT CALIBRATED"
 # the prefix of the fragment's property fixes, as the fragment states it (clayFixPrefix)
 FIX_PREFIX_VARIABLE = "clayFixPrefix"

@@ -282,9 +282,10 @@ def main():
     ap.add_argument("--pull-var", action="append", default=[], metavar="NAME=VALUE",
                     help="a variable of input/tillage/pull.liggghts for every pull (repeatable), "
                          "e.g. stepsPerContact=10, skin=0.002, px=2")
-    ap.add_argument("--soils", default=os.path.join(ROOT, "input", "soils"),
-                    help="the folder of the soil fragments <soil>.liggghts (default: input/soils; "
-                         "for example input/soils/calibrated)")
+    ap.add_argument("--soils", default=os.path.join(ROOT, "input", "soils", "calibrated"),
+                    help="the folder of the soil fragments <soil>.liggghts (default: input/soils/calibrated, "
+                         "the calibrated states and the stand-ins of those that could not be calibrated; "
+                         "input/soils: the uncalibrated ones, for comparison)")
     ap.add_argument("--seed", type=int, default=0,
                     help="bins with another random radius assignment (0: the default bins)")
     ap.add_argument("--jobs", type=int, default=None, help="cases side by side (default: cores / np-per-case)")

@@ -23,7 +23,7 @@ import numpy as np
 
 from .paths import ROOT
 from .analytical import analytical_drafts
-from .deck_io import read_bin_info, read_csv, read_pull_start
+from .deck_io import calibration_status, read_bin_info, read_csv, read_pull_start
 from .vtk_io import dump_files, read_particles
 
 STEADY = (0.4, 1.0)
@@ -194,6 +194,8 @@ def case_metrics(folder, tool, soil, scale, travel, fragment=None):
         "path_displacement_m": section["path_displacement_m"] if section else float("nan"),
         "working_depth_m": depth, "working_width_m": width,
         "particles": int(info["binParticles"]), "analytical": analytic,
+        # the soil fragment and whether it is calibrated, a stand-in or uncalibrated
+        "soil_fragment": os.path.relpath(fragment, ROOT), "soil_calibration": calibration_status(fragment),
     }
     plot_forces(folder, d, f"{tool} in {soil} (scale {scale:g})", window)
     plot_loosening(folder, section, f"{tool} in {soil}", pull["pullToolY"])

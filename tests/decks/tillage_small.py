@@ -2,8 +2,9 @@
 """Tier 3: a tiny soil bin (scale 0.3, about 1,300 particles) and
 short chisel pulls (36 mm at 0.1 m/s, a test-only speed). Checks the CSV
 and the metrics for physical sense (draft positive, rising with depth, with
-cohesion and with the bin's compaction), the compaction stage itself (the
-stress it pressed at, a denser bed), and that a case killed after a
+cohesion and with the bin's compaction), the compaction stage itself (a bin
+of the runner's default, calibrated fragment pressed to its compaction stress,
+one of an uncalibrated fragment to the bound), and that a case killed after a
 checkpoint resumes, when the runner is started again, to a CSV equal to the
 uninterrupted run's.
 
@@ -24,7 +25,7 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 RUNNER = os.path.join(ROOT, "postprocess", "tillage_runner.py")
 from clay_workflow.deck_io import fix_prefix, property_line, read_bin_info, read_fragment
-from clay_workflow.runner import COMPACTION_FACTOR, merge_parts  # the deck's own default
+from clay_workflow.runner import merge_parts
 import clay_checks
 from clay_checks import check
 from clay_workflow.liggghts import ENV
@@ -108,7 +109,10 @@ def main():
     deep = pull(exe, bin_dir, os.path.join(work, "deep"), [])
     shallow = pull(exe, bin_dir, os.path.join(work, "shallow"), ["-var", "depth", str(0.5 * 0.18 * 0.3)])
     nocoh = os.path.join(work, "nocohesion.liggghts")
-    soil = os.path.join(ROOT, "input", "soils", "hard-dry.liggghts")
+    # the runner's default soil: the calibrated hard-dry fragment (input/soils/calibrated/)
+    soil = os.path.join(ROOT, "input", "soils", "calibrated", "hard-dry.liggghts")
+    check(s.get("soil_fragment") == os.path.relpath(soil, ROOT) and s.get("soil_calibration") == "calibrated",
+          f"the runner's default fragment is the calibrated one ({s.get('soil_fragment')}: {s.get('soil_calibration')})")
     # no soil-soil cohesion, the tool's adhesion kept
     cohesion = read_fragment(soil)[1]["clayCohesion"]
     for i in (0, 1):
@@ -116,22 +120,19 @@ def main():
             cohesion[i][j] = 0.0
     open(nocoh, "w").write(property_line("clayCohesion", cohesion, fix_prefix(soil), "test"))
     loose = pull(exe, bin_dir, os.path.join(work, "nocoh"), ["-var", "params", nocoh])
-    # the one preparation: a bin of a fragment without a measured compaction
-    # stress (input/soils/hard-dry.liggghts) is pressed to the bound, the shared
-    # factor (input/common/compaction.liggghts) times q_u of the state (the
-    # fragment's): the press stops at 0.97 of its force, then holds it; then
-    # demoulded and cut back to its footprint; a gravity-settled bin is looser
-    # and weaker
+    # the one preparation: a bin of a calibrated fragment is pressed to the state's
+    # compaction stress that the fragment carries (its UCS specimen reached the state's
+    # density at it): the press stops at 0.97 of its force, then holds it; then
+    # demoulded and cut back to its footprint
     info = read_bin_info(bin_dir)
-    factor = COMPACTION_FACTOR
     variables = read_fragment(soil)[0]
-    qu, gamma = 1000 * variables["clayUcsUpperKPa"], 1000 * variables["clayDryDensityUpper"]
-    check(0.97 <= info["binCompactionUpper"] / (factor * qu) < 1.01,
+    sigma, gamma = variables["clayCompactionStressUpper"], 1000 * variables["clayDryDensityUpper"]
+    check(0.97 <= info["binCompactionUpper"] / sigma < 1.01,
           f"the bin was compacted at {info['binCompactionUpper'] / 1e3:.1f} kPa, "
-          f"0.97-1 of the bound {factor:g} q_u = {factor * qu / 1e3:.1f} kPa")
-    check(info["binPressedDensityUpper"] > gamma,
-          f"denser than the state's {gamma:.0f} kg/m^3 under the platen then "
-          f"({info['binPressedDensityUpper']:.1f} kg/m^3)")
+          f"0.97-1 of the fragment's compaction stress {sigma / 1e3:.1f} kPa")
+    check(0.8 < info["binPressedDensityUpper"] / gamma < 1.3,
+          f"its dry density under the platen then, {info['binPressedDensityUpper']:.1f} kg/m^3, is recorded "
+          f"(the state's: {gamma:.0f} kg/m^3)")
     check(info.get("binDemoulded") == 1 and info.get("binTrimmed", 0) > 0,
           f"the bin was demoulded and {info.get('binTrimmed', 0):g} spheres beyond its footprint cut away")
     pack = open(os.path.join(bin_dir, "packing.txt")).read().split()
@@ -141,18 +142,27 @@ def main():
     coordination = json.loads(p.stdout)["coordination_all"] if p.returncode == 0 else float("nan")
     check(0.2 < porosity < 0.6 and 2 < coordination < 12,
           f"packing.txt: porosity {porosity:.3f}; packing.py: mean coordination {coordination:.2f}")
-    loose_bin = os.path.join(work, "bin-gravity")
+    # a bin of an uncalibrated fragment (input/soils/, no compaction stress) is pressed to
+    # the bound, compactionFactor x q_u: here 1 q_u, well below the calibrated state's 5.3
+    # q_u, so it is looser and weaker
+    light_soil = os.path.join(ROOT, "input", "soils", "hard-dry.liggghts")
+    qu = 1000 * read_fragment(light_soil)[0]["clayUcsUpperKPa"]
+    loose_bin = os.path.join(work, "bin-1qu")
     os.makedirs(loose_bin)
     subprocess.run([exe, "-in", "input/soilbin/soilbin.liggghts", "-echo", "none",
-                    "-log", os.path.join(loose_bin, "log.lammps"), "-var", "soil", "input/soils/hard-dry.liggghts",
-                    "-var", "scale", "0.3", "-var", "out", loose_bin, "-var", "compactionFactor", "0"],
+                    "-log", os.path.join(loose_bin, "log.lammps"), "-var", "soil", light_soil,
+                    "-var", "scale", "0.3", "-var", "out", loose_bin, "-var", "compactionFactor", "1"],
                    cwd=ROOT, env=ENV, check=True, stdout=subprocess.DEVNULL)
     linfo = read_bin_info(loose_bin)
-    check(info["soilSurface"] < linfo["soilSurface"] - 0.002,
-          f"compaction lowers the surface: {linfo['soilSurface'] * 1000:.1f} mm settled, "
-          f"{info['soilSurface'] * 1000:.1f} mm compacted")
+    check(0.97 <= linfo["binCompactionUpper"] / qu < 1.01,
+          f"the uncalibrated fragment's bin was compacted at {linfo['binCompactionUpper'] / 1e3:.1f} kPa, "
+          f"0.97-1 of the bound 1 q_u = {qu / 1e3:.1f} kPa")
+    check(info["soilSurface"] < linfo["soilSurface"] - 0.001,
+          f"more compaction lowers the surface: {linfo['soilSurface'] * 1000:.1f} mm at 1 q_u, "
+          f"{info['soilSurface'] * 1000:.1f} mm at {sigma / qu:.1f} q_u")
     settled = pull(exe, loose_bin, os.path.join(work, "settled"), [])
-    check(deep > 2 * settled, f"draft rises with compaction: {settled:.3g} N gravity-settled, {deep:.3g} N compacted")
+    check(deep > 2 * settled, f"draft rises with compaction: {settled:.3g} N at 1 q_u, {deep:.3g} N at the "
+          "calibrated state's compaction stress")
     check(deep > shallow, f"draft rises with depth: {shallow:.3g} N at half depth, {deep:.3g} N at full depth")
     check(deep > loose, f"draft rises with cohesion: {loose:.3g} N without, {deep:.3g} N with cohesion")
 

@@ -2,8 +2,8 @@
 """Unit tier: the pure parts of postprocess/calibrate_states.py (no LIGGGHTS):
 the targets read from a soil fragment, the
 hardpan-upper fragment agreeing with the hardpan profile's upper layer, the
-calibrated fragment's header and fitted lines, and the refusal of an unknown
-state."""
+calibrated fragment's header and fitted lines, the stand-in of a state that
+could not be calibrated, and the refusal of an unknown state."""
 import math
 import os
 import subprocess
@@ -11,9 +11,10 @@ import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from clay_workflow.calibration_states import calibrated_fragment, prepared_fragment, profile_fragment, state_targets
+from clay_workflow.calibration_states import (calibrated_fragment, prepared_fragment, profile_fragment,
+                                              publish_standins, state_targets)
 from clay_workflow.interface import CALIBRATED_VARIABLES
-from clay_workflow.deck_io import fix_prefix, property_line, read_fragment
+from clay_workflow.deck_io import calibration_status, fix_prefix, property_line, read_fragment
 from clay_checks import check, finish
 
 
@@ -79,6 +80,29 @@ check(k[0][0] == k[0][1] == k[1][0] == 0.0021 and k[1][1] == 0.0011 and k[0][2] 
       and fv["clayPanTop"] == hv["clayPanTop"],
       "the calibrated profile: each layer's fitted k3 (across the boundary the upper's, the tool pairs the "
       "profile's) and each layer's compaction stress")
+# a state the summary says is not calibrated gets a stand-in: its uncalibrated fragment under
+# a header with the reason, no compaction stress; a calibrated fragment is never overwritten
+standins = os.path.join(work, "calibrated")
+os.makedirs(standins)
+written = publish_standins({"soft-wet": {"calibrated": False, "error": "collapses when demoulded"},
+                            "hard-dry": {"calibrated": True}}, soils, standins)
+sw = os.path.join(standins, "soft-wet.liggghts")
+swv, _ = read_fragment(sw)
+check(written == ["soft-wet"] and sorted(os.listdir(standins)) == ["soft-wet.liggghts"]
+      and open(sw).read().endswith(open(os.path.join(soils, "soft-wet.liggghts")).read())
+      and "# why: collapses when demoulded" in open(sw).read()
+      and not any(n in swv for n in CALIBRATED_VARIABLES) and calibration_status(sw) == "stand-in",
+      "the stand-in of a state that could not be calibrated: its fragment unchanged, headed by the reason")
+check(calibration_status(profile) == "calibrated"
+      and calibration_status(os.path.join(soils, "hard-dry.liggghts")) == "uncalibrated",
+      "calibration_status tells a calibrated fragment from clay-soil's")
+open(os.path.join(standins, "friable.liggghts"), "w").write(open(profile).read())
+try:
+    publish_standins({"friable": {"calibrated": False, "error": "x"}}, soils, standins)
+    refused = False
+except SystemExit as e:
+    refused = "is a calibrated fragment" in str(e)
+check(refused, "a calibrated fragment is not overwritten by a stand-in")
 p = subprocess.run([sys.executable, os.path.join(ROOT, "postprocess", "calibrate_states.py"), "--out", work,
                     "--states", "loam"], capture_output=True, text=True)
 check(p.returncode != 0 and "unknown state loam" in p.stderr, "an unknown state is refused before anything runs")

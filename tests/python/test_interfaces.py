@@ -28,7 +28,7 @@ for kind, columns in interface.CSV_COLUMNS.items():
 # 2. the info files: every variable the Python reads is one the deck prints
 for names, writer, quote in ((interface.BIN_INFO, interface.BIN_INFO_WRITER, '"'),
                              (interface.PULL_START, interface.PULL_START_WRITER, "'")):
-    written = set(re.findall(rf"print\s+{quote}variable\s+(\w+)\s+equal", text(writer)))
+    written = set(re.findall(rf"print\s+{quote}variable\s+(\w+)\s+(?:equal|string)", text(writer)))
     missing = [n for n in names if n not in written]
     check(not missing, f"{writer} writes every variable postprocess/ reads from it (missing: {missing})")
 
@@ -46,12 +46,24 @@ for path in fragments:
     check(prefix is not None and fixes and not wrong,
           f"{name}: its {len(fixes)} property fixes are named {prefix}<property> (not so: {wrong})")
 
-# 3b. a calibrated fragment carries its state's compaction stress
-for path in sorted(glob.glob(os.path.join(ROOT, "input", "soils", "calibrated", "*.liggghts"))):
+# 3b. a calibrated fragment carries its state's compaction stress; a stand-in (a state that
+# could not be calibrated) carries none and says why; the runner's matrix has every state
+calibrated = sorted(glob.glob(os.path.join(ROOT, "input", "soils", "calibrated", "*.liggghts")))
+for path in calibrated:
     variables, _ = read_fragment(path)
+    head = open(path).read().splitlines()[:2]
+    if head[0].startswith(interface.STANDIN_HEADER):
+        check(not any(v in variables for v in interface.CALIBRATED_VARIABLES) and head[1].startswith("# why: ")
+              and len(head[1]) > 20, f"{os.path.relpath(path, ROOT)} is a stand-in: no compaction stress, "
+                                     f"and the reason ({head[1][:60]}...)")
+        continue
     missing = [v for v in interface.FRAGMENT_VARIABLES + interface.CALIBRATED_VARIABLES if v not in variables]
     check(not missing, f"{os.path.relpath(path, ROOT)} has every variable of a calibrated fragment "
                        f"(missing: {missing})")
+from clay_workflow.runner import SOILS
+have = {os.path.basename(p)[:-len(".liggghts")] for p in calibrated}
+check(set(SOILS) <= have, f"input/soils/calibrated/ has a fragment for every soil of the runner's matrix "
+                          f"(missing: {sorted(set(SOILS) - have)})")
 
 # 4. every fragment variable a deck uses is one clay-soil writes, or a calibrated fragment adds
 variables, _ = read_fragment(os.path.join(ROOT, "input", "soils", "hardpan.liggghts"))

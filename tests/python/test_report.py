@@ -37,7 +37,9 @@ for name, (draft, cv) in CASES.items():
                "lateral_mean_N": 0.0, "work_J": draft * 0.5, "disturbed_area_m2": 0.01 * draft / 10000,
                "specific_draft_kPa": 1000.0 if tool != "combined" else 800.0, "particles": 40000,
                "steady_window_m": [0.2, 0.5], "wall_s": 7200.0, "ranks": [2], "bin_wall_s": 1800.0,
-               "analytical": {"mckyes_2d_N": 1.0, "mckyes_ali_N": 2.0, "asabe_d497_model_N": 3.0}},
+               "analytical": {"mckyes_2d_N": 1.0, "mckyes_ali_N": 2.0, "asabe_d497_model_N": 3.0},
+               "soil_fragment": f"input/soils/calibrated/{soil}.liggghts",
+               "soil_calibration": "stand-in" if soil == "soft-wet" else "calibrated"},
               open(os.path.join(folder, "summary.json"), "w"))
     open(os.path.join(folder, "done"), "w").close()
 # a case that has not finished is not in the report
@@ -68,4 +70,9 @@ for name in ("fig5_cultivator.png", "fig6_chisel_knife.png", "fig7_combined.png"
 check("Total: 18.5 h of wall time for 8 pulls and 5 bins" in text,
       "the wall time: 8 pulls of 2 h and 5 bins (soil, seed) of 0.5 h, each bin once")
 check("10.0 % apart" in text and "McKyes 2-D N" in text, "the spread and the analytical columns are in the report")
+check("| cultivator-soft-wet | stand-in |" in text and "| chisel-hard-dry | calibrated |" in text
+      and "`input/soils/calibrated/soft-wet.liggghts`: stand-in" in text
+      and "**1 of the 4 fragments are not calibrated**" in text
+      and text.count("not calibrated: cultivator-soft-wet (stand-in)") == 2,
+      "each case's soil fragment and its calibration are in the table, a stand-in is flagged")
 finish()
