@@ -25,6 +25,7 @@ import re
 import subprocess
 import time
 
+from .deck_io import calibration_status
 from .interface import CSV_COLUMNS
 from .liggghts import mpirun_command, run_logged
 from .paths import DEFAULT_EXE, ROOT
@@ -110,9 +111,10 @@ def build_bin(args, soil, seed):
     with open(stamp, "w") as f:
         f.write(f"{fragment_hash(fragment(args, soil))}  {fragment(args, soil)}\n")
     t0 = time.time()
-    print(f"[bin] {soil}, scale {args.scale:g}: filling, settling, compacting (the one preparation, "
-          f"bound {args.compaction:g} q_u)",
-          flush=True)
+    status = calibration_status(fragment(args, soil))
+    how = ("to its compaction stress" if status == "calibrated" else f"to the bound {args.compaction:g} q_u")
+    print(f"[bin] {soil}, scale {args.scale:g}: filling, settling, compacting (the one preparation: "
+          f"{status} fragment, pressed {how})", flush=True)
     rc = mpirun(args.exe, args.np_per_case, ["-in", "input/soilbin/soilbin.liggghts", "-echo", "none",
                                    "-log", os.path.join(folder, "log.lammps"),
                                    "-var", "soil", fragment(args, soil),
