@@ -2,15 +2,18 @@
 
 Runs the virtual test (input/ucs/ucs.liggghts) for candidate parameter sets
 and fits the simulated stress-strain curve to the measured one by least
-squares over the whole curve. One specimen is prepared once and every
-candidate compresses a copy of it. Candidates run in parallel, one LIGGGHTS
+squares over the whole curve. Every candidate prepares its own specimen with its
+own parameters and then compresses it (the bonds form while the soil is pressed:
+a specimen prepared with other parameters than it is tested with is not the soil
+those parameters make, nor the bin that is pressed with them; docs/calibration.md).
+Candidates run in parallel, one LIGGGHTS
 process per free core, or as a SLURM job array (--slurm). Finished candidates
 are never run again: each lives in RUN_DIR/runs/<hash of its parameters>/ and
 an interrupted calibration resumes where it stopped when started again with
 the same arguments. The best set is written as a deck fragment
 (RUN_DIR/best.liggghts) and plotted against the experiment (RUN_DIR/fit.png);
 RUN_DIR/calibrated.liggghts is the soil fragment with the fit and the compaction
-stress at which the specimen reached the state's density (use it in place of the
+stress at which the best candidate's specimen reached the state's density (use it in place of the
 soil fragment everywhere: the bin is then pressed as the specimen was).
 
   postprocess/calibrate.py --experiment exp.csv \
@@ -165,16 +168,6 @@ class Runner:
         if getattr(args, "diameter", None):
             self.common += ["-var", "D", str(args.diameter)]
 
-    def specimen(self):
-        folder = os.path.join(self.run_dir, "specimen")
-        restart = os.path.join(folder, "specimen.restart")
-        if not os.path.exists(restart):
-            os.makedirs(folder, exist_ok=True)
-            print(f"calibrate: preparing the specimen in {folder}", flush=True)
-            self.liggghts(folder, self.common + ["-var", "compress", "0", "-var", "out", folder,
-                                                 "-var", "params", os.path.join(ROOT, "input", "ucs", "nothing.liggghts")])
-        return restart
-
     def liggghts(self, folder, variables):
         # (not '-screen none': some LIGGGHTS 3.8 fixes then write to a null screen and crash);
         # every deck runs from the repository root, its output goes to -var out
@@ -202,19 +195,22 @@ class Runner:
     def candidate_dir(self, values):
         return os.path.join(self.run_dir, "runs", candidate_key(values))
 
-    def prepare_candidate(self, values, restart):
+    def prepare_candidate(self, values):
+        """The candidate's folder and the deck's variables: one LIGGGHTS run that prepares the
+        specimen with the candidate's parameters (its packing.txt, specimen.restart) and
+        compresses it (ucs_raw.csv)."""
         folder = self.candidate_dir(values)
         os.makedirs(folder, exist_ok=True)
         with open(os.path.join(folder, "params.liggghts"), "w") as f:
             f.write(self.params_fragment(values))
         with open(os.path.join(folder, "params.json"), "w") as f:
             json.dump(values, f)
-        return folder, self.common + ["-var", "prepare", "0", "-var", "specimen", restart,
+        return folder, self.common + ["-var", "prepare", "1", "-var", "compress", "1",
                                       "-var", "params", os.path.join(folder, "params.liggghts"),
                                       "-var", "out", folder]
 
-    def evaluate(self, values, restart, exp):
-        folder, variables = self.prepare_candidate(values, restart)
+    def evaluate(self, values, exp):
+        folder, variables = self.prepare_candidate(values)
         result = os.path.join(folder, "result.json")
         if os.path.exists(result):  # finished in an earlier (interrupted) calibration
             return json.load(open(result))["objective"]
@@ -256,13 +252,13 @@ def slurm_script(runner, batch, jobs_file):
     return "\n".join(lines) + "\n"
 
 
-def run_slurm(runner, batch, restart, exp, dry_run):
+def run_slurm(runner, batch, exp, dry_run):
     os.makedirs(os.path.join(runner.run_dir, "runs"), exist_ok=True)
     jobs_file = os.path.join(runner.run_dir, "runs", "slurm-jobs.txt")
     todo = []
     with open(jobs_file, "w") as f:
         for values in batch:
-            folder, variables = runner.prepare_candidate(values, restart)
+            folder, variables = runner.prepare_candidate(values)
             f.write(folder + " " + " ".join(variables) + "\n")
             todo.append((folder, values))
     script = slurm_script(runner, batch, jobs_file)
@@ -402,7 +398,6 @@ def main():
     runner = Runner(args, params)
     os.makedirs(runner.run_dir, exist_ok=True)
     check_inputs(runner.run_dir, args, exp)
-    restart = os.path.join(runner.run_dir, "specimen", "specimen.restart") if args.dry_run else runner.specimen()
 
     history, box, prev_best = [], 0.5, float("inf")
     for round_no in range(args.rounds):
@@ -411,12 +406,12 @@ def main():
         print(f"calibrate: round {round_no + 1}/{args.rounds}, {len(values)} candidates, "
               f"{jobs if not args.slurm else 'SLURM'} in parallel", flush=True)
         if args.slurm:
-            objs = run_slurm(runner, values, restart, exp, args.dry_run)
+            objs = run_slurm(runner, values, exp, args.dry_run)
             if objs is None:
                 return 0
         else:
             with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
-                objs = list(pool.map(lambda v: runner.evaluate(v, restart, exp), values))
+                objs = list(pool.map(lambda v: runner.evaluate(v, exp), values))
         for pt, v, o in zip(pts, values, objs):
             history.append(([p.to_unit(v[p.name]) for p in params], o))
             print("  " + " ".join(f"{k}={x:.4g}" for k, x in v.items()) + f"  misfit {o:.4g}", flush=True)
@@ -447,21 +442,22 @@ def main():
         json.dump({"params": best, "objective": best_f, "evaluations": len(history),
                    "failed": failed}, f, indent=1)
     plot_fit(runner, best, exp)
-    calibrated = write_calibrated(runner.run_dir, args.soil)
+    calibrated = write_calibrated(runner.run_dir, args.soil, runner.candidate_dir(best))
     print("calibrate: best " + " ".join(f"{k}={v:.4g}" for k, v in best.items()) +
           f" misfit {best_f:.4g} after {len(history)} runs")
     print(f"calibrate: wrote {runner.run_dir}/best.liggghts, best.json, fit.png, {os.path.basename(calibrated)}")
     return 0
 
 
-def write_calibrated(run_dir, soil):
-    """RUN_DIR/calibrated.liggghts: the soil fragment, the compaction stress at which the
-    specimen reached the state's density (the one preparation: every deck that includes
-    the fragment presses its soil to it, the bin included) and the fitted values. The
-    fragment to use in place of the soil's everywhere (tillage_runner.py --soils)."""
-    words = open(os.path.join(run_dir, "specimen", "packing.txt")).read().split()
+def write_calibrated(run_dir, soil, best_dir):
+    """RUN_DIR/calibrated.liggghts: the soil fragment, the compaction stress at which the best
+    candidate's specimen (best_dir), prepared with the fitted parameters, reached the state's
+    density (the one preparation: every deck that includes the fragment presses its soil to
+    it, the bin included) and the fitted values. The fragment to use in place of the soil's
+    everywhere (tillage_runner.py --soils)."""
+    words = open(os.path.join(best_dir, "packing.txt")).read().split()
     if "compaction_stress_Pa" not in words:
-        raise SystemExit(f"calibrate: {run_dir}/specimen/packing.txt does not say how the specimen was pressed: "
+        raise SystemExit(f"calibrate: {best_dir}/packing.txt does not say how the specimen was pressed: "
                          "prepared by decks older than the density criterion; use another --run-dir")
     stress = float(words[words.index("compaction_stress_Pa") + 1])
     path = os.path.join(run_dir, "calibrated.liggghts")
@@ -499,7 +495,10 @@ def check_inputs(run_dir, args, exp):
     inputs = {"soil_sha256": soil_hash, "decks_sha256": decks.hexdigest()[:16], "radius_m": args.radius, "diameter_m": args.diameter,
               "specimen_height_m": args.specimen_height, "strain_end": args.strain_end,
               "dstrain": args.dstrain, "vplaten_m_s": args.vplaten, "objective": exp_key,
-              "exe": os.path.abspath(args.exe)}
+              "exe": os.path.abspath(args.exe),
+              # every candidate prepares its own specimen (earlier folders shared one, prepared
+              # with the soil fragment's parameters: their runs are not comparable)
+              "preparation": "per candidate"}
     path = os.path.join(run_dir, "inputs.json")
     if os.path.exists(path):
         old = json.load(open(path))

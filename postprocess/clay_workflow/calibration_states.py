@@ -1,9 +1,10 @@
 """Calibrates the paper's soil states and checks them on the shear box.
 
-For every state: postprocess/calibrate.py prepares a specimen of the bin's
-top-layer spheres pressed until it has the state's dry bulk density (the one
-preparation, input/common/compaction.liggghts), which measures the state's
-compaction stress, and fits clayCohesionK3 so that the specimen's
+For every state: postprocess/calibrate.py fits clayCohesionK3 on specimens of
+the bin's top-layer spheres, each prepared with its candidate's parameters and
+pressed until it has the state's dry bulk density (the one preparation,
+input/common/compaction.liggghts), which measures the state's compaction
+stress for those parameters, so that the specimen's
 unconfined-compression peak is the state's q_u = 2 c tan(45 deg + phi/2)
 (Table 2's c and phi); then, without refitting, postprocess/shear_box.py
 shears the calibrated set, pressed to that stress, at four normal stresses and
@@ -282,9 +283,11 @@ def main():
         try:
             if not os.path.exists(os.path.join(ucs_dir, "best.json")):
                 run(cal, os.path.join(folder, "calibrate.txt"))
-            pressed = packing_state(os.path.join(ucs_dir, "specimen", "packing.txt"))
+            # the best candidate's specimen, prepared with the fitted parameters
+            _, _, best_dir = best_run(ucs_dir)
+            pressed = packing_state(os.path.join(best_dir, "packing.txt"))
             if "compaction_stress_Pa" not in pressed:
-                raise StateFailed(f"{ucs_dir}/specimen/packing.txt does not say how the specimen was pressed "
+                raise StateFailed(f"{best_dir}/packing.txt does not say how the specimen was pressed "
                                   "(compaction_stress_Pa): prepared by decks older than the density criterion")
             soil = prepared_fragment(soil, os.path.join(folder, "soil-prepared.liggghts"),
                                      pressed["compaction_stress_Pa"])
@@ -301,7 +304,7 @@ def main():
                               "phi_target_deg": t["phi_target_deg"], "command": " ".join(cal).replace(os.path.abspath(a.out) + os.sep, "OUT/").replace(ROOT + os.sep, "")}
             continue
         best, ucs, best_dir = best_run(ucs_dir)
-        specimen = packing_state(os.path.join(ucs_dir, "specimen", "packing.txt"))
+        specimen = packing_state(os.path.join(best_dir, "packing.txt"))
         bin_packing = packing_state(bins[state]) if state in bins else None
         sh = json.load(open(os.path.join(shear_dir, "summary.json")))
         fit = sh["peak_fit"]

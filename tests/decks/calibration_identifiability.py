@@ -1,9 +1,11 @@
 #!/usr/bin/python3
 """Identifiability of the calibration, small and quick: a large
 radius and a short strain range. Makes a "measured" curve by running the
-virtual test with known parameters on a prepared specimen, starts
-postprocess/calibrate.py away from them on the same specimen, and requires
-it to recover them within TOLERANCE (relative).
+virtual test with known parameters (a specimen prepared with them and
+compressed, as every candidate is), starts postprocess/calibrate.py away from
+them, and requires it to recover them within TOLERANCE (relative); the
+calibrated fragment carries the compaction stress of the best candidate's own
+specimen.
 
 usage: calibration_identifiability.py path/to/liggghts-clay
 """
@@ -43,18 +45,13 @@ def main():
     exe = os.path.abspath(sys.argv[1])
     work = tempfile.mkdtemp(prefix="clay-identifiability-")
     run_dir = os.path.join(work, "calibration")
-    # 1. the "measured" curve: the truth, on the specimen the calibration will use
-    args = argparse.Namespace(run_dir=run_dir, exe=exe, soil=COMMON[5], radius=0.004,
+    # 1. the "measured" curve: the truth, prepared and compressed as a candidate is
+    args = argparse.Namespace(run_dir=os.path.join(work, "truth"), exe=exe, soil=COMMON[5], radius=0.004,
                               strain_end=0.015, dstrain=0.0005, vplaten=1 / 60, specimen_height=None)
     params = [calibrate.Param(f"{k}={v}") for k, v in RANGES.items()]
     runner = calibrate.Runner(args, params)
-    restart = runner.specimen()
-    truth_dir = os.path.join(work, "truth")
-    os.makedirs(truth_dir)
-    frag = os.path.join(truth_dir, "params.liggghts")
-    open(frag, "w").write(runner.params_fragment(TRUTH))
-    runner.liggghts(truth_dir, runner.common + ["-var", "prepare", "0", "-var", "specimen", restart,
-                                                "-var", "params", frag, "-var", "out", truth_dir])
+    truth_dir, variables = runner.prepare_candidate(TRUTH)
+    runner.liggghts(truth_dir, variables)
     strain, stress = read_curve(truth_dir)
     exp = os.path.join(work, "measured.csv")
     with open(exp, "w") as f:
@@ -76,9 +73,11 @@ def main():
         err = abs(best[k] / v - 1)
         print(f"{k}: true {v:g}, recovered {best[k]:.4g}, error {err:.1%} (tolerance {TOLERANCE:.0%})")
         ok = ok and err <= TOLERANCE
-    # the calibrated fragment: the soil's, the stress the specimen reached its density at, the fit
+    # the calibrated fragment: the soil's, the stress the best candidate's own specimen reached
+    # its density at, the fit
     cal, cal_props = read_fragment(os.path.join(run_dir, "calibrated.liggghts"))
-    words = open(os.path.join(run_dir, "specimen", "packing.txt")).read().split()
+    best_dir = os.path.join(run_dir, "runs", calibrate.candidate_key(best))
+    words = open(os.path.join(best_dir, "packing.txt")).read().split()
     stress = float(words[words.index("compaction_stress_Pa") + 1])
     same = abs(cal["clayCompactionStressUpper"] / stress - 1) < 1e-9 and \
         abs(cal_props["clayCohesionK3"][0][0] / best["clayCohesionK3"] - 1) < 1e-6

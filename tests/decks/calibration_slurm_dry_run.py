@@ -23,9 +23,14 @@ checks = [
     ("srun /nonexistent/liggghts-clay -in" in out, "each task runs liggghts-clay"),
     ("input/ucs/ucs.liggghts" in out, "on the UCS deck"),
     ("result.json" in out, "skipping finished candidates"),
-    (not os.path.exists(os.path.join(work, "cal", "specimen", "specimen.restart")), "nothing ran"),
 ]
 jobs = os.path.join(work, "cal", "runs", "slurm-jobs.txt")
+written = [f for _, _, fs in os.walk(os.path.join(work, "cal")) for f in fs]
+checks.append((not any(f in ("log.lammps", "ucs_raw.csv", "specimen.restart", "packing.txt") for f in written),
+               "nothing ran (no LIGGGHTS output in the run folder)"))
+lines = open(jobs).read().splitlines() if os.path.exists(jobs) else []
+checks.append((lines and all("-var prepare 1 -var compress 1" in l for l in lines),
+               "every candidate prepares its own specimen and compresses it"))
 checks.append((os.path.exists(jobs) and len(open(jobs).read().splitlines()) == 7, "7 candidate lines"))
 bad = [w for ok, w in checks if not ok]
 for ok, w in checks:
