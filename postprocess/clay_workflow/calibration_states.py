@@ -205,7 +205,8 @@ def standin_fragment(state, soil, reason):
 
 def publish_standins(summary, soils_dir, dest):
     """Writes dest/<state>.liggghts for every state of the published summary that is not
-    calibrated (calibrated: false) and has no calibrated fragment there; returns their names."""
+    calibrated (calibrated: false); returns their names. A calibrated fragment there for
+    such a state is an error (the summary and the fragments disagree), never overwritten."""
     written = []
     for state, r in sorted(summary.items()):
         path = os.path.join(dest, f"{state}.liggghts")
