@@ -279,7 +279,9 @@ def main():
                "--param", f"clayCohesionK3={lo * t['k3_start']:.4g}:{hi * t['k3_start']:.4g}:log",
                "--start", f"clayCohesionK3={t['k3_start']:.6g}", "--soil", soil,
                "--radius", str(a.radius), "--diameter", str(a.diameter), "--specimen-height", str(a.height),
-               "--run-dir", ucs_dir, "--jobs", str(a.jobs), "--batch", "3", "--rounds", str(a.rounds)]
+               "--run-dir", ucs_dir, "--jobs", str(a.jobs),
+               # a whole number of candidates per free core: every candidate prepares its specimen
+               "--batch", str(max(3, 2 * a.jobs)), "--rounds", str(a.rounds)]
         shear_dir = os.path.join(folder, "shear")
         try:
             if not os.path.exists(os.path.join(ucs_dir, "best.json")):
