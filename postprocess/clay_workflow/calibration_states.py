@@ -298,8 +298,17 @@ def main():
                      "--params", os.path.join(ucs_dir, "best.liggghts"),
                      "--radius", str(a.radius), "--shear-end", f"{a.shear_end:g}", "--out", shear_dir,
                      "--jobs", str(a.jobs)]
+            # the shear box checks the UCS fit it was run on: a refit (more rounds) makes it stale
+            fit_of_shear = os.path.join(shear_dir, "ucs_fit.json")
             if not os.path.exists(os.path.join(shear_dir, "summary.json")):
                 run(shear, os.path.join(folder, "shear.txt"))
+                json.dump(best_run(ucs_dir)[0]["params"], open(fit_of_shear, "w"))
+            elif not os.path.exists(fit_of_shear):
+                print(f"[{state}] note: {shear_dir} does not record the UCS fit it sheared (run before "
+                      "calibrate_states recorded it): taken as the current fit's", flush=True)
+            elif json.load(open(fit_of_shear)) != best_run(ucs_dir)[0]["params"]:
+                raise StateFailed(f"{shear_dir} sheared another UCS fit ({json.load(open(fit_of_shear))}) than "
+                                  f"the current one: delete it to shear the current fit")
         except StateFailed as e:
             print(f"[{state}] not calibrated: {e}", flush=True)
             results[state] = {"calibrated": False, "error": str(e), "q_u_target_kPa": t["q_u_target_kPa"],
