@@ -79,6 +79,13 @@ class StateFailed(Exception):
     """A step of one state's calibration failed: the others go on, the summary says so."""
 
 
+def recorded_command(cmd, out):
+    """The command as the summary and the fragment record it: the output folder as OUT, the
+    repository's files relative to it (also when it ran from a copy of the repository)."""
+    text = " ".join(cmd).replace(os.path.abspath(out) + os.sep, "OUT/").replace(ROOT + os.sep, "")
+    return re.sub(r"\S*/(input/soils/\S+)", r"\1", text)
+
+
 def run(cmd, log):
     print("  $ " + " ".join(cmd), flush=True)
     with open(log, "a") as f:
@@ -285,7 +292,11 @@ def main():
         shear_dir = os.path.join(folder, "shear")
         try:
             if not os.path.exists(os.path.join(ucs_dir, "best.json")):
+                # the command as it ran (a later call may build another one: the record says what ran)
+                open(os.path.join(folder, "command.txt"), "w").write(" ".join(cal) + "\n")
                 run(cal, os.path.join(folder, "calibrate.txt"))
+            if os.path.exists(os.path.join(folder, "command.txt")):
+                cal = open(os.path.join(folder, "command.txt")).read().split()
             # the best candidate's specimen, prepared with the fitted parameters
             _, _, best_dir = best_run(ucs_dir)
             pressed = packing_state(os.path.join(best_dir, "packing.txt"))
@@ -313,7 +324,7 @@ def main():
             print(f"[{state}] not calibrated: {e}", flush=True)
             results[state] = {"calibrated": False, "error": str(e), "q_u_target_kPa": t["q_u_target_kPa"],
                               "E_target_MPa": t["E_target_MPa"], "c_target_kPa": t["c_target_kPa"],
-                              "phi_target_deg": t["phi_target_deg"], "command": " ".join(cal).replace(os.path.abspath(a.out) + os.sep, "OUT/").replace(ROOT + os.sep, "")}
+                              "phi_target_deg": t["phi_target_deg"], "command": recorded_command(cal, a.out)}
             continue
         best, ucs, best_dir = best_run(ucs_dir)
         specimen = packing_state(os.path.join(best_dir, "packing.txt"))
@@ -352,7 +363,7 @@ def main():
                        "phi_within_3deg": failed and abs(r["shear_phi_deg"] - r["phi_target_deg"]) <= 3.0}
         results[state] = r
         # paths relative to the repository, the output folder as OUT (it is the user's)
-        r["command"] = " ".join(cal).replace(os.path.abspath(a.out) + os.sep, "OUT/").replace(ROOT + os.sep, "")
+        r["command"] = recorded_command(cal, a.out)
         print(f"[{state}] peak {r['ucs_peak_kPa']:.1f} kPa (q_u {r['q_u_target_kPa']:.1f}), E50 {r['e50_MPa']:.2f} MPa "
               f"(E {r['E_target_MPa']:.1f}), shear c {r['shear_c_kPa']:.1f} kPa (c {r['c_target_kPa']:g}), "
               f"phi {r['shear_phi_deg']:.2f} deg (phi {r['phi_target_deg']:g}); checks {r['checks']}", flush=True)
