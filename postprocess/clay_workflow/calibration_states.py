@@ -298,8 +298,8 @@ def main():
             if os.path.exists(os.path.join(folder, "command.txt")):
                 cal = open(os.path.join(folder, "command.txt")).read().split()
             # the best candidate's specimen, prepared with the fitted parameters
-            _, _, best_dir = best_run(ucs_dir)
-            pressed = packing_state(os.path.join(best_dir, "packing.txt"))
+            best, ucs, best_dir = best_run(ucs_dir)
+            specimen = pressed = packing_state(os.path.join(best_dir, "packing.txt"))
             if "compaction_stress_Pa" not in pressed:
                 raise StateFailed(f"{best_dir}/packing.txt does not say how the specimen was pressed "
                                   "(compaction_stress_Pa): prepared by decks older than the density criterion")
@@ -313,21 +313,16 @@ def main():
             fit_of_shear = os.path.join(shear_dir, "ucs_fit.json")
             if not os.path.exists(os.path.join(shear_dir, "summary.json")):
                 run(shear, os.path.join(folder, "shear.txt"))
-                json.dump(best_run(ucs_dir)[0]["params"], open(fit_of_shear, "w"))
-            elif not os.path.exists(fit_of_shear):
-                print(f"[{state}] note: {shear_dir} does not record the UCS fit it sheared (run before "
-                      "calibrate_states recorded it): taken as the current fit's", flush=True)
-            elif json.load(open(fit_of_shear)) != best_run(ucs_dir)[0]["params"]:
-                raise StateFailed(f"{shear_dir} sheared another UCS fit ({json.load(open(fit_of_shear))}) than "
-                                  f"the current one: delete it to shear the current fit")
+                json.dump(best["params"], open(fit_of_shear, "w"))
+            elif not os.path.exists(fit_of_shear) or json.load(open(fit_of_shear)) != best["params"]:
+                raise StateFailed(f"{shear_dir} does not say it sheared the current UCS fit {best['params']} "
+                                  f"(its {os.path.basename(fit_of_shear)}): delete it to shear the current fit")
         except StateFailed as e:
             print(f"[{state}] not calibrated: {e}", flush=True)
             results[state] = {"calibrated": False, "error": str(e), "q_u_target_kPa": t["q_u_target_kPa"],
                               "E_target_MPa": t["E_target_MPa"], "c_target_kPa": t["c_target_kPa"],
                               "phi_target_deg": t["phi_target_deg"], "command": recorded_command(cal, a.out)}
             continue
-        best, ucs, best_dir = best_run(ucs_dir)
-        specimen = packing_state(os.path.join(best_dir, "packing.txt"))
         bin_packing = packing_state(bins[state]) if state in bins else None
         sh = json.load(open(os.path.join(shear_dir, "summary.json")))
         fit = sh["peak_fit"]

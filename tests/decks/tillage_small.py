@@ -133,9 +133,12 @@ def main():
     check(0.97 <= info["binCompactionUpper"] / sigma < 1.01,
           f"the bin was compacted at {info['binCompactionUpper'] / 1e3:.1f} kPa, "
           f"0.97-1 of the fragment's compaction stress {sigma / 1e3:.1f} kPa")
-    check(0.8 < info["binPressedDensityUpper"] / gamma < 1.3,
-          f"its dry density under the platen then, {info['binPressedDensityUpper']:.1f} kg/m^3, is recorded "
-          f"(the state's: {gamma:.0f} kg/m^3)")
+    # the stress carries the specimen's density to the bin: pressed to it with the fitted
+    # parameters the bin is within 10 % of its state (1382.7 against 1400 kg/m^3 here; a
+    # specimen prepared with other parameters than the bin's put a scale-0.5 bin at +11 %)
+    check(abs(info["binPressedDensityUpper"] / gamma - 1) < 0.10,
+          f"its dry density under the platen then, {info['binPressedDensityUpper']:.1f} kg/m^3, is within "
+          f"10 % of the state's {gamma:.0f} kg/m^3")
     check(info.get("binDemoulded") == 1 and info.get("binTrimmed", 0) > 0,
           f"the bin was demoulded and {info.get('binTrimmed', 0):g} spheres beyond its footprint cut away")
     pack = open(os.path.join(bin_dir, "packing.txt")).read().split()
