@@ -237,6 +237,9 @@ def main():
     ap.add_argument("--diameter", type=float, default=0.1, help="UCS specimen diameter, m")
     ap.add_argument("--height", type=float, default=0.2, help="UCS specimen height, m")
     ap.add_argument("--k3-range", default="0.3:3", help="search range of clayCohesionK3 as factors of the start")
+    ap.add_argument("--k3-start", default="",
+                    help="STATE=K3[,STATE=K3]: start the search there, not at the fragment's k3 (to narrow a "
+                         "search around an earlier fit with a small --k3-range; the command is recorded)")
     ap.add_argument("--rounds", type=int, default=5)
     ap.add_argument("--strain-end", type=float, default=ASTM_STRAIN,
                     help="UCS: axial strain at the end of each test (default 0.15, ASTM D2166's strength "
@@ -268,6 +271,17 @@ def main():
             ap.error(f"--states: unknown state {s} (known: {', '.join(STATES)})")
     lo, hi = (float(x) for x in a.k3_range.split(":"))
     bins = dict(x.split("=", 1) for x in a.bin_packing.split(",")) if a.bin_packing else {}
+    k3_starts = {}
+    for item in (x for x in a.k3_start.split(",") if x):
+        state, _, value = item.partition("=")
+        if state not in STATES:
+            ap.error(f"--k3-start: unknown state {state} (known: {', '.join(STATES)})")
+        try:
+            k3_starts[state] = float(value)
+        except ValueError:
+            k3_starts[state] = float("nan")
+        if not k3_starts[state] > 0:
+            ap.error(f"--k3-start: clayCohesionK3 of {state} must be a number > 0 (got {value!r})")
     os.makedirs(a.out, exist_ok=True)
     results = {}
     for state in states:
@@ -279,12 +293,13 @@ def main():
             (["--stiffness-factor", f"{a.stiffness_factor:g}"] if a.stiffness_factor != 1.0 else [])
         if extra:
             soil = variant_fragment(soil, os.path.join(folder, "soil-variant.liggghts"), a.clay_soil, extra)
-        print(f"[{state}] q_u {t['q_u_target_kPa']:.1f} kPa, k3 from {t['k3_start']:.4g}", flush=True)
+        k3_0 = k3_starts.get(state, t["k3_start"])
+        print(f"[{state}] q_u {t['q_u_target_kPa']:.1f} kPa, k3 from {k3_0:.4g}", flush=True)
         ucs_dir = os.path.join(folder, "ucs")
         cal = [PY, "postprocess/calibrate.py", "--target-peak-kpa", f"{t['q_u_target_kPa']:.6g}",
                "--e50-weight", "0", "--strain-target", f"{a.strain_end:g}",
-               "--param", f"clayCohesionK3={lo * t['k3_start']:.4g}:{hi * t['k3_start']:.4g}:log",
-               "--start", f"clayCohesionK3={t['k3_start']:.6g}", "--soil", soil,
+               "--param", f"clayCohesionK3={lo * k3_0:.4g}:{hi * k3_0:.4g}:log",
+               "--start", f"clayCohesionK3={k3_0:.6g}", "--soil", soil,
                "--radius", str(a.radius), "--diameter", str(a.diameter), "--specimen-height", str(a.height),
                "--run-dir", ucs_dir, "--jobs", str(a.jobs),
                # a whole number of candidates per free core: every candidate prepares its specimen

@@ -17,9 +17,16 @@ def mpirun_command(exe, ranks, args):
 def error_line(text):
     """The last 'ERROR' line of a LIGGGHTS log or output, or its last line when it has none.
     (Debian's LIGGGHTS 3.8 follows every error with a second line from its special-message
-    generator that holds garbage bytes: the last line is not the error.)"""
+    generator that holds garbage bytes: the last line is not the error.) A deck stops on bad
+    input by printing its own 'ERROR: ...' and then giving an unknown command (LIGGGHTS'
+    input language has no error command): the deck's message is the error then, not
+    LIGGGHTS' 'Unknown command' after it."""
     lines = [line.strip() for line in text.strip().splitlines()]
-    errors = [line for line in lines if "ERROR" in line]
+    # an echoed deck line (print '...ERROR...') is the command, not the message
+    errors = [line for line in lines if "ERROR" in line and not line.startswith(("print ", "if "))]
+    if len(errors) >= 2 and errors[-1].startswith("ERROR: Unknown command") \
+            and not errors[-2].startswith("ERROR: Unknown command"):
+        return errors[-2]
     return errors[-1] if errors else (lines[-1] if lines else "")
 
 

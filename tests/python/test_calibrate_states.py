@@ -3,7 +3,8 @@
 the targets read from a soil fragment, the
 hardpan-upper fragment agreeing with the hardpan profile's upper layer, the
 calibrated fragment's header and fitted lines, the stand-in of a state that
-could not be calibrated, and the refusal of an unknown state."""
+could not be calibrated, and the refusal of an unknown state and of a bad
+--k3-start."""
 import math
 import os
 import subprocess
@@ -106,4 +107,11 @@ check(refused, "a calibrated fragment is not overwritten by a stand-in")
 p = subprocess.run([sys.executable, os.path.join(ROOT, "postprocess", "calibrate_states.py"), "--out", work,
                     "--states", "loam"], capture_output=True, text=True)
 check(p.returncode != 0 and "unknown state loam" in p.stderr, "an unknown state is refused before anything runs")
+for bad, says in (("hard-dry=-0.001", "clayCohesionK3 of hard-dry must be a number > 0"),
+                  ("hard-dry=abc", "clayCohesionK3 of hard-dry must be a number > 0"),
+                  ("loam=0.001", "--k3-start: unknown state loam")):
+    p = subprocess.run([sys.executable, os.path.join(ROOT, "postprocess", "calibrate_states.py"), "--out", work,
+                        "--states", "hard-dry", "--k3-start", bad], capture_output=True, text=True)
+    check(p.returncode != 0 and says in p.stderr and not os.path.exists(os.path.join(work, "hard-dry")),
+          f"--k3-start {bad} is refused before anything runs ({says})")
 finish()

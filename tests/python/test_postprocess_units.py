@@ -157,6 +157,16 @@ class ErrorLine(unittest.TestCase):
         self.assertEqual(error_line("calibrate: no fit\n"), "calibrate: no fit")
         self.assertEqual(error_line(""), "")
 
+    def test_a_decks_own_error_before_the_unknown_command_that_stops_it(self):
+        from clay_workflow.liggghts import error_line
+        log = ("if \"${pressGain} <= 0\" then \"print 'ERROR: press: pressGain = ${pressGain}'\"\n"
+               "ERROR: press: pressGain = 0.3 (the servo gain, -) must be in (0, 0.05]\n"
+               "ERROR: Unknown command: press_gain_out_of_range (input.cpp:252)\n \t\ufffd (input.cpp:252)\n")
+        self.assertEqual(error_line(log), "ERROR: press: pressGain = 0.3 (the servo gain, -) must be in (0, 0.05]")
+        # a real unknown command (a typo in a deck) stays the error
+        self.assertEqual(error_line("Setting up\nERROR: Unknown command: tiemstep 1e-5 (input.cpp:252)\n"),
+                         "ERROR: Unknown command: tiemstep 1e-5 (input.cpp:252)")
+
 
 class SegmentMerge(unittest.TestCase):
     def test_rows_in_step_order_and_the_boundary_row_once(self):
