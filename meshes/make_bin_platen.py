@@ -8,6 +8,7 @@ particles under it (input/soilbin/compact.liggghts writes one per bin).
 usage: make_bin_platen.py OUT.stl X0 X1 Y0 Y1 [CELL]   (m; CELL default 0.025)
 """
 import math
+import os
 import sys
 
 from stl import write_stl
@@ -36,6 +37,9 @@ def main():
     cell = float(sys.argv[6]) if len(sys.argv) == 7 else 0.025
     if not (x1 > x0 and y1 > y0 and cell > 0):
         sys.exit(f"make_bin_platen.py: need X1 > X0, Y1 > Y0 and CELL > 0 (got {sys.argv[2:]})")
+    # the first file a soil bin deck writes to ${out}: a new output folder is made here
+    # (LIGGGHTS' shell mkdir has no -p)
+    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
     write_stl(out, "bin_platen", plate_down(x0, x1, y0, y1, cell))
 
 
