@@ -47,6 +47,16 @@ SAME_AS = {"hardpan-lower": "hard-dry"}
 # ASTM D2166: the unconfined compressive strength is the peak stress, or the stress at 15 %
 # axial strain where the specimen has not failed by then
 ASTM_STRAIN = 0.15
+
+
+def ucs_strength_measured(ucs):
+    """Whether a UCS summary (ucs.summarize) measures the strength as ASTM D2166 defines it:
+    the specimen failed, or the test reached 15 % axial strain. The strain is counted from the
+    platen's first touch and recorded every few hundredths of a per cent, so a test run to 15 %
+    has its last record up to one record interval short of it (14.99 %): that one counts."""
+    return bool(ucs["failed"]) or ucs["strain_end"] >= ASTM_STRAIN - ucs["strain_step"]
+
+
 # the calibrated states of the hardpan profile's upper and lower layer (input/soils/hardpan.liggghts)
 PROFILE_LAYERS = ("hardpan-upper", "hard-dry")
 
@@ -364,7 +374,7 @@ def main():
         # to 15 % axial strain; a curve still rising at the end of a shorter test gives only a
         # lower bound of it
         r["ucs_failed"] = ucs["failed"]
-        measured = ucs["failed"] or ucs["strain_end"] >= ASTM_STRAIN
+        measured = ucs_strength_measured(ucs)
         r["checks"] = {"ucs_strength_measured": measured,
                        "peak_within_10pct": measured and abs(r["ucs_peak_kPa"] / r["q_u_target_kPa"] - 1) <= 0.10,
                        "e50_within_25pct": abs(r["e50_MPa"] / r["E_target_MPa"] - 1) <= 0.25,

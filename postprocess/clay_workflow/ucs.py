@@ -45,10 +45,13 @@ def read_log(folder):
 def summarize(strain, stress, tail=0.1):
     """Peak stress (kPa), strain at peak, secant modulus at half the peak (MPa), and whether
     the specimen failed: its peak lies before the last `tail` of the test's strain; a curve
-    still rising at its end has not failed, and its "peak" is a lower bound of the strength."""
+    still rising at its end has not failed, and its "peak" is a lower bound of the strength.
+    strain_step: the strain between the last two records (how close to its nominal end a
+    test's last record can fall)."""
     if not stress:
         return {"peak_stress_kPa": float("nan"), "strain_at_peak": float("nan"),
-                "secant_modulus_MPa": float("nan"), "failed": False, "strain_end": float("nan")}
+                "secant_modulus_MPa": float("nan"), "failed": False, "strain_end": float("nan"),
+                "strain_step": float("nan")}
     i = max(range(len(stress)), key=lambda k: stress[k])
     peak = stress[i]
     half = peak / 2
@@ -59,4 +62,5 @@ def summarize(strain, stress, tail=0.1):
             e50 = half / e / 1000.0 if e > 0 else float("nan")
             break
     return {"peak_stress_kPa": peak, "strain_at_peak": strain[i], "secant_modulus_MPa": e50,
-            "failed": strain[i] < (1 - tail) * strain[-1], "strain_end": strain[-1]}
+            "failed": strain[i] < (1 - tail) * strain[-1], "strain_end": strain[-1],
+            "strain_step": strain[-1] - strain[-2] if len(strain) > 1 else float("nan")}

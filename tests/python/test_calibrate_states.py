@@ -13,7 +13,7 @@ import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 from clay_workflow.calibration_states import (calibrated_fragment, prepared_fragment, profile_fragment,
-                                              publish_standins, state_targets)
+                                              publish_standins, state_targets, ucs_strength_measured)
 from clay_workflow.interface import CALIBRATED_VARIABLES
 from clay_workflow.deck_io import calibration_status, fix_prefix, property_line, read_fragment
 from clay_checks import check, finish
@@ -104,6 +104,13 @@ try:
 except SystemExit as e:
     refused = "is a calibrated fragment" in str(e)
 check(refused, "a calibrated fragment is not overwritten by a stand-in")
+# ASTM D2166's strength: a failed specimen, or one tested to 15 % (its last record may fall
+# one record interval short of it); a shorter test of a specimen that did not fail gives none
+check(ucs_strength_measured({"failed": False, "strain_end": 0.14994, "strain_step": 0.0005})
+      and ucs_strength_measured({"failed": True, "strain_end": 0.04, "strain_step": 0.0005})
+      and not ucs_strength_measured({"failed": False, "strain_end": 0.1490, "strain_step": 0.0005})
+      and not ucs_strength_measured({"failed": False, "strain_end": 0.08, "strain_step": 0.0005}),
+      "the UCS strength is measured by a failed specimen or a test to 15 % within its last record")
 p = subprocess.run([sys.executable, os.path.join(ROOT, "postprocess", "calibrate_states.py"), "--out", work,
                     "--states", "loam"], capture_output=True, text=True)
 check(p.returncode != 0 and "unknown state loam" in p.stderr, "an unknown state is refused before anything runs")

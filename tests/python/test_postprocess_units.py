@@ -108,6 +108,7 @@ class UcsSummary(unittest.TestCase):
         rising = ucs.summarize(strain, [1e4 * e for e in strain])
         self.assertFalse(rising["failed"])  # its "peak" is the last point: a lower bound
         self.assertAlmostEqual(rising["strain_end"], 0.04, places=12)
+        self.assertAlmostEqual(rising["strain_step"], 0.001, places=12)
         late = ucs.summarize(strain, [1e4 * e if e <= 0.037 else 370.0 - 1e3 * (e - 0.037) for e in strain])
         self.assertFalse(late["failed"])  # a peak in the last tenth of the test is not one
 
