@@ -290,7 +290,7 @@ def main():
             k3_starts[state] = float(value)
         except ValueError:
             k3_starts[state] = float("nan")
-        if not k3_starts[state] > 0:
+        if not 0 < k3_starts[state] < float("inf"):
             ap.error(f"--k3-start: clayCohesionK3 of {state} must be a number > 0 (got {value!r})")
     os.makedirs(a.out, exist_ok=True)
     results = {}
