@@ -163,10 +163,27 @@ def merge_parts(folder):
             f.write(rows[s] + "\n")
 
 
+def check_case_bin(folder, bfolder):
+    """A case folder holds the pull through one bin: a later call that asks for another bin
+    (another --seed, --scale or --compaction, which name the bins, not the cases) must not
+    skip to the earlier result or resume it in the other bin, under the new bin's label.
+    bin.txt is the bin the pull started from (pull.liggghts writes it); its folder name says
+    which bin it is, wherever OUT has since been moved."""
+    record = os.path.join(folder, "bin.txt")
+    if not os.path.exists(record):
+        return
+    pulled_in = open(record).read().strip()
+    if os.path.basename(os.path.normpath(pulled_in)) != os.path.basename(os.path.normpath(bfolder)):
+        raise SystemExit(f"tillage_runner: {folder} is the pull through the bin {pulled_in}; this run asks "
+                         f"for the bin {bfolder} (another --seed, --scale or --compaction): give it "
+                         "another --out")
+
+
 def run_case(args, tool, soil, seed):
     name = case_name(args, tool, soil, seed)
     folder = os.path.join(args.out, "cases", name)
     os.makedirs(folder, exist_ok=True)
+    check_case_bin(folder, bin_dir(args.out, soil, args.scale, args.compaction, seed))
     if os.path.exists(os.path.join(folder, "done")):
         print(f"[case] {name}: finished earlier, skipped", flush=True)
     else:

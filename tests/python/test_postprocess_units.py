@@ -185,6 +185,18 @@ class SegmentMerge(unittest.TestCase):
         self.assertEqual([int(x.split(",")[0]) for x in lines[1:]], [0, 100, 200, 300])
 
 
+class CaseBin(unittest.TestCase):
+    def test_a_case_pulled_in_one_bin_is_not_taken_for_another(self):
+        with tempfile.TemporaryDirectory() as d:
+            runner.check_case_bin(d, "/x/bins/hard-dry-s0.5-seed1")  # a new case: nothing to check
+            open(os.path.join(d, "bin.txt"), "w").write("/old/place/bins/hard-dry-s0.5\n")
+            runner.check_case_bin(d, "/new/place/bins/hard-dry-s0.5/")  # OUT moved: the same bin
+            with self.assertRaises(SystemExit) as e:
+                runner.check_case_bin(d, "/new/place/bins/hard-dry-s0.5-seed1")
+            self.assertIn("hard-dry-s0.5-seed1", str(e.exception))
+            self.assertIn("another --out", str(e.exception))
+
+
 def write_dump(path, points, radius):
     """A legacy-VTK particle dump as LIGGGHTS' custom/vtk writes it (points, id, radius)."""
     n = len(points)
