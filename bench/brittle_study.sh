@@ -39,17 +39,18 @@ import glob, json, os, sys
 out, f = sys.argv[1], sys.argv[2]
 rows = []
 for variant in ("ductile", "brittle"):
-    for path in sorted(glob.glob(f"{out}/{variant}/cases/*/summary.json")):
+    for path in sorted(glob.glob(f"{out}/{variant}-seed*/cases/*/summary.json")):
         s = json.load(open(path))
-        rows.append((variant, os.path.basename(os.path.dirname(path)), s["draft_mean_N"], s["draft_std_N"],
-                     s["draft_cv"], s["particles"]))
+        rows.append((variant, s["seed"], s["draft_mean_N"], s["draft_std_N"], s["draft_cv"], s["particles"],
+                     s["wall_s"]))
 with open(f"{out}/brittle.csv", "w") as c:
-    c.write("variant,case,draft_mean_N,draft_std_N,draft_cv,particles\n")
+    c.write("bonds,bin_seed,draft_mean_N,draft_std_N,draft_cv,particles,pull_wall_s\n")
     for r in rows:
         c.write(",".join(str(x) for x in r) + "\n")
 lines = [f"Chisel, calibrated hard-dry bin at scale 0.5, 150 mm of travel, density scaling F = {f}.", "",
-         "| bonds | case | particles | draft mean N | sd N | CV |", "|---|---|---|---|---|---|"]
-lines += [f"| {v} | {c} | {n} | {m:.0f} | {sd:.0f} | {cv:.3f} |" for v, c, m, sd, cv, n in rows]
+         "| bonds | bin seed | particles | draft mean N | sd N | CV | pull wall s (1 rank) |",
+         "|---|---|---|---|---|---|---|"]
+lines += [f"| {v} | {seed} | {n} | {m:.0f} | {sd:.0f} | {cv:.3f} | {w:.0f} |" for v, seed, m, sd, cv, n, w in rows]
 open(f"{out}/brittle.md", "w").write("\n".join(lines) + "\n")
 print("\n".join(lines))
 PY
