@@ -90,6 +90,14 @@ set_tests_properties(decks.column_1_and_2_ranks decks.shear_box_1_and_2_ranks
                      tillage.small_bin_pulls_and_resume decks.ucs_prepare_and_compress_in_one_run
                      PROPERTIES LABELS "decks;slow")
 
+# the long runs start first (ctest -j schedules by COST; a fresh build has no
+# timings of its own): started last, the 9-minute identifiability test alone set
+# the suite's wall time (seconds measured on 2 cores, 2026-12-16)
+set_tests_properties(calibration.identifiability PROPERTIES COST 560)
+set_tests_properties(tillage.small_bin_pulls_and_resume PROPERTIES COST 250)
+set_tests_properties(decks.shear_box_1_and_2_ranks PROPERTIES COST 215)
+set_tests_properties(decks.column_1_and_2_ranks PROPERTIES COST 130)
+
 # the Python tests import the workflow package (postprocess/clay_workflow), the shared checks
 # (tests/support) and the mesh tools (meshes/) from PYTHONPATH, never by editing sys.path
 get_property(clay_script_tests DIRECTORY PROPERTY TESTS)
