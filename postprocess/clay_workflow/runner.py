@@ -167,8 +167,8 @@ def check_case_bin(folder, bfolder):
     """A case folder holds the pull through one bin: a later call that asks for another bin
     (another --seed, --scale or --compaction, which name the bins, not the cases) must not
     skip to the earlier result or resume it in the other bin, under the new bin's label.
-    bin.txt is the bin the pull started from (pull.liggghts writes it); its folder name says
-    which bin it is, wherever OUT has since been moved."""
+    bin.txt is the bin the pull started from (pull.liggghts writes it); the bin's folder name
+    (bin_dir: soil, scale, compaction, seed) says which bin it is, so only that is compared."""
     record = os.path.join(folder, "bin.txt")
     if not os.path.exists(record):
         return

@@ -190,7 +190,7 @@ class CaseBin(unittest.TestCase):
         with tempfile.TemporaryDirectory() as d:
             runner.check_case_bin(d, "/x/bins/hard-dry-s0.5-seed1")  # a new case: nothing to check
             open(os.path.join(d, "bin.txt"), "w").write("/old/place/bins/hard-dry-s0.5\n")
-            runner.check_case_bin(d, "/new/place/bins/hard-dry-s0.5/")  # OUT moved: the same bin
+            runner.check_case_bin(d, "/new/place/bins/hard-dry-s0.5/")  # the same bin, written another way
             with self.assertRaises(SystemExit) as e:
                 runner.check_case_bin(d, "/new/place/bins/hard-dry-s0.5-seed1")
             self.assertIn("hard-dry-s0.5-seed1", str(e.exception))
