@@ -21,10 +21,14 @@ mkdir -p "$out/soils-ductile" "$out/soils-brittle"
 cp "$published" "$out/soils-ductile/hard-dry.liggghts"
 # the published fragment with the switch set for every type pair (soil-soil and
 # soil-tool), the way the calibration overrides a parameter: unfix, fix again
+# (the fragment's type count, soils and tool, from its own clayBrittleBond line)
+ntypes=$(sed -n 's/.*property\/global clayBrittleBond peratomtypepair \([0-9][0-9]*\).*/\1/p' "$published")
+[ -n "$ntypes" ] || { echo "brittle_study: no clayBrittleBond line in $published" >&2; exit 1; }
 { cat "$published"
   echo "# bench/brittle_study.sh: brittle bonds for every pair"
   echo "unfix \${clayFixPrefix}clayBrittleBond"
-  echo "fix brittle_clayBrittleBond all property/global clayBrittleBond peratomtypepair 3 1 1 1 1 1 1 1 1 1"
+  echo "fix brittle_clayBrittleBond all property/global clayBrittleBond peratomtypepair $ntypes" \
+    "$(yes 1 | head -n $((ntypes * ntypes)) | tr '\n' ' ')"
 } >"$out/soils-brittle/hard-dry.liggghts"
 job() {  # VARIANT SEED
   /usr/bin/python3 "$here/postprocess/tillage_runner.py" --scale 0.5 --travel 0.3 --cases chisel:hard-dry \

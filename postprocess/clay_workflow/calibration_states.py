@@ -47,6 +47,8 @@ SAME_AS = {"hardpan-lower": "hard-dry"}
 # ASTM D2166: the unconfined compressive strength is the peak stress, or the stress at 15 %
 # axial strain where the specimen has not failed by then
 ASTM_STRAIN = 0.15
+# the calibrated states of the hardpan profile's upper and lower layer (input/soils/hardpan.liggghts)
+PROFILE_LAYERS = ("hardpan-upper", "hard-dry")
 
 
 def ucs_strength_measured(ucs):
@@ -55,10 +57,6 @@ def ucs_strength_measured(ucs):
     platen's first touch and recorded every few hundredths of a per cent, so a test run to 15 %
     has its last record up to one record interval short of it (14.99 %): that one counts."""
     return bool(ucs["failed"]) or ucs["strain_end"] >= ASTM_STRAIN - ucs["strain_step"]
-
-
-# the calibrated states of the hardpan profile's upper and lower layer (input/soils/hardpan.liggghts)
-PROFILE_LAYERS = ("hardpan-upper", "hard-dry")
 
 
 def state_targets(fragment):
@@ -291,7 +289,7 @@ def main():
         except ValueError:
             k3_starts[state] = float("nan")
         if not 0 < k3_starts[state] < float("inf"):
-            ap.error(f"--k3-start: clayCohesionK3 of {state} must be a number > 0 (got {value!r})")
+            ap.error(f"--k3-start: clayCohesionK3 of {state} must be a finite number > 0 (got {value!r})")
     os.makedirs(a.out, exist_ok=True)
     results = {}
     for state in states:

@@ -114,9 +114,9 @@ check(ucs_strength_measured({"failed": False, "strain_end": 0.14994, "strain_ste
 p = subprocess.run([sys.executable, os.path.join(ROOT, "postprocess", "calibrate_states.py"), "--out", work,
                     "--states", "loam"], capture_output=True, text=True)
 check(p.returncode != 0 and "unknown state loam" in p.stderr, "an unknown state is refused before anything runs")
-for bad, says in (("hard-dry=-0.001", "clayCohesionK3 of hard-dry must be a number > 0"),
-                  ("hard-dry=abc", "clayCohesionK3 of hard-dry must be a number > 0"),
-                  ("hard-dry=inf", "clayCohesionK3 of hard-dry must be a number > 0"),
+for bad, says in (("hard-dry=-0.001", "clayCohesionK3 of hard-dry must be a finite number > 0"),
+                  ("hard-dry=abc", "clayCohesionK3 of hard-dry must be a finite number > 0"),
+                  ("hard-dry=inf", "clayCohesionK3 of hard-dry must be a finite number > 0"),
                   ("loam=0.001", "--k3-start: unknown state loam")):
     p = subprocess.run([sys.executable, os.path.join(ROOT, "postprocess", "calibrate_states.py"), "--out", work,
                         "--states", "hard-dry", "--k3-start", bad], capture_output=True, text=True)
