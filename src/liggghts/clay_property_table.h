@@ -14,6 +14,7 @@
 #include "lammps.h"
 #include "modify.h"
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -52,11 +53,15 @@ public:
         coefficients_[i * (ntypes + 1) + j] = pairCoefficients(params[i][j]);
       }
     if (!defaultsUsed_.empty() && lmp->comm->me == 0) {
-      // defaults are never silent: say which ones are in effect
+      // Defaults are never silent: say which ones are in effect. Every `run`
+      // and every wall model reads the table again; the same message once per
+      // process is enough (a deck that changes the set gets the new one).
       const std::string msg = std::string(caller) +
                               ": parameters not set, defaults used: " + defaultsUsed_ +
                               " (docs/contact-model.md)";
-      lmp->error->message(FLERR, msg.c_str());
+      static std::set<std::string> said;
+      if (said.insert(msg).second)
+        lmp->error->message(FLERR, msg.c_str());
     }
   }
 

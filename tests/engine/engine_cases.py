@@ -358,12 +358,16 @@ def case_defaults_only(args, tmp):
     for f in os.listdir(DECKS):
         shutil.copy(os.path.join(DECKS, f), tmp)
     open(os.path.join(tmp, "six.liggghts"), "w").write(mats + "\n")
+    # two more runs: each reads the parameters again, the message stays one
     open(os.path.join(tmp, "deck.liggghts"), "w").write(
-        base.replace("include materials.liggghts", "include six.liggghts"))
+        base.replace("include materials.liggghts", "include six.liggghts") + "\nrun 10\nrun 10\n")
     p = subprocess.run([args.exe, "-in", "deck.liggghts", "-echo", "none", "-log", "none",
                         "-var", "c", "1e4", "-var", "epsE", "0.01"],
                        cwd=tmp, capture_output=True, text=True, errors="replace", env=ENV, timeout=120)
     check(p.returncode == 0 and "RESULT" in p.stdout, "a deck with only the six required parameters runs")
+    said = p.stdout.count("parameters not set, defaults used:")
+    check(said == 1 and "clayStiffnessAlpha" in p.stdout,
+          f"the defaults in effect are said once, with their names (said {said} times)")
 
 
 def case_unequal_spheres(args, tmp):
