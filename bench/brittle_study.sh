@@ -20,16 +20,16 @@ published=$here/input/soils/calibrated/hard-dry.liggghts
 mkdir -p "$out/soils-ductile" "$out/soils-brittle"
 cp "$published" "$out/soils-ductile/hard-dry.liggghts"
 # the published fragment with the switch set for every type pair (soil-soil and
-# soil-tool), the way the calibration overrides a parameter: unfix, fix again
-# (the fragment's type count, soils and tool, from its own clayBrittleBond line)
-ntypes=$(sed -n 's/.*property\/global clayBrittleBond peratomtypepair \([0-9][0-9]*\).*/\1/p' "$published")
-[ -n "$ntypes" ] || { echo "brittle_study: no clayBrittleBond line in $published" >&2; exit 1; }
-{ cat "$published"
-  echo "# bench/brittle_study.sh: brittle bonds for every pair"
-  echo "unfix \${clayFixPrefix}clayBrittleBond"
-  echo "fix brittle_clayBrittleBond all property/global clayBrittleBond peratomtypepair $ntypes" \
-    "$(yes 1 | head -n $((ntypes * ntypes)) | tr '\n' ' ')"
-} >"$out/soils-brittle/hard-dry.liggghts"
+# soil-tool), the way the calibration overrides a parameter (deck_io.property_line)
+PYTHONPATH="$here/postprocess" /usr/bin/python3 - "$published" "$out/soils-brittle/hard-dry.liggghts" <<'PY'
+import sys
+from clay_workflow.deck_io import fix_prefix, property_line, read_fragment
+src, dest = sys.argv[1:]
+n = len(read_fragment(src)[1]["clayBrittleBond"])
+with open(dest, "w") as f:
+    f.write(open(src).read() + "# bench/brittle_study.sh: brittle bonds for every pair\n"
+            + property_line("clayBrittleBond", [[1] * n] * n, fix_prefix(src), "brittle"))
+PY
 job() {  # VARIANT SEED
   /usr/bin/python3 "$here/postprocess/tillage_runner.py" --scale 0.5 --travel 0.3 --cases chisel:hard-dry \
     --np-per-case 1 --jobs 1 --no-report --mass-scale "$f" --soils "$out/soils-$1" --seed "$2" \
