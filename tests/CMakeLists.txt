@@ -45,6 +45,8 @@ add_test(NAME postprocess.interfaces_agree_with_the_decks
 add_test(NAME calibration.states_driver_unit COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_calibrate_states.py)
 add_test(NAME tillage.report_judges_against_the_seed_spread
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_report.py)
+add_test(NAME tillage.targeted_experiments
+         COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_experiments.py)
 add_test(NAME calibration.slurm_dry_run COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/calibration_slurm_dry_run.py)
 
 # --- tillage: tool meshes; a tiny bin and short pulls (physical sense, resume)
@@ -56,6 +58,8 @@ add_test(NAME decks.ucs_prepare_and_compress_in_one_run
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/ucs_one_run.py $<TARGET_FILE:liggghts-clay>)
 add_test(NAME decks.press_runs_out_is_an_error
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/press_runs_out.py $<TARGET_FILE:liggghts-clay>)
+add_test(NAME decks.soilbin_length_factor
+         COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/soilbin_length.py $<TARGET_FILE:liggghts-clay>)
 add_test(NAME decks.timestep_fragment
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/timestep_fragment.py $<TARGET_FILE:liggghts-clay>)
 
@@ -76,7 +80,8 @@ add_test(NAME paraview.case_picture
 # workflow), -LE slow (all but the runs of a minute or more)
 set_tests_properties(soil.cli soil.committed_states_are_current calibration.states_driver_unit
                      postprocess.pure_functions postprocess.interfaces_agree_with_the_decks
-                     calibration.slurm_dry_run tillage.slurm_dry_run tillage.report_judges_against_the_seed_spread docs.links_resolve
+                     calibration.slurm_dry_run tillage.slurm_dry_run tillage.report_judges_against_the_seed_spread
+                     tillage.targeted_experiments docs.links_resolve
                      PROPERTIES LABELS unit)
 foreach(case restitution rolling pull_apart shear wall wall_check_types restart bad_input timestep_limit defaults_only
              unequal_spheres)
@@ -84,6 +89,7 @@ foreach(case restitution rolling pull_apart shear wall wall_check_types restart 
 endforeach()
 set_tests_properties(engine.pull_apart_2ranks engine.ranks_1_vs_2 PROPERTIES LABELS engine)
 set_tests_properties(calibration.identifiability tillage.tool_meshes decks.timestep_fragment
+                     decks.soilbin_length_factor
                      decks.press_runs_out_is_an_error paraview.case_picture
                      PROPERTIES LABELS decks)
 set_tests_properties(decks.column_1_and_2_ranks decks.shear_box_1_and_2_ranks

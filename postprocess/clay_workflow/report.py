@@ -67,12 +67,13 @@ def combined(verdicts):
     return "**reproduced**"
 
 
-def findings(res, scale):
-    """The paper's five findings: (finding, verdict, the numbers)."""
+def findings(res, scale, spreads=None):
+    """The paper's five findings: (finding, verdict, the numbers). spreads: (relative draft
+    spread, absolute CV spread) to judge against, when they are not those of res's own seed
+    cases (a targeted experiment's variant is judged against its baseline's)."""
     g = lambda name, key: res.get(name, {}).get(key)  # noqa: E731
     have = lambda *v: all(x is not None and math.isfinite(x) for x in v)  # noqa: E731
-    spread, _ = seed_spread(res)
-    cv_spread, _ = seed_spread(res, "draft_cv", relative=False)
+    spread, cv_spread = spreads if spreads else (seed_spread(res)[0], seed_spread(res, "draft_cv", relative=False)[0])
     sp = f"seed spread {fmt(100 * spread, '{:.0f}')} %" if spread is not None else "no seed spread measured"
     def soil_note(*cases):
         """'; not calibrated: ...' for the cases whose soil fragment is not a calibrated one."""
@@ -178,6 +179,26 @@ def wall_time_lines(res):
     return lines
 
 
+def rerun_lines(res, scale):
+    """The commands that rerun one case, the matrix and its SLURM arrays with this study's
+    scale, density scaling and ranks, and the targeted experiments."""
+    factors = sorted({s.get("mass_scale") for s in res.values() if s.get("mass_scale") is not None})
+    ranks = sorted({r for s in res.values() for r in (s.get("ranks") or [])})
+    f = f" --mass-scale {factors[0]:g}" if len(factors) == 1 and factors[0] != 1 else ""
+    np_ = ranks[-1] if ranks else 1
+    base = (f"postprocess/tillage_runner.py --scale {scale:g} --travel 0.5{f} --np-per-case {np_} --jobs 1 "
+            "--dx-checkpoint 0.025 --out OUT")
+    scaling = ("density scaling F = " + ", ".join(f"{x:g}" for x in factors)
+               + (": **the cases differ in F**" if len(factors) > 1 else " in every pull")) if factors else \
+        "density scaling not recorded"
+    return [f"This report's pulls: {scaling} (docs/tillage.md, density scaling). From a checkout, with the bins "
+            "and cases in OUT (a killed case resumes from its last checkpoint, finished ones are skipped):", "",
+            f"- one case: `{base} --cases chisel:hard-dry`",
+            f"- the matrix (the paper's seven cases and the spread cases): `{base}`",
+            f"- the same as SLURM job arrays (bins, pulls, report): `{base} --slurm` (`--dry-run` prints the scripts)",
+            f"- the targeted experiments: `postprocess/tillage_runner.py --experiments all{f} --np-per-case 1 --out OUT`"]
+
+
 def soil_lines(res):
     """Which soil fragments the cases ran with, and a warning for every one that is not a
     calibrated state's: the findings that involve it are about uncalibrated parameters."""
@@ -221,12 +242,16 @@ def write_report(out_dir, res, scale):
     else:
         lines += ["No case was run in a bin of a second seed: the findings are judged without a spread."]
     lines += ["", "## The paper's findings", "", "| finding | this model | numbers |", "|---|---|---|"]
-    for f, v, num in findings(res, scale):
+    judged = findings(res, scale)
+    for f, v, num in judged:
         lines.append(f"| {f} | {v} | {num} |")
+    from .experiments import report_lines
+    lines += [""] + report_lines(out_dir, judged)
     lines += ["", f"![drafts]({os.path.basename(comparison_plot(out_dir, res))})", ""]
     for title, name in study_figures(out_dir, res):
         lines += [f"### {title}", "", f"![{title}]({name})", ""]
     lines += ["## Wall time", ""] + wall_time_lines(res) + [""]
+    lines += ["## Rerun", ""] + rerun_lines(res, scale) + [""]
     lines += ["## Cases", ""]
     for n in sorted(res):
         lines += [f"### {n}", "", f"![forces](cases/{n}/forces.png) ![loosening](cases/{n}/loosening.png)"]

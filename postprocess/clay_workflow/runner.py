@@ -11,7 +11,7 @@ Independent cases run side by side (--jobs processes, each case under
 reused; finished cases are skipped; a case that was killed resumes from its
 last checkpoint and its CSV parts are merged into one that matches an
 uninterrupted run. An unknown tool, soil or case is an error before anything
-runs. Output: OUT/bins/<soil>-s<scale>[-seedN]/, OUT/cases/<tool>-<soil>[-seedN]/
+runs. Output: OUT/bins/<soil>-s<scale>[-seedN][-lenF]/, OUT/cases/<tool>-<soil>[-seedN]/
 (forces.csv, VTK dumps, summary.json, plots) and OUT/report.md, which covers every
 case finished in OUT (a study may run its cases over several sessions).
 """
@@ -63,11 +63,18 @@ def deck_default(path, name):
 COMPACTION_FACTOR = deck_default("input/common/compaction.liggghts", "compactionFactor")
 
 
-def bin_dir(out, soil, scale, compaction=COMPACTION_FACTOR, seed=0):
-    """A bin per soil state, scale, compaction and seed (defaults are not in the name)."""
+def bin_dir(out, soil, scale, compaction=COMPACTION_FACTOR, seed=0, length=1.0):
+    """A bin per soil state, scale, compaction, seed and length factor (defaults are not in
+    the name)."""
     tag = "" if compaction == COMPACTION_FACTOR else f"-c{compaction:g}"
     tag += "" if seed == 0 else f"-seed{seed}"
+    tag += "" if length == 1.0 else f"-len{length:g}"
     return os.path.join(out, "bins", f"{soil}-s{scale:g}{tag}")
+
+
+def args_bin_dir(args, soil, seed):
+    """The bin of a case of this run: bin_dir with the run's scale, compaction and length."""
+    return bin_dir(args.out, soil, args.scale, args.compaction, seed, args.bin_length)
 
 
 def fragment(args, soil):
@@ -92,7 +99,7 @@ def case_name(args, tool, soil, seed):
 
 
 def build_bin(args, soil, seed):
-    folder = bin_dir(args.out, soil, args.scale, args.compaction, seed)
+    folder = args_bin_dir(args, soil, seed)
     # the fragment a bin was built from: a bin is reused only with the same one
     stamp = os.path.join(folder, "fragment.sha256")
     if os.path.exists(os.path.join(folder, "soilbin.restart")):
@@ -120,7 +127,7 @@ def build_bin(args, soil, seed):
                                    "-var", "soil", fragment(args, soil),
                                    "-var", "scale", str(args.scale), "-var", "out", folder,
                                    "-var", "compactionFactor", str(args.compaction),
-                                   "-var", "seed", str(seed)],
+                                   "-var", "seed", str(seed), "-var", "binLengthFactor", str(args.bin_length)],
                 ROOT, os.path.join(folder, "screen.txt"))
     if rc != 0 or not os.path.exists(os.path.join(folder, "soilbin.restart")):
         raise RuntimeError(f"soil bin {soil} failed: see {folder}/log.lammps")
@@ -165,17 +172,17 @@ def merge_parts(folder):
 
 def check_case_bin(folder, bfolder):
     """A case folder holds the pull through one bin: a later call that asks for another bin
-    (another --seed, --scale or --compaction, which name the bins, not the cases) must not
+    (another --seed, --scale, --compaction or --bin-length, which name the bins, not the cases) must not
     skip to the earlier result or resume it in the other bin, under the new bin's label.
     bin.txt is the bin the pull started from (pull.liggghts writes it); the bin's folder name
-    (bin_dir: soil, scale, compaction, seed) says which bin it is, so only that is compared."""
+    (bin_dir: soil, scale, compaction, seed, length) says which bin it is, so only that is compared."""
     record = os.path.join(folder, "bin.txt")
     if not os.path.exists(record):
         return
     pulled_in = open(record).read().strip()
     if os.path.basename(os.path.normpath(pulled_in)) != os.path.basename(os.path.normpath(bfolder)):
         raise SystemExit(f"tillage_runner: {folder} is the pull through the bin {pulled_in}; this run asks "
-                         f"for the bin {bfolder} (another --seed, --scale or --compaction): give it "
+                         f"for the bin {bfolder} (another --seed, --scale, --compaction or --bin-length): give it "
                          "another --out")
 
 
@@ -183,11 +190,11 @@ def run_case(args, tool, soil, seed):
     name = case_name(args, tool, soil, seed)
     folder = os.path.join(args.out, "cases", name)
     os.makedirs(folder, exist_ok=True)
-    check_case_bin(folder, bin_dir(args.out, soil, args.scale, args.compaction, seed))
+    check_case_bin(folder, args_bin_dir(args, soil, seed))
     if os.path.exists(os.path.join(folder, "done")):
         print(f"[case] {name}: finished earlier, skipped", flush=True)
     else:
-        bfolder = bin_dir(args.out, soil, args.scale, args.compaction, seed)
+        bfolder = args_bin_dir(args, soil, seed)
         depth = tool_info()[tool]["working_depth_m"]
         width = tool_info()[tool]["working_width_m"]
         common = ["-in", "input/tillage/pull.liggghts", "-echo", "none",
@@ -244,7 +251,7 @@ def run_case(args, tool, soil, seed):
     summary["wall_s"] = round(sum(float(w[0]) for w in segments), 1) if segments else None
     summary["ranks"] = sorted({int(w[1]) for w in segments}) if segments else None
     summary["seed"] = seed
-    bwall = os.path.join(bin_dir(args.out, soil, args.scale, args.compaction, seed), "build_wall_s.txt")
+    bwall = os.path.join(args_bin_dir(args, soil, seed), "build_wall_s.txt")
     summary["bin_wall_s"] = float(open(bwall).read().split()[0]) if os.path.exists(bwall) else None
     with open(os.path.join(folder, "summary.json"), "w") as f:
         json.dump(summary, f, indent=1)
@@ -256,6 +263,19 @@ def run_case(args, tool, soil, seed):
         case_picture(folder, picture)
         print(f"[case] {name}: {picture}", flush=True)
     return name, summary
+
+
+def run_cases(args, cases):
+    """Builds the cases' bins, then pulls the cases, --jobs at a time; 0, or 3 when OUT/STOP
+    paused a case (the report waits for it)."""
+    jobs = args.jobs or max(1, (os.cpu_count() or 1) // args.np_per_case)
+    bins = sorted({(s, seed) for _, s, seed in cases})
+    with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
+        list(pool.map(lambda b: build_bin(args, *b), bins))
+        if args.bins_only:
+            return 0
+        results = dict(pool.map(lambda c: run_case(args, *c), cases))
+    return 3 if any(r is None for r in results.values()) else 0
 
 
 def parse_cases(spec, seed=0):
@@ -295,6 +315,10 @@ def main():
                          "unconfined strength q_u: a bin is pressed to its fragment's compaction stress or "
                          "else to its state's dry density, never beyond the bound "
                          "(input/common/compaction.liggghts; 0: gravity-settled only; default %(default)g)")
+    ap.add_argument("--bin-length", type=float, default=1.0,
+                    help="the bins' length as a multiple of the paper's 650 mm (x --scale; width and depth "
+                         "stay): the rear wall further ahead of the tool (docs/tillage.md, the bin's length); "
+                         "in [1, 4], default %(default)g")
     ap.add_argument("--mass-scale", type=float, default=1.0,
                     help="density scaling of the pull (densities x F, gravity / F, time step x sqrt F; "
                          "docs/tillage.md, density scaling); a resumed case keeps its first segment's")
@@ -317,6 +341,11 @@ def main():
     ap.add_argument("--pictures", action="store_true",
                     help="render each finished case with ParaView offscreen (pvpython, Xvfb) to "
                          "OUT/cases/<case>/paraview.png, which the report shows")
+    ap.add_argument("--experiments", metavar="NAME[,NAME...]|all",
+                    help="run the targeted experiments (clay_workflow/experiments.py, docs/tillage.md) into "
+                         "OUT/experiments/ instead of the matrix: each experiment's cases at bin scale 0.5 in "
+                         "the study's preparation and in its variant; the report of OUT shows them. With "
+                         "--list: what they run")
     ap.add_argument("--bins-only", action="store_true", help="build the cases' soil bins and stop")
     ap.add_argument("--slurm", action="store_true",
                     help="write SLURM job arrays (bins, pulls, report) to OUT/slurm/ and submit them")
@@ -324,9 +353,20 @@ def main():
     ap.add_argument("--dry-run", action="store_true", help="with --slurm: write and print the scripts, submit nothing")
     args = ap.parse_args()
     cases = parse_cases(args.cases, args.seed)
+    if args.experiments:
+        from .experiments import plan, run_experiments, select, variant_args
+        chosen = select(args.experiments)
     if args.list:
-        for t, s, seed in cases:
-            print(f"{t}:{s}:{seed}")
+        if not args.experiments:
+            for t, s, seed in cases:
+                print(f"{t}:{s}:{seed}")
+            return 0
+        args.out = os.path.abspath(args.out)
+        for variant, vcases in plan(chosen, args.seed).items():
+            vargs = variant_args(args, variant, vcases, write=False)
+            for t, s, seed in vcases:
+                print(f"{variant} {t}:{s}:{seed} scale {vargs.scale:g} bin-length {vargs.bin_length:g} "
+                      f"soils {vargs.soils} out {vargs.out}")
         return 0
     if not (0 < args.scale <= 1.0):
         raise SystemExit("tillage_runner: --scale must be in (0, 1]")
@@ -338,16 +378,21 @@ def main():
             raise SystemExit(f"tillage_runner: --pull-var '{name_value}' is not NAME=VALUE")
     if not (1 <= args.mass_scale <= 100):
         raise SystemExit("tillage_runner: --mass-scale (density factor, -) must be in [1, 100]")
+    if not (1 <= args.bin_length <= 4):
+        raise SystemExit("tillage_runner: --bin-length (the bin length over 650 mm x scale, -) must be in [1, 4]")
     if not (0 <= args.compaction <= 50):
         raise SystemExit("tillage_runner: --compaction (multiple of q_u, -) must be in [0, 50]")
     args.out = os.path.abspath(args.out)
     args.soils = os.path.abspath(args.soils)
     missing = sorted({fragment(args, s) for _, s, _ in cases if not os.path.exists(fragment(args, s))})
-    if missing:
+    if missing and not args.experiments:
         raise SystemExit(f"tillage_runner: no soil fragment {', '.join(missing)} (--soils {args.soils})")
-    jobs = args.jobs or max(1, (os.cpu_count() or 1) // args.np_per_case)
-    bins = sorted({(s, seed) for _, s, seed in cases})
+    if args.experiments:
+        if args.slurm:
+            raise SystemExit("tillage_runner: --experiments runs on this machine only (not with --slurm)")
+        return run_experiments(args, chosen, run_cases)
     if args.slurm:
+        bins = sorted({(s, seed) for _, s, seed in cases})
         from .slurm import write_slurm
         submit = write_slurm(args, cases, bins)
         folder = os.path.dirname(submit)
@@ -356,16 +401,12 @@ def main():
                 print(f"==> {folder}/{name}.sh\n" + open(os.path.join(folder, f"{name}.sh")).read())
             return 0
         return subprocess.run(["sh", submit], check=False).returncode
-    with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
-        list(pool.map(lambda b: build_bin(args, *b), bins))
-        if args.bins_only:
-            return 0
-        results = dict(pool.map(lambda c: run_case(args, *c), cases))
-    if any(r is None for r in results.values()):
-        return 3  # paused by OUT/STOP: no report yet
+    rc = run_cases(args, cases)
+    if rc or args.bins_only:
+        return rc
     if not args.no_report:
         from .report import finished_cases, write_report
         # every case finished in OUT so far (a study runs its cases over several sessions)
-        path = write_report(args.out, dict(finished_cases(args.out), **results), args.scale)
+        path = write_report(args.out, finished_cases(args.out), args.scale)
         print(f"report: {path}")
     return 0

@@ -19,7 +19,7 @@ def _forwarded(args):
     """The runner options every task gets (the same bins, cases and output)."""
     return ["--scale", repr(args.scale), "--travel", repr(args.travel), "--speed", repr(args.speed),
             "--dx-out", repr(args.dx_out), "--dx-dump", repr(args.dx_dump),
-            "--dx-checkpoint", repr(args.dx_checkpoint), "--compaction", repr(args.compaction),
+            "--dx-checkpoint", repr(args.dx_checkpoint), "--compaction", repr(args.compaction), "--bin-length", repr(args.bin_length),
             "--seed", str(args.seed), "--mass-scale", repr(args.mass_scale),
             "--np-per-case", str(args.np_per_case), "--jobs", "1",
             "--out", args.out, "--exe", args.exe, "--soils", args.soils] + \

@@ -9,7 +9,7 @@ import tempfile
 import numpy as np
 
 from clay_checks import check, finish
-from clay_workflow.interface import CSV_COLUMNS
+from synthetic_cases import write_case
 from clay_workflow.report import finished_cases, findings, judge, relative_difference, seed_spread, write_report
 
 # mean drafts, N, and CVs: the chisel's two seeds are 10 % apart (the spread); the knife
@@ -22,26 +22,7 @@ CASES = {"cultivator-soft-wet": (1000, 0.30), "cultivator-friable": (1500, 0.35)
 rng = np.random.default_rng(1)
 out = tempfile.mkdtemp(prefix="clay-report-")
 for name, (draft, cv) in CASES.items():
-    folder = os.path.join(out, "cases", name)
-    os.makedirs(folder)
-    x = np.linspace(0, 0.5, 251)
-    f = draft * (1 + cv * rng.standard_normal(x.size))
-    with open(os.path.join(folder, "forces.csv"), "w") as fh:
-        fh.write(",".join(CSV_COLUMNS["forces"]) + "\n")
-        for i, (xi, fi) in enumerate(zip(x, f)):
-            fh.write(f"{i},{xi * 30:.4g},{xi:.6g},{fi:.6g},0,0\n")
-    tool, soil = name.split("-", 1)
-    soil = soil.split("-seed")[0]
-    json.dump({"case": name, "tool": tool, "soil": soil, "seed": 1 if "seed1" in name else 0,
-               "draft_mean_N": draft, "draft_std_N": cv * draft, "draft_cv": cv, "vertical_mean_N": 0.0,
-               "lateral_mean_N": 0.0, "work_J": draft * 0.5, "disturbed_area_m2": 0.01 * draft / 10000,
-               "specific_draft_kPa": 1000.0 if tool != "combined" else 800.0, "particles": 40000,
-               "steady_window_m": [0.2, 0.5], "wall_s": 7200.0, "ranks": [2], "bin_wall_s": 1800.0,
-               "analytical": {"mckyes_2d_N": 1.0, "mckyes_ali_N": 2.0, "asabe_d497_model_N": 3.0},
-               "soil_fragment": f"input/soils/calibrated/{soil}.liggghts",
-               "soil_calibration": "stand-in" if soil == "soft-wet" else "calibrated"},
-              open(os.path.join(folder, "summary.json"), "w"))
-    open(os.path.join(folder, "done"), "w").close()
+    write_case(out, name, draft, cv, rng)
 # a case that has not finished is not in the report
 os.makedirs(os.path.join(out, "cases", "knife-hardpan"))
 json.dump({"case": "knife-hardpan"}, open(os.path.join(out, "cases", "knife-hardpan", "summary.json"), "w"))
@@ -75,4 +56,8 @@ check("| cultivator-soft-wet | stand-in |" in text and "| chisel-hard-dry | cali
       and "**1 of the 4 fragments are not calibrated**" in text
       and text.count("not calibrated: cultivator-soft-wet (stand-in)") == 2,
       "each case's soil fragment and its calibration are in the table, a stand-in is flagged")
+check("--scale 1 --travel 0.5 --mass-scale 9 --np-per-case 2 --jobs 1 --dx-checkpoint 0.025 --out OUT --cases "
+      "chisel:hard-dry" in text and "--slurm" in text and "--experiments all --mass-scale 9" in text
+      and "density scaling F = 9 in every pull" in text,
+      "the report says how to rerun a case, the matrix, its SLURM arrays and the experiments")
 finish()

@@ -1,0 +1,256 @@
+"""Targeted experiments (docs/tillage.md, targeted experiments): for each of the paper's five
+findings, the most likely reason this model might not reproduce it, and a run that changes
+that one thing and nothing else.
+
+An experiment runs its cases twice at EXPERIMENT_SCALE (about 4,200 spheres: minutes of one
+core, against hours of two for a full-scale case): in the study's own preparation (the
+baseline) and in a variant that differs in the one thing; it judges the finding in both
+(report.findings) against the baseline's run-to-run spread (the baseline runs the study's
+spread cases too, in a bin of the next seed).
+The baseline and every variant are runner outputs of their own, OUT/experiments/<variant>/, so
+that a case two experiments share runs once, and a killed run resumes like any other. Nothing
+is tuned: a variant is the same for every case it runs.
+
+  tillage_runner.py --experiments all --out OUT --mass-scale 9 --np-per-case 1
+  tillage_runner.py --experiments bin-walls-chisel-knife --list
+"""
+import copy
+import os
+from dataclasses import dataclass
+
+from .deck_io import fix_prefix, property_line, read_fragment
+from .paths import ROOT
+from .report import finished_cases, findings, seed_spread
+
+# the bin and tool scale of every experiment: half the paper's size, the bin's radii (4-10 mm)
+EXPERIMENT_SCALE = 0.5
+# the long bin, in multiples of the paper's 650 mm: the calibrated hard-dry packing (shear box
+# c 771 kPa, phi 63 deg) puts a Rankine passive wedge d / tan(45 - phi/2) = 4.2 d ahead of a
+# tine d deep (docs/results/full-scale/README.md); at half scale, 0.38 m for the 90 mm tine.
+# 2.5 x 0.325 m leaves 0.56 m between the tool and the rear wall at the end of the travel.
+LONG_BIN = 2.5
+# the pan's top in the two pan-depth variants, m below the surface at full scale (the
+# hardpan fragment's: 0.15 m, 30 mm above the 180 mm tool's tip)
+PAN_TOPS = (0.10, 0.20)
+CALIBRATED = os.path.join(ROOT, "input", "soils", "calibrated")
+UNCALIBRATED = os.path.join(ROOT, "input", "soils")
+
+
+def brittle_lines(soil, path):
+    """The fragment's clayBrittleBond set to 1 for every type pair, as the calibration
+    overrides a parameter (deck_io.property_line)."""
+    n = len(read_fragment(path)[1]["clayBrittleBond"])
+    return property_line("clayBrittleBond", [[1] * n] * n, fix_prefix(path), "brittle")
+
+
+def pan_top_lines(top):
+    def lines(soil, path):
+        return f"variable clayPanTop delete\nvariable clayPanTop equal {top:g}\n" if soil == "hardpan" else ""
+    return lines
+
+
+@dataclass(frozen=True)
+class Variant:
+    change: str                # what differs from the baseline (the report's words)
+    bin_length: float = 1.0    # the bins' length factor (tillage_runner.py --bin-length)
+    soils: str = CALIBRATED    # the fragments it starts from
+    extra: object = None       # extra(soil, fragment path) -> lines appended to that soil's copy
+    changes: tuple = None      # the soils it changes (None: all): a case of another soil is the baseline's
+
+
+VARIANTS = {
+    "baseline": Variant("the study's preparation: the calibrated fragments, the paper's bin length"),
+    "long-bin": Variant(f"the bin {LONG_BIN:g} times as long (the rear wall 0.56 m ahead of the tool at the "
+                        "end of the travel, half scale), nothing else", bin_length=LONG_BIN),
+    "uncalibrated": Variant("clay-soil's uncalibrated fragments (input/soils/: Table 2's parameters) in place of "
+                            "the calibrated ones", soils=UNCALIBRATED),
+    "brittle": Variant("brittle bonds (clayBrittleBond 1 for every pair: a bond breaks for good when its "
+                       "contact slides), in the bin's preparation and the pull alike", extra=brittle_lines),
+}
+for _top in PAN_TOPS:
+    VARIANTS[f"pan-top-{_top:.2f}"] = Variant(
+        f"the pan's top at {_top:g} m below the surface (full scale) in place of the hardpan fragment's 0.15 m",
+        extra=pan_top_lines(_top), changes=("hardpan",))
+
+
+@dataclass(frozen=True)
+class Experiment:
+    name: str
+    finding: int      # the finding it tests: 1-5, report.findings' order
+    reason: str       # the likely reason it tests
+    variants: tuple   # names in VARIANTS
+    cases: tuple      # (tool, soil): the cases the finding compares
+
+
+WALLS = ("the rear wall: the calibrated hard-dry packing's passive wedge is longer than the bin ahead of the "
+         "tool, so the bed is shoved against the wall as a block and the draft is set by the bin as much as "
+         "by the tool (docs/results/full-scale/README.md)")
+EXPERIMENTS = (
+    Experiment("soil-parameters", 1,
+               "the calibration's fitted parameters order the three states' strengths otherwise than Table 2's "
+               "(the cultivator works in the top 100 mm, within reach of no wall's wedge: the bin is not the "
+               "likely reason)", ("uncalibrated",),
+               (("cultivator", "soft-wet"), ("cultivator", "friable"), ("cultivator", "hard-dry"))),
+    Experiment("brittle-bonds", 2,
+               "ductile bonds: the paper's larger fluctuation in hard-dry soil comes from clods breaking off, "
+               "which the law's bonds (plastic, never broken) do not do", ("brittle",),
+               (("cultivator", "soft-wet"), ("cultivator", "hard-dry"))),
+    Experiment("bin-walls-chisel-knife", 3, WALLS, ("long-bin",), (("chisel", "hard-dry"), ("knife", "hard-dry"))),
+    Experiment("bin-walls-combined", 4, WALLS, ("long-bin",), (("chisel", "hard-dry"), ("combined", "hard-dry"))),
+    Experiment("pan-depth", 5,
+               "the pan's depth against the tool's: with its top at 0.15 m the pan meets only the lowest 30 mm "
+               "of the 180 mm tine, and the paper finds that the draft falls when the tool works above the pan",
+               tuple(f"pan-top-{t:.2f}" for t in PAN_TOPS), (("combined", "hardpan"), ("combined", "hard-dry"))),
+)
+BY_NAME = {e.name: e for e in EXPERIMENTS}
+
+
+def select(spec):
+    """The experiments of --experiments: 'all' or NAME[,NAME...]; an unknown name is an error."""
+    if spec == "all":
+        return list(EXPERIMENTS)
+    names = spec.split(",")
+    unknown = [n for n in names if n not in BY_NAME]
+    if unknown:
+        raise SystemExit(f"tillage_runner: unknown experiment {', '.join(unknown)} "
+                         f"(known: {', '.join(BY_NAME)}, or all)")
+    return [BY_NAME[n] for n in names]
+
+
+def variant_dir(out, variant):
+    return os.path.join(out, "experiments", variant)
+
+
+def variant_cases(variant, cases):
+    """The cases a variant runs itself (the others are the baseline's)."""
+    v = VARIANTS[variant]
+    return [c for c in cases if v.changes is None or c[1] in v.changes]
+
+
+def plan(experiments, seed):
+    """{variant: [(tool, soil, bin seed)]}: what the experiments run, the baseline first, each
+    case once; the baseline also runs the study's spread cases in a bin of seed + 1."""
+    from .runner import SPREAD
+    runs = {"baseline": []}
+    for e in experiments:
+        for c in e.cases:
+            if (*c, seed) not in runs["baseline"]:
+                runs["baseline"].append((*c, seed))
+        for v in e.variants:
+            runs.setdefault(v, [])
+            for c in variant_cases(v, e.cases):
+                if (*c, seed) not in runs[v]:
+                    runs[v].append((*c, seed))
+    runs["baseline"] += [(t, s, seed + 1) for t, s in SPREAD]
+    return runs
+
+
+def write_soils(variant, folder, soils, write=True):
+    """The variant's soil fragments: copies of its starting fragments, with its extra lines
+    appended to each soil it changes; returns the folder to pass as --soils (write=False:
+    only the folder)."""
+    v = VARIANTS[variant]
+    if v.extra is None:
+        return v.soils
+    if not write:
+        return folder
+    os.makedirs(folder, exist_ok=True)
+    for soil in soils:
+        src = os.path.join(v.soils, f"{soil}.liggghts")
+        dest = os.path.join(folder, f"{soil}.liggghts")
+        extra = v.extra(soil, src) if v.changes is None or soil in v.changes else ""
+        text = open(src).read() + (f"# targeted experiment '{variant}': {v.change}\n{extra}" if extra else "")
+        # rewritten only when it changes: the bins record their fragment's hash and are reused
+        if not os.path.exists(dest) or open(dest).read() != text:
+            with open(dest, "w") as f:
+                f.write(text)
+    return folder
+
+
+def variant_args(args, variant, cases, write=True):
+    """The runner's options for one variant: its own OUT, the experiments' scale, its bin
+    length and its soil fragments; everything else (travel, speed, density scaling, ranks)
+    as the run's."""
+    vargs = copy.copy(args)
+    vargs.out = variant_dir(args.out, variant)
+    vargs.scale = EXPERIMENT_SCALE
+    vargs.bin_length = VARIANTS[variant].bin_length
+    vargs.soils = write_soils(variant, os.path.join(vargs.out, "soils"), sorted({s for _, s, _ in cases}), write)
+    return vargs
+
+
+def run_experiments(args, experiments, run_cases):
+    """Runs every variant's cases (run_cases(args, cases): the runner's own loop)."""
+    for variant, cases in plan(experiments, args.seed).items():
+        if cases:
+            print(f"[experiment] {variant}: {VARIANTS[variant].change}: "
+                  f"{', '.join(f'{t}:{s}:{seed}' for t, s, seed in cases)}", flush=True)
+            rc = run_cases(variant_args(args, variant, cases), cases)
+            if rc:
+                return rc
+    return 0
+
+
+def outcome(baseline, variant):
+    """What a variant's verdict says against the baseline's, in words."""
+    if baseline == variant:
+        return f"the change leaves the verdict as it is ({variant}): it is not the reason, at this scale"
+    if variant == "**reproduced**":
+        return f"with the change the finding is reproduced (baseline: {baseline}): the reason is supported"
+    return f"the change moves the verdict from {baseline} to {variant}"
+
+
+def results(out):
+    """Per experiment: its finding, reason, and per variant the half-scale verdicts and numbers
+    of the baseline and the variant, or what is missing. Every case read is a finished one."""
+    base = finished_cases(variant_dir(out, "baseline"))
+    spreads = (seed_spread(base)[0], seed_spread(base, "draft_cv", relative=False)[0])
+    rows = []
+    for e in EXPERIMENTS:
+        names = [f"{t}-{s}" for t, s in e.cases]
+        row = {"experiment": e, "variants": []}
+        have_base = all(n in base for n in names)
+        b = findings(base, EXPERIMENT_SCALE, spreads)[e.finding - 1] if have_base else None
+        for v in e.variants:
+            own = finished_cases(variant_dir(out, v))
+            mine = {f"{t}-{s}" for t, s in variant_cases(v, e.cases)}
+            res = {n: (own if n in mine else base)[n] for n in names if n in (own if n in mine else base)}
+            got = findings(res, EXPERIMENT_SCALE, spreads)[e.finding - 1] if len(res) == len(names) else None
+            row["variants"].append({"variant": v, "change": VARIANTS[v].change, "baseline": b, "result": got,
+                                    "outcome": outcome(b[1], got[1]) if b and got else None})
+        rows.append(row)
+    return rows
+
+
+def command(e, out):
+    return (f"`postprocess/tillage_runner.py --experiments {e.name} --out {out} --mass-scale 9 "
+            "--np-per-case 1`")
+
+
+def report_lines(out, full_scale):
+    """The report's section: for each finding (its verdict in the study), the experiments that
+    test its likely reason and what they found; a finding not reproduced without a finished
+    experiment is said to be so."""
+    lines = ["## Targeted experiments", "",
+             f"Each at bin scale {EXPERIMENT_SCALE:g} (the bin's radii, tools and bin at half size), in the "
+             "study's preparation (baseline) and in a variant that changes one thing; both judged against "
+             "the baseline's own seed spread (docs/tillage.md, targeted experiments). "
+             "Run them with `postprocess/tillage_runner.py --experiments all`.", ""]
+    verdicts = {i + 1: v for i, (_, v, _) in enumerate(full_scale)}
+    for row in results(out):
+        e = row["experiment"]
+        f, verdict, _ = full_scale[e.finding - 1]
+        lines += [f"### {e.name}: finding {e.finding}", "", f"- Finding: {f}. In the study: {verdict}.",
+                  f"- Likely reason tested: {e.reason}."]
+        for v in row["variants"]:
+            lines.append(f"- Variant `{v['variant']}`: {v['change']}.")
+            if v["baseline"] is None or v["result"] is None:
+                lines.append(f"  - not run or not finished: {command(e, out)}")
+                if verdicts[e.finding] == "**not reproduced**":
+                    lines.append("  - **the finding is not reproduced and this variant has not run**")
+                continue
+            lines += [f"  - baseline: {v['baseline'][1]}: {v['baseline'][2]}",
+                      f"  - variant: {v['result'][1]}: {v['result'][2]}",
+                      f"  - {v['outcome']}"]
+        lines.append("")
+    return lines

@@ -1,0 +1,93 @@
+"""Tier 1 (unit): the targeted experiments (postprocess/clay_workflow/experiments.py) on
+synthetic finished cases: what they run (each case once, the baseline with the spread
+cases, a pan variant only the hardpan case), the variants' soil fragments as LIGGGHTS and
+postprocess/ read them, the verdicts of a variant against its baseline's seed spread, the
+report's section (a finished variant, one not run), and the runner's errors for an unknown
+experiment and a bin length out of range."""
+import os
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+from clay_checks import check, finish
+from synthetic_cases import write_case
+from clay_workflow import experiments as ex
+from clay_workflow.deck_io import read_fragment
+from clay_workflow.paths import ROOT
+from clay_workflow.report import finished_cases, write_report
+from clay_workflow.runner import bin_dir
+
+RUNNER = os.path.join(ROOT, "postprocess", "tillage_runner.py")
+rng = np.random.default_rng(2)
+
+# 1. the plan: each case once per variant, the baseline first with the spread cases (seed + 1)
+runs = ex.plan(ex.EXPERIMENTS, 0)
+check(list(runs)[0] == "baseline" and all(len(set(c)) == len(c) for c in runs.values()),
+      f"the baseline first, no case twice in a variant: {list(runs)}")
+check(("chisel", "hard-dry", 1) in runs["baseline"] and ("knife", "hard-dry", 1) in runs["baseline"]
+      and len(runs["baseline"]) == 9, f"the baseline runs the seven cases and the two spread cases: {runs['baseline']}")
+check(runs["pan-top-0.10"] == [("combined", "hardpan", 0)] and runs["long-bin"] ==
+      [("chisel", "hard-dry", 0), ("knife", "hard-dry", 0), ("combined", "hard-dry", 0)],
+      f"a pan variant runs the hardpan case only; the long bin the three hard-dry subsoilers: {runs['long-bin']}")
+
+# 2. the variants' fragments: brittle bonds for every pair, the pan's top moved in hardpan only
+work = tempfile.mkdtemp(prefix="clay-experiments-")
+brittle = ex.write_soils("brittle", os.path.join(work, "brittle"), ["hard-dry", "soft-wet"])
+for soil in ("hard-dry", "soft-wet"):
+    got = read_fragment(os.path.join(brittle, f"{soil}.liggghts"))[1]["clayBrittleBond"]
+    was = read_fragment(os.path.join(ex.CALIBRATED, f"{soil}.liggghts"))[1]["clayBrittleBond"]
+    check(all(v == 1 for row in got for v in row) and any(v == 0 for row in was for v in row)
+          and len(got) == len(was), f"{soil}: the brittle copy has clayBrittleBond 1 for all {len(got)}x{len(got)} pairs")
+pan = ex.write_soils("pan-top-0.10", os.path.join(work, "pan"), ["hardpan", "hard-dry"])
+check(read_fragment(os.path.join(pan, "hardpan.liggghts"))[0]["clayPanTop"] == 0.10
+      and read_fragment(os.path.join(ex.CALIBRATED, "hardpan.liggghts"))[0]["clayPanTop"] == 0.15
+      and open(os.path.join(pan, "hard-dry.liggghts")).read() ==
+      open(os.path.join(ex.CALIBRATED, "hard-dry.liggghts")).read(),
+      "the pan variant moves the hardpan fragment's pan top to 0.10 m and leaves hard-dry as it is")
+check(ex.write_soils("uncalibrated", os.path.join(work, "u"), ["hard-dry"]) == ex.UNCALIBRATED
+      and not os.path.exists(os.path.join(work, "u")), "a variant without extra lines uses its fragments in place")
+check(os.path.basename(bin_dir(work, "hard-dry", 0.5, length=2.5)) == "hard-dry-s0.5-len2.5"
+      and os.path.basename(bin_dir(work, "hard-dry", 0.5)) == "hard-dry-s0.5",
+      "a long bin's folder name carries its length factor, the paper's length does not")
+
+# 3. verdicts: the full-scale study and the half-scale baseline find the knife within the
+# spread of the chisel (not significant), the long bin puts it 14 % above (beyond the
+# baseline's 10 %: reproduced); the hardpan case is 30 % above hard-dry (not reproduced),
+# and with the pan's top at 0.10 m within 3 %; the pan-top-0.20 variant has not run
+study = {"chisel-hard-dry": (10000, 0.4), "chisel-hard-dry-seed1": (11053, 0.45), "knife-hard-dry": (10500, 0.42),
+         "combined-hard-dry": (15000, 0.3), "combined-hardpan": (20000, 0.3)}
+out = os.path.join(work, "study")
+for name, (d, cv) in study.items():
+    write_case(out, name, d, cv, rng)
+    write_case(ex.variant_dir(out, "baseline"), name, d / 4, cv, rng)
+for name, d in (("chisel-hard-dry", 2000), ("knife-hard-dry", 2300), ("combined-hard-dry", 3600)):
+    write_case(ex.variant_dir(out, "long-bin"), name, d, 0.3, rng)
+write_case(ex.variant_dir(out, "pan-top-0.10"), "combined-hardpan", 3870, 0.3, rng)
+rows = {r["experiment"].name: r for r in ex.results(out)}
+cw = rows["bin-walls-chisel-knife"]["variants"][0]
+check(cw["baseline"][1] == "**not significant**" and cw["result"][1] == "**reproduced**"
+      and "supported" in cw["outcome"], f"the long bin: {cw['baseline'][1]} -> {cw['result'][1]}: {cw['outcome']}")
+pd = {v["variant"]: v for v in rows["pan-depth"]["variants"]}
+check(pd["pan-top-0.10"]["baseline"][1] == "**not reproduced**" and pd["pan-top-0.10"]["result"][1] == "**reproduced**"
+      and "hardpan 3.87e+03 N, hard-dry 3.75e+03 N" in pd["pan-top-0.10"]["result"][2],
+      f"the pan variant's hardpan case with the baseline's hard-dry one: {pd['pan-top-0.10']['result']}")
+check(pd["pan-top-0.20"]["result"] is None, "a variant that has not run has no verdict")
+check(rows["soil-parameters"]["variants"][0]["baseline"] is None, "an experiment whose baseline cases are missing: none")
+text = open(write_report(out, finished_cases(out), 1.0)).read()
+section = text[text.index("## Targeted experiments"):]
+check("### pan-depth: finding 5" in section and "In the study: **not reproduced**" in section
+      and "the reason is supported" in section
+      and section.count("**the finding is not reproduced and this variant has not run**") == 1
+      and "--experiments pan-depth" in section,
+      "the report: each experiment under its finding, the finished ones with their verdicts, the missing "
+      "pan variant flagged with the command that runs it")
+
+# 4. the runner's errors
+for argv, want in ((["--experiments", "walls"], "unknown experiment walls"),
+                   (["--bin-length", "0.5", "--exe", "/bin/true"], "--bin-length (the bin length over 650 mm x scale, -) "
+                                                                    "must be in [1, 4]")):
+    p = subprocess.run([sys.executable, RUNNER, "--out", work] + argv, capture_output=True, text=True)
+    check(p.returncode != 0 and want in p.stderr, f"{' '.join(argv)}: exit {p.returncode}, '{p.stderr.strip()[-120:]}'")
+finish()
