@@ -16,6 +16,12 @@ import matplotlib.pyplot as plt
 from .report_plots import study_figures
 
 
+def mm(summary, key):
+    """A summary's length in mm (None when it is not there)."""
+    v = summary.get(key)
+    return 1000 * v if isinstance(v, (int, float)) else None
+
+
 def fmt(v, f="{:.3g}"):
     return f.format(v) if isinstance(v, (int, float)) and math.isfinite(v) else "n/a"
 
@@ -222,8 +228,9 @@ def write_report(out_dir, res, scale):
              f"are on the model tools (1:3 implements, further scaled by {scale:g} with the bin). Steady "
              "window: 40-100 % of the travel (the paper's 200-500 mm of 500 mm). See docs/tillage.md.", "",
              "| case | soil | particles | draft mean N | draft sd N | CV | vertical N | lateral N | work J | "
-             "disturbed area cm² | specific draft kPa | McKyes 2-D N | McKyes-Ali N | ASABE D497 N |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "disturbed area cm² | specific draft kPa | path mm | far field mm | McKyes 2-D N | McKyes-Ali N | "
+             "ASABE D497 N |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for n in sorted(res):
         s = res[n]
         a = s["analytical"]
@@ -231,7 +238,13 @@ def write_report(out_dir, res, scale):
                      f"{fmt(s['draft_mean_N'])} | {fmt(s['draft_std_N'])} | "
                      f"{fmt(s['draft_cv'])} | {fmt(s['vertical_mean_N'])} | {fmt(s['lateral_mean_N'])} | "
                      f"{fmt(s['work_J'])} | {fmt(s['disturbed_area_m2'] * 1e4)} | {fmt(s['specific_draft_kPa'])} | "
+                     f"{fmt(mm(s, 'path_displacement_m'))} | {fmt(mm(s, 'background_displacement_m'))} | "
                      f"{fmt(a.get('mckyes_2d_N'))} | {fmt(a['mckyes_ali_N'])} | {fmt(a['asabe_d497_model_N'])} |")
+    lines += ["", "Path and far field: the median displacement over the steady window of the spheres in the tool's "
+              "path, and of those more than 2.5 tool widths beside it (docs/tillage.md, metrics). A far field that "
+              "is a sizeable part of the path's means the bed moved as a block, against the bin's rear wall: "
+              "that case's draft is carried partly by the walls (docs/tillage.md, the bin's length; the "
+              "bin-walls experiments below)."]
     lines += soil_lines(res)
     lines += ["", "## Run-to-run spread", ""]
     if pairs:

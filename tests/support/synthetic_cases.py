@@ -27,7 +27,7 @@ def write_case(out, name, draft, cv, rng, specific_kPa=None):
                "draft_mean_N": draft, "draft_std_N": cv * draft, "draft_cv": cv, "vertical_mean_N": 0.0,
                "lateral_mean_N": 0.0, "work_J": draft * 0.5, "disturbed_area_m2": 0.01 * draft / 10000,
                "specific_draft_kPa": specific_kPa, "particles": 40000,
-               "steady_window_m": [0.2, 0.5], "mass_scale": 9.0, "wall_s": 7200.0, "ranks": [2], "bin_wall_s": 1800.0,
+               "steady_window_m": [0.2, 0.5], "mass_scale": 9.0, "path_displacement_m": 0.04, "background_displacement_m": 0.006, "wall_s": 7200.0, "ranks": [2], "bin_wall_s": 1800.0,
                "analytical": {"mckyes_2d_N": 1.0, "mckyes_ali_N": 2.0, "asabe_d497_model_N": 3.0},
                "soil_fragment": f"input/soils/calibrated/{soil}.liggghts",
                "soil_calibration": "stand-in" if soil == "soft-wet" else "calibrated"},
