@@ -346,6 +346,10 @@ def main():
                          "OUT/experiments/ instead of the matrix: each experiment's cases at bin scale 0.5 in "
                          "the study's preparation and in its variant; the report of OUT shows them. With "
                          "--list: what they run")
+    ap.add_argument("--publish", metavar="DEST",
+                    help="write the report of the cases finished in OUT, then copy it with its plots, "
+                         "summaries, forces CSVs, wall times and bin info (never restarts, VTK dumps or logs) "
+                         "to DEST, e.g. docs/results/full-scale; runs nothing")
     ap.add_argument("--bins-only", action="store_true", help="build the cases' soil bins and stop")
     ap.add_argument("--slurm", action="store_true",
                     help="write SLURM job arrays (bins, pulls, report) to OUT/slurm/ and submit them")
@@ -370,6 +374,13 @@ def main():
         return 0
     if not (0 < args.scale <= 1.0):
         raise SystemExit("tillage_runner: --scale must be in (0, 1]")
+    if args.publish:
+        from .publish import publish
+        from .report import finished_cases, write_report
+        args.out = os.path.abspath(args.out)
+        write_report(args.out, finished_cases(args.out), args.scale)
+        print(f"published {publish(args.out, os.path.abspath(args.publish))} files to {args.publish}")
+        return 0
     args.exe = os.path.abspath(args.exe)
     if not args.dry_run and not os.access(args.exe, os.X_OK):
         raise SystemExit(f"tillage_runner: --exe {args.exe} is not an executable (build it: scripts/build.sh)")

@@ -2,7 +2,7 @@
 synthetic finished cases: what they run (each case once, the baseline with the spread
 cases, a pan variant only the hardpan case), the variants' soil fragments as LIGGGHTS and
 postprocess/ read them, the verdicts of a variant against its baseline's seed spread, the
-report's section (a finished variant, one not run), and the runner's errors for an unknown
+report's section (a finished variant, one not run), what --publish copies, and the runner's errors for an unknown
 experiment and a bin length out of range."""
 import os
 import subprocess
@@ -84,7 +84,29 @@ check("### pan-depth: finding 5" in section and "In the study: **not reproduced*
       "the report: each experiment under its finding, the finished ones with their verdicts, the missing "
       "pan variant flagged with the command that runs it")
 
-# 4. the runner's errors
+# 4. publishing the study (tillage_runner.py --publish): the report, its plots, the cases' and
+# variants' small files, never a restart or a VTK dump, and every link of the report resolves
+for big in ("checkpoint.100.restart", "particles_100.vtk", "screen.txt"):
+    open(os.path.join(out, "cases", "chisel-hard-dry", big), "w").close()
+os.makedirs(os.path.join(out, "bins", "hard-dry-s1"))
+for name in ("soilbin.restart", "soilbin_info.liggghts", "packing.txt"):
+    open(os.path.join(out, "bins", "hard-dry-s1", name), "w").close()
+dest = os.path.join(work, "published")
+p = subprocess.run([sys.executable, RUNNER, "--out", out, "--publish", dest], capture_output=True, text=True)
+copied = sorted(os.path.relpath(os.path.join(d, f), dest) for d, _, fs in os.walk(dest) for f in fs)
+check(p.returncode == 0 and "report.md" in copied and "cases/chisel-hard-dry/forces.csv" in copied
+      and "experiments/long-bin/cases/knife-hard-dry/summary.json" in copied
+      and "bins/hard-dry-s1/soilbin_info.liggghts" in copied
+      and not any(f.endswith((".restart", ".vtk")) or f.endswith("screen.txt") for f in copied),
+      f"--publish copies {len(copied)} files, no restart, VTK dump or log (exit {p.returncode}; {p.stderr[-200:]})")
+
+os.remove(os.path.join(out, "cases", "knife-hard-dry", "loosening.png"))
+p = subprocess.run([sys.executable, RUNNER, "--out", out, "--publish", os.path.join(work, "again")],
+                   capture_output=True, text=True)
+check(p.returncode != 0 and "cases/knife-hard-dry/loosening.png" in p.stderr,
+      f"a plot the report links and OUT lacks stops --publish with its name (exit {p.returncode})")
+
+# 5. the runner's errors
 for argv, want in ((["--experiments", "walls"], "unknown experiment walls"),
                    (["--bin-length", "0.5", "--exe", "/bin/true"], "--bin-length (the bin length over 650 mm x scale, -) "
                                                                     "must be in [1, 4]")):

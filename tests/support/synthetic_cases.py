@@ -32,5 +32,7 @@ def write_case(out, name, draft, cv, rng, specific_kPa=None):
                "soil_fragment": f"input/soils/calibrated/{soil}.liggghts",
                "soil_calibration": "stand-in" if soil == "soft-wet" else "calibrated"},
               open(os.path.join(folder, "summary.json"), "w"))
+    for plot in ("forces.png", "loosening.png"):  # the report links them (empty here)
+        open(os.path.join(folder, plot), "w").close()
     open(os.path.join(folder, "done"), "w").close()
     return folder

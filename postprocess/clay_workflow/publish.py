@@ -1,0 +1,49 @@
+"""Copies what a study commits (docs/results/<study>/) out of its output folder: the report
+and its plots, and per case, bin and targeted-experiment variant the small files that say
+what ran and what it gave (summaries, forces CSV, plots, wall times, the bins' info and
+packing, the variants' soil fragments). Never the restart files, the VTK dumps or the logs:
+the first two are hundreds of megabytes and rebuilt by rerunning, the logs are kept in OUT.
+The report's links are relative to its folder, so the copy keeps OUT's layout."""
+import glob
+import os
+import re
+import shutil
+
+# per kind of folder, the files that are published (glob patterns)
+CASE_FILES = ("summary.json", "forces.csv", "*.png", "wall_s.txt", "pull_start.liggghts", "bin.txt")
+BIN_FILES = ("soilbin_info.liggghts", "packing.txt", "build_wall_s.txt", "fragment.sha256")
+STUDY_FILES = ("report.md", "*.png")
+
+
+def _copy(src_dir, dest_dir, patterns):
+    n = 0
+    for pattern in patterns:
+        for path in glob.glob(os.path.join(src_dir, pattern)):
+            os.makedirs(dest_dir, exist_ok=True)
+            shutil.copy2(path, os.path.join(dest_dir, os.path.basename(path)))
+            n += 1
+    return n
+
+
+def publish(out, dest):
+    """Copies OUT's report, plots, cases and bins (and OUT/experiments/<variant>/'s) to DEST;
+    returns the number of files. A link of the report that does not resolve in DEST is an
+    error that names it."""
+    if not os.path.exists(os.path.join(out, "report.md")):
+        raise SystemExit(f"publish: {out}/report.md missing: write the report first (tillage_runner.py without --no-report)")
+    n = _copy(out, dest, STUDY_FILES)
+    roots = [("", out)] + [(os.path.join("experiments", os.path.basename(v)), v)
+                           for v in sorted(glob.glob(os.path.join(out, "experiments", "*"))) if os.path.isdir(v)]
+    for rel, root in roots:
+        for case in sorted(glob.glob(os.path.join(root, "cases", "*"))):
+            if os.path.exists(os.path.join(case, "done")):
+                n += _copy(case, os.path.join(dest, rel, "cases", os.path.basename(case)), CASE_FILES)
+        for b in sorted(glob.glob(os.path.join(root, "bins", "*"))):
+            n += _copy(b, os.path.join(dest, rel, "bins", os.path.basename(b)), BIN_FILES)
+        n += _copy(os.path.join(root, "soils"), os.path.join(dest, rel, "soils"), ("*.liggghts",))
+    text = open(os.path.join(dest, "report.md")).read()
+    broken = [link for link in re.findall(r"!\[[^\]]*\]\(([^)]+)\)", text)
+              if not os.path.exists(os.path.join(dest, link))]
+    if broken:
+        raise SystemExit(f"publish: {dest}/report.md links to {', '.join(broken)}, not in {out}")
+    return n
