@@ -222,20 +222,21 @@ def results(out):
     return rows
 
 
-def command(e, out):
-    return (f"`postprocess/tillage_runner.py --experiments {e.name} --out {out} --mass-scale 9 "
-            "--np-per-case 1`")
+def command(e, flags):
+    """The command that runs one experiment into the study's OUT, at the study's density scaling."""
+    return f"`postprocess/tillage_runner.py --experiments {e.name}{flags} --np-per-case 1 --out OUT`"
 
 
-def report_lines(out, full_scale):
+def report_lines(out, full_scale, flags=""):
     """The report's section: for each finding (its verdict in the study), the experiments that
     test its likely reason and what they found; a finding not reproduced without a finished
-    experiment is said to be so."""
+    experiment is said to be so. flags: the study's runner options an experiment shares
+    (its density scaling)."""
     lines = ["## Targeted experiments", "",
              f"Each at bin scale {EXPERIMENT_SCALE:g} (the bin's radii, tools and bin at half size), in the "
              "study's preparation (baseline) and in a variant that changes one thing; both judged against "
              "the baseline's own seed spread (docs/tillage.md, targeted experiments). "
-             "Run them with `postprocess/tillage_runner.py --experiments all`.", ""]
+             f"Run them with `postprocess/tillage_runner.py --experiments all{flags} --np-per-case 1 --out OUT`.", ""]
     verdicts = {i + 1: v for i, (_, v, _) in enumerate(full_scale)}
     for row in results(out):
         e = row["experiment"]
@@ -245,7 +246,7 @@ def report_lines(out, full_scale):
         for v in row["variants"]:
             lines.append(f"- Variant `{v['variant']}`: {v['change']}.")
             if v["baseline"] is None or v["result"] is None:
-                lines.append(f"  - not run or not finished: {command(e, out)}")
+                lines.append(f"  - not run or not finished: {command(e, flags)}")
                 if verdicts[e.finding] == "**not reproduced**":
                     lines.append("  - **the finding is not reproduced and this variant has not run**")
                 continue

@@ -185,12 +185,23 @@ def wall_time_lines(res):
     return lines
 
 
+def mass_scales(res):
+    """The density scaling factors of the cases, sorted (docs/tillage.md)."""
+    return sorted({s.get("mass_scale") for s in res.values() if s.get("mass_scale") is not None})
+
+
+def mass_scale_flag(res):
+    """' --mass-scale F' when every case ran at one F other than 1, else ''."""
+    factors = mass_scales(res)
+    return f" --mass-scale {factors[0]:g}" if len(factors) == 1 and factors[0] != 1 else ""
+
+
 def rerun_lines(res, scale):
     """The commands that rerun one case, the matrix and its SLURM arrays with this study's
     scale, density scaling and ranks, and the targeted experiments."""
-    factors = sorted({s.get("mass_scale") for s in res.values() if s.get("mass_scale") is not None})
+    factors = mass_scales(res)
     ranks = sorted({r for s in res.values() for r in (s.get("ranks") or [])})
-    f = f" --mass-scale {factors[0]:g}" if len(factors) == 1 and factors[0] != 1 else ""
+    f = mass_scale_flag(res)
     np_ = ranks[-1] if ranks else 1
     base = (f"postprocess/tillage_runner.py --scale {scale:g} --travel 0.5{f} --np-per-case {np_} --jobs 1 "
             "--dx-checkpoint 0.025 --out OUT")
@@ -259,7 +270,7 @@ def write_report(out_dir, res, scale):
     for f, v, num in judged:
         lines.append(f"| {f} | {v} | {num} |")
     from .experiments import report_lines
-    lines += [""] + report_lines(out_dir, judged)
+    lines += [""] + report_lines(out_dir, judged, mass_scale_flag(res))
     lines += ["", f"![drafts]({os.path.basename(comparison_plot(out_dir, res))})", ""]
     for title, name in study_figures(out_dir, res):
         lines += [f"### {title}", "", f"![{title}]({name})", ""]

@@ -80,7 +80,7 @@ section = text[text.index("## Targeted experiments"):]
 check("### pan-depth: finding 5" in section and "In the study: **not reproduced**" in section
       and "the reason is supported" in section
       and section.count("**the finding is not reproduced and this variant has not run**") == 1
-      and "--experiments pan-depth" in section,
+      and "--experiments pan-depth --mass-scale 9 --np-per-case 1 --out OUT" in section,
       "the report: each experiment under its finding, the finished ones with their verdicts, the missing "
       "pan variant flagged with the command that runs it")
 
