@@ -173,6 +173,7 @@ def variant_args(args, variant, cases, write=True):
     as the run's."""
     vargs = copy.copy(args)
     vargs.out = variant_dir(args.out, variant)
+    vargs.study_out = args.out  # where OUT/STOP pauses it
     vargs.scale = EXPERIMENT_SCALE
     vargs.bin_length = VARIANTS[variant].bin_length
     vargs.soils = write_soils(variant, os.path.join(vargs.out, "soils"), sorted({s for _, s, _ in cases}), write)

@@ -212,9 +212,11 @@ def run_case(args, tool, soil, seed):
         # one LIGGGHTS process per segment, from the bin or the last checkpoint
         # (pull.liggghts); a killed case goes on from its last checkpoint
         while not os.path.exists(os.path.join(folder, "done")):
-            # OUT/STOP pauses the runner between segments, where nothing is lost
-            if os.path.exists(os.path.join(args.out, "STOP")):
-                print(f"[case] {name}: {args.out}/STOP exists: stopped before the next segment "
+            # OUT/STOP pauses the runner between segments, where nothing is lost (the study's
+            # OUT for a targeted experiment's variant, whose own OUT is inside it)
+            stop = os.path.join(getattr(args, "study_out", args.out), "STOP")
+            if os.path.exists(stop):
+                print(f"[case] {name}: {stop} exists: stopped before the next segment "
                       "(remove it and start the runner again to go on)", flush=True)
                 return name, None
             ck = checkpoints(folder)

@@ -48,6 +48,13 @@ check(read_fragment(os.path.join(pan, "hardpan.liggghts"))[0]["clayPanTop"] == 0
       "the pan variant moves the hardpan fragment's pan top to 0.10 m and leaves hard-dry as it is")
 check(ex.write_soils("uncalibrated", os.path.join(work, "u"), ["hard-dry"]) == ex.UNCALIBRATED
       and not os.path.exists(os.path.join(work, "u")), "a variant without extra lines uses its fragments in place")
+class Args:  # the runner's options that variant_args reads or keeps
+    out, scale, bin_length, soils, travel, seed = work, 1.0, 1.0, ex.CALIBRATED, 0.5, 0
+va = ex.variant_args(Args(), "long-bin", [("chisel", "hard-dry", 0)], write=False)
+check(va.out == os.path.join(work, "experiments", "long-bin") and va.study_out == work and va.scale == 0.5
+      and va.bin_length == ex.LONG_BIN and va.travel == 0.5 and Args.scale == 1.0,
+      "a variant runs in OUT/experiments/<variant> at half scale with its bin length, paused by the study's OUT/STOP, "
+      "the run's own options untouched")
 check(os.path.basename(bin_dir(work, "hard-dry", 0.5, length=2.5)) == "hard-dry-s0.5-len2.5"
       and os.path.basename(bin_dir(work, "hard-dry", 0.5)) == "hard-dry-s0.5",
       "a long bin's folder name carries its length factor, the paper's length does not")
