@@ -352,6 +352,9 @@ def main():
                     help="write the report of the cases finished in OUT, then copy it with its plots, "
                          "summaries, forces CSVs, wall times and bin info (never restarts, VTK dumps or logs) "
                          "to DEST, e.g. docs/results/full-scale; runs nothing")
+    ap.add_argument("--status", action="store_true",
+                    help="print the progress of the cases in OUT (or, with --experiments, of the experiments' "
+                         "runs): state, travel, wall time and an estimate of what is left; runs nothing")
     ap.add_argument("--bins-only", action="store_true", help="build the cases' soil bins and stop")
     ap.add_argument("--slurm", action="store_true",
                     help="write SLURM job arrays (bins, pulls, report) to OUT/slurm/ and submit them")
@@ -376,6 +379,23 @@ def main():
         return 0
     if not (0 < args.scale <= 1.0):
         raise SystemExit("tillage_runner: --scale must be in (0, 1]")
+    if args.status:
+        from .status import status_lines
+        args.out = os.path.abspath(args.out)
+        if args.experiments:
+            runs = []
+            for variant, vcases in plan(chosen, args.seed).items():
+                vargs = variant_args(args, variant, vcases, write=False)
+                runs += [(f"{variant}/{case_name(vargs, t, s, seed)}",
+                          os.path.join(vargs.out, "cases", case_name(vargs, t, s, seed)),
+                          args_bin_dir(vargs, s, seed)) for t, s, seed in vcases]
+            travel = args.travel * variant_args(args, "baseline", [], write=False).scale
+        else:
+            runs = [(case_name(args, t, s, seed), os.path.join(args.out, "cases", case_name(args, t, s, seed)),
+                     args_bin_dir(args, s, seed)) for t, s, seed in cases]
+            travel = args.travel * args.scale
+        print("\n".join(status_lines(runs, travel)))
+        return 0
     if args.publish:
         from .publish import publish
         from .report import finished_cases, write_report

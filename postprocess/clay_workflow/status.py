@@ -1,0 +1,81 @@
+"""Progress and ETA of a study that runs over many sessions (tillage_runner.py --status): per
+case its state (done, under way to the travel it has reached, not started), its wall time so
+far, and an estimate of what is left; per bin whether it is built. Nothing runs.
+
+The estimate: a case under way goes on at the mean rate of its segments so far (the cost of a
+segment grew over the travel in the full-scale pulls, so this is a lower bound); a case not
+started costs the mean wall time of the finished cases of the same output (or, with none
+finished, is not estimated); a bin not built, the mean build time of the built ones."""
+import glob
+import os
+
+from .deck_io import read_csv
+
+
+def wall_seconds(path):
+    """The summed first column of a wall_s.txt / build_wall_s.txt (0 when absent)."""
+    if not os.path.exists(path):
+        return 0.0
+    return sum(float(line.split()[0]) for line in open(path) if line.strip())
+
+
+def travelled(folder):
+    """The travel a case has reached, m: the largest displacement in its CSV parts
+    (forces_from<step>.csv; the parts of a segment cut short are removed on resume)."""
+    best = 0.0
+    for path in glob.glob(os.path.join(folder, "forces_from*.csv")):
+        try:
+            d = read_csv(path, "forces")
+        except ValueError:  # a part with a header and no rows yet
+            continue
+        if d["displacement_m"]:
+            best = max(best, max(d["displacement_m"]))
+    return best
+
+
+def case_state(folder, travel_m):
+    """('done' | 'under way' | 'not started', travel reached m, wall s so far)."""
+    wall = wall_seconds(os.path.join(folder, "wall_s.txt"))
+    if os.path.exists(os.path.join(folder, "done")):
+        return "done", travel_m, wall
+    x = travelled(folder) if os.path.isdir(folder) else 0.0
+    return ("under way" if x > 0 else "not started"), x, wall
+
+
+def status_lines(runs, travel_m):
+    """runs: [(label, case folder, bin folder)]. The table of the cases and bins, and the total
+    estimate of what is left (h)."""
+    states = [(label, case_state(folder, travel_m), b) for label, folder, b in runs]
+    finished = [w for _, (st, _, w), _ in states if st == "done" and w > 0]
+    per_case = sum(finished) / len(finished) if finished else None
+    built = {b: wall_seconds(os.path.join(b, "build_wall_s.txt")) for _, _, b in runs
+             if os.path.exists(os.path.join(b, "soilbin.restart"))}
+    per_bin = sum(built.values()) / len(built) if built else None
+    lines = ["| case | state | travel mm | wall h | left h (estimate) |", "|---|---|---|---|---|"]
+    left, unknown = 0.0, 0
+    for label, (st, x, w), _ in states:
+        if st == "done":
+            rest = 0.0
+        elif st == "under way" and w > 0:
+            rest = w / x * (travel_m - x)
+        else:
+            rest = per_case
+        if rest is None:
+            unknown += 1
+        else:
+            left += rest
+        lines.append(f"| {label} | {st} | {1000 * x:.0f} of {1000 * travel_m:.0f} | {w / 3600:.2f} | "
+                     f"{'n/a' if rest is None else f'{rest / 3600:.2f}'} |")
+    missing_bins = sorted({b for _, _, b in runs if b not in built})
+    if missing_bins:
+        if per_bin is None:
+            unknown += len(missing_bins)
+        else:
+            left += per_bin * len(missing_bins)
+    lines += ["", f"Bins: {len(built)} built, {len(missing_bins)} to build"
+              + (f" (about {per_bin / 60:.0f} min each)" if missing_bins and per_bin else "") + ".",
+              (f"Left: about {left / 3600:.1f} h of wall time, one run after another (--jobs N side by side "
+               "divides it)" if left > 0 or not unknown else "Left: no estimate yet")
+              + (f"; {unknown} cases or bins without an estimate (nothing of their kind finished yet)" if unknown else "")
+              + ". A case under way is estimated at its rate so far: a lower bound where the cost grows with travel."]
+    return lines

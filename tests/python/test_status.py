@@ -1,0 +1,57 @@
+"""Tier 1 (unit): the progress and ETA of a study (postprocess/clay_workflow/status.py,
+tillage_runner.py --status) on synthetic case folders: a finished case, one under way (its
+travel from its CSV parts, its rate so far), one not started (the mean of the finished), a
+bin to build (the mean of the built)."""
+import os
+import tempfile
+
+from clay_checks import check, finish
+from clay_workflow.interface import CSV_COLUMNS
+from clay_workflow.status import case_state, status_lines
+
+work = tempfile.mkdtemp(prefix="clay-status-")
+
+
+def folder(name, rows=(), wall=(), done=False):
+    f = os.path.join(work, "cases", name)
+    os.makedirs(f)
+    with open(os.path.join(f, "forces_from100.csv"), "w") as fh:
+        fh.write(",".join(CSV_COLUMNS["forces"]) + "\n")
+        for i, x in enumerate(rows):
+            fh.write(f"{100 + i},{x * 30:.4g},{x:.6g},1,0,0\n")
+    with open(os.path.join(f, "wall_s.txt"), "w") as fh:
+        fh.writelines(f"{w} 2 2.00 2.00 2.00\n" for w in wall)
+    if done:
+        open(os.path.join(f, "done"), "w").close()
+    return f
+
+
+def bin_folder(name, wall=None):
+    b = os.path.join(work, "bins", name)
+    os.makedirs(b)
+    if wall is not None:
+        open(os.path.join(b, "soilbin.restart"), "w").close()
+        open(os.path.join(b, "build_wall_s.txt"), "w").write(f"{wall} 2 2.00 2.00 2.00\n")
+    return b
+
+
+done = folder("chisel-hard-dry", [0.0, 0.5], [3600, 3600], done=True)            # 2 h
+going = folder("knife-hard-dry", [0.0, 0.05, 0.1], [1800])                        # 100 mm in 0.5 h
+fresh = os.path.join(work, "cases", "combined-hard-dry")
+b1, b2 = bin_folder("hard-dry-s1", 2400), bin_folder("hardpan-s1")
+check(case_state(going, 0.5) == ("under way", 0.1, 1800.0) and case_state(fresh, 0.5)[0] == "not started"
+      and case_state(done, 0.5) == ("done", 0.5, 7200.0),
+      f"states: {case_state(done, 0.5)}, {case_state(going, 0.5)}, {case_state(fresh, 0.5)}")
+lines = status_lines([("chisel-hard-dry", done, b1), ("knife-hard-dry", going, b1),
+                      ("combined-hardpan", fresh, b2)], 0.5)
+text = "\n".join(lines)
+# left: the knife's 400 mm at 0.5 h per 100 mm (2 h), the combined case at the finished mean (2 h),
+# the hardpan bin at the built mean (40 min): 4.67 h
+check("| knife-hard-dry | under way | 100 of 500 | 0.50 | 2.00 |" in text
+      and "| combined-hardpan | not started | 0 of 500 | 0.00 | 2.00 |" in text
+      and "1 built, 1 to build (about 40 min each)" in text and "Left: about 4.7 h" in text,
+      "the knife's 400 mm left at its rate (2 h), the combined case at the finished mean (2 h), the bin at "
+      "the built mean (40 min): about 4.7 h") or print(text)
+check("Left: no estimate yet" in "\n".join(status_lines([("x", fresh, b2)], 0.5)),
+      "with nothing finished there is no estimate, and the status says so")
+finish()
