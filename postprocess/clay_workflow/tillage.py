@@ -86,7 +86,9 @@ def disturbed_section(folder, scale, tool_width, surface, x_window, timing, dept
     slab = known & (p[:, 0] >= x0w) & (p[:, 0] <= x1w) & (p[:, 2] <= surface + 0.2 * scale)
     yc = 0.5 * (float(p[:, 1].min()) + float(p[:, 1].max())) if len(p) else 0.0
     far = slab & (np.abs(p[:, 1] - yc) > max(2.5 * tool_width, 0.025 * scale))
-    background = float(np.median(dsp[far])) if far.any() else 0.0
+    # no sphere that far beside the path (a tool wider than a fifth of the bin: the combined
+    # subsoiler): no far field to measure, NaN, not a 0 that reads as a bed at rest
+    background = float(np.median(dsp[far])) if far.any() else float("nan")
     # the soil the tool went through: particles of the slab that were, in the
     # reference dump, within the tool's half width and a top-layer diameter of
     # its centre line and within its working depth; their median displacement,
@@ -94,7 +96,7 @@ def disturbed_section(folder, scale, tool_width, surface, x_window, timing, dept
     path = slab & (np.abs(start[:, 1] - yc) <= 0.5 * tool_width + top_diameter) & \
         (start[:, 2] >= surface - depth)
     in_path = float(np.median(dsp[path])) if path.any() else float("nan")
-    threshold = max(DISTURBED_FRACTION * top_diameter, 3.0 * background)
+    threshold = max(DISTURBED_FRACTION * top_diameter, 3.0 * background if far.any() else 0.0)
     dist = slab & (dsp > threshold)
     below = slab & (p[:, 2] <= surface)
     width = float(np.ptp(p[:, 1])) + 2 * float(r.max()) if len(p) else 0.0

@@ -234,6 +234,22 @@ class DisturbedSection(unittest.TestCase):
         self.assertEqual(sec["particles_not_in_reference"], 0)
         self.assertGreater(sec["path_displacement_m"], 10 * sec["background_m"])
 
+    def test_no_far_field_beside_a_wide_tool(self):
+        """A tool 80 mm wide in the 200 mm bed: no sphere is 2.5 widths beside its path, so
+        the far field is not measured (NaN, not 0) and the threshold is half a top diameter."""
+        r = 0.0025
+        pts = [(0.0125 + 0.025 * i, -0.0975 + 0.005 * j, 0.0025 + 0.005 * k)
+               for i in range(4) for j in range(40) for k in range(20)]
+        moved = [(x + 0.001, y, z) for x, y, z in pts]
+        with tempfile.TemporaryDirectory() as d:
+            write_dump(os.path.join(d, "particles_0.vtk"), pts, r)
+            write_dump(os.path.join(d, "particles_100.vtk"), moved, r)
+            area, sec = tillage.disturbed_section(d, 1.0, 0.08, 0.1, (0.0, 0.1), (0, -1.0, 1.0, 1.0), 0.05,
+                                                  top_diameter=0.0085)
+        self.assertTrue(math.isnan(sec["background_m"]))
+        self.assertAlmostEqual(sec["threshold"], 0.5 * 0.0085, places=9)
+        self.assertEqual(area, 0.0)
+
 
 if __name__ == "__main__":
     unittest.main(verbosity=2)
