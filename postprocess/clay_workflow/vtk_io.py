@@ -14,10 +14,13 @@ def dump_files(folder, prefix):
 
 
 def read_particles(path):
-    """Returns (points Nx3, {array name: numpy array}) of one dump."""
-    import vtk
-    from vtk.util.numpy_support import vtk_to_numpy
-    reader = vtk.vtkPolyDataReader()
+    """Returns (points Nx3, {array name: numpy array}) of one dump. Safe from threads (the
+    runner computes cases' metrics side by side): the reader comes from its own module, not
+    from the 'vtk' package, whose attributes are filled in by its first import and are missing
+    for a second thread that imports it meanwhile."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkIOLegacy import vtkPolyDataReader
+    reader = vtkPolyDataReader()
     reader.SetFileName(path)
     reader.ReadAllScalarsOn()
     reader.ReadAllVectorsOn()

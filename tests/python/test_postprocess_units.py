@@ -7,6 +7,8 @@ usage: PYTHONPATH=postprocess /usr/bin/python3 tests/python/test_postprocess_uni
 import json
 import math
 import os
+import subprocess
+import sys
 import tempfile
 import unittest
 
@@ -207,6 +209,24 @@ def write_dump(path, points, radius):
         f.write(f"POINT_DATA {n}\nSCALARS id float 1\nLOOKUP_TABLE default\n")
         f.write("".join(f"{i + 1}\n" for i in range(n)))
         f.write("SCALARS radius float 1\nLOOKUP_TABLE default\n" + f"{radius}\n" * n)
+
+
+class ReadDumpsFromThreads(unittest.TestCase):
+    """The runner computes the metrics of finished cases side by side, in threads: the first
+    reads of dumps in a fresh interpreter, from 8 threads at once, all succeed (reading
+    through the 'vtk' package failed so: its attributes are filled in by the first import)."""
+
+    def test_eight_threads_in_a_fresh_interpreter(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "particles_0.vtk")
+            write_dump(path, [(0.01 * i, 0.0, 0.0) for i in range(5)], 0.004)
+            code = ("import concurrent.futures, sys\n"
+                    "from clay_workflow.vtk_io import read_particles\n"
+                    "with concurrent.futures.ThreadPoolExecutor(8) as pool:\n"
+                    "    print(sorted({len(p) for p, _ in pool.map(read_particles, [sys.argv[1]] * 8)}))\n")
+            p = subprocess.run([sys.executable, "-c", code, path], capture_output=True, text=True)
+        self.assertEqual(p.returncode, 0, p.stderr[-500:])
+        self.assertEqual(p.stdout.strip(), "[5]")
 
 
 class DisturbedSection(unittest.TestCase):
