@@ -180,6 +180,16 @@ def variant_args(args, variant, cases, write=True):
     return vargs
 
 
+def planned_runs(args, experiments):
+    """[(variant, its runner options, (tool, soil, seed))] of plan, without writing anything
+    (for --list and --status)."""
+    runs = []
+    for variant, cases in plan(experiments, args.seed).items():
+        vargs = variant_args(args, variant, cases, write=False)
+        runs += [(variant, vargs, c) for c in cases]
+    return runs
+
+
 def run_experiments(args, experiments, run_cases):
     """Runs every variant's cases (run_cases(args, cases): the runner's own loop)."""
     for variant, cases in plan(experiments, args.seed).items():
@@ -194,6 +204,10 @@ def run_experiments(args, experiments, run_cases):
 
 def outcome(baseline, variant):
     """What a variant's verdict says against the baseline's, in words."""
+    if baseline == variant == "**reproduced**":
+        return "the finding holds with and without the change: nothing to explain at this scale"
+    if baseline == variant == "**not significant**":
+        return "not significant with or without the change: the experiment cannot tell, at this scale"
     if baseline == variant:
         return f"the change leaves the verdict as it is ({variant}): it is not the reason, at this scale"
     if variant == "**reproduced**":
@@ -215,7 +229,9 @@ def results(out):
         for v in e.variants:
             own = finished_cases(variant_dir(out, v))
             mine = {f"{t}-{s}" for t, s in variant_cases(v, e.cases)}
-            res = {n: (own if n in mine else base)[n] for n in names if n in (own if n in mine else base)}
+            # the variant's own cases, and the baseline's for the soils it leaves as they are
+            sources = {n: own if n in mine else base for n in names}
+            res = {n: src[n] for n, src in sources.items() if n in src}
             got = findings(res, EXPERIMENT_SCALE, spreads)[e.finding - 1] if len(res) == len(names) else None
             row["variants"].append({"variant": v, "change": VARIANTS[v].change, "baseline": b, "result": got,
                                     "outcome": outcome(b[1], got[1]) if b and got else None})
@@ -238,7 +254,6 @@ def report_lines(out, full_scale, flags=""):
              "study's preparation (baseline) and in a variant that changes one thing; both judged against "
              "the baseline's own seed spread (docs/tillage.md, targeted experiments). "
              f"Run them with `postprocess/tillage_runner.py --experiments all{flags} --np-per-case 1 --out OUT`.", ""]
-    verdicts = {i + 1: v for i, (_, v, _) in enumerate(full_scale)}
     for row in results(out):
         e = row["experiment"]
         f, verdict, _ = full_scale[e.finding - 1]
@@ -248,7 +263,7 @@ def report_lines(out, full_scale, flags=""):
             lines.append(f"- Variant `{v['variant']}`: {v['change']}.")
             if v["baseline"] is None or v["result"] is None:
                 lines.append(f"  - not run or not finished: {command(e, flags)}")
-                if verdicts[e.finding] == "**not reproduced**":
+                if verdict == "**not reproduced**":
                     lines.append("  - **the finding is not reproduced and this variant has not run**")
                 continue
             lines += [f"  - baseline: {v['baseline'][1]}: {v['baseline'][2]}",

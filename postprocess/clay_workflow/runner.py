@@ -362,44 +362,32 @@ def main():
     ap.add_argument("--dry-run", action="store_true", help="with --slurm: write and print the scripts, submit nothing")
     args = ap.parse_args()
     cases = parse_cases(args.cases, args.seed)
+    args.out = os.path.abspath(args.out)
     if args.experiments:
-        from .experiments import plan, run_experiments, select, variant_args
+        from .experiments import planned_runs, run_experiments, select
         chosen = select(args.experiments)
+        # (label, the variant's runner options, tool, soil, seed) of every run
+        runs = [(f"{variant}/{case_name(vargs, t, s, seed)}", vargs, t, s, seed)
+                for variant, vargs, (t, s, seed) in planned_runs(args, chosen)]
+    else:
+        runs = [(case_name(args, t, s, seed), args, t, s, seed) for t, s, seed in cases]
     if args.list:
-        if not args.experiments:
-            for t, s, seed in cases:
-                print(f"{t}:{s}:{seed}")
-            return 0
-        args.out = os.path.abspath(args.out)
-        for variant, vcases in plan(chosen, args.seed).items():
-            vargs = variant_args(args, variant, vcases, write=False)
-            for t, s, seed in vcases:
-                print(f"{variant} {t}:{s}:{seed} scale {vargs.scale:g} bin-length {vargs.bin_length:g} "
-                      f"soils {vargs.soils} out {vargs.out}")
+        for label, vargs, t, s, seed in runs:
+            print(f"{t}:{s}:{seed}" if not args.experiments else
+                  f"{label} {t}:{s}:{seed} scale {vargs.scale:g} bin-length {vargs.bin_length:g} "
+                  f"soils {vargs.soils} out {vargs.out}")
         return 0
     if not (0 < args.scale <= 1.0):
         raise SystemExit("tillage_runner: --scale must be in (0, 1]")
     if args.status:
         from .status import status_lines
-        args.out = os.path.abspath(args.out)
-        if args.experiments:
-            runs = []
-            for variant, vcases in plan(chosen, args.seed).items():
-                vargs = variant_args(args, variant, vcases, write=False)
-                runs += [(f"{variant}/{case_name(vargs, t, s, seed)}",
-                          os.path.join(vargs.out, "cases", case_name(vargs, t, s, seed)),
-                          args_bin_dir(vargs, s, seed)) for t, s, seed in vcases]
-            travel = args.travel * variant_args(args, "baseline", [], write=False).scale
-        else:
-            runs = [(case_name(args, t, s, seed), os.path.join(args.out, "cases", case_name(args, t, s, seed)),
-                     args_bin_dir(args, s, seed)) for t, s, seed in cases]
-            travel = args.travel * args.scale
-        print("\n".join(status_lines(runs, travel)))
+        print("\n".join(status_lines(
+            [(label, os.path.join(vargs.out, "cases", case_name(vargs, t, s, seed)), args_bin_dir(vargs, s, seed))
+             for label, vargs, t, s, seed in runs], args.travel * runs[0][1].scale)))
         return 0
     if args.publish:
         from .publish import publish
         from .report import finished_cases, write_report
-        args.out = os.path.abspath(args.out)
         write_report(args.out, finished_cases(args.out), args.scale)
         print(f"published {publish(args.out, os.path.abspath(args.publish))} files to {args.publish}")
         return 0
@@ -415,15 +403,14 @@ def main():
         raise SystemExit("tillage_runner: --bin-length (the bin length over 650 mm x scale, -) must be in [1, 4]")
     if not (0 <= args.compaction <= 50):
         raise SystemExit("tillage_runner: --compaction (multiple of q_u, -) must be in [0, 50]")
-    args.out = os.path.abspath(args.out)
-    args.soils = os.path.abspath(args.soils)
-    missing = sorted({fragment(args, s) for _, s, _ in cases if not os.path.exists(fragment(args, s))})
-    if missing and not args.experiments:
-        raise SystemExit(f"tillage_runner: no soil fragment {', '.join(missing)} (--soils {args.soils})")
     if args.experiments:
         if args.slurm:
             raise SystemExit("tillage_runner: --experiments runs on this machine only (not with --slurm)")
         return run_experiments(args, chosen, run_cases)
+    args.soils = os.path.abspath(args.soils)
+    missing = sorted({fragment(args, s) for _, s, _ in cases if not os.path.exists(fragment(args, s))})
+    if missing:
+        raise SystemExit(f"tillage_runner: no soil fragment {', '.join(missing)} (--soils {args.soils})")
     if args.slurm:
         bins = sorted({(s, seed) for _, s, seed in cases})
         from .slurm import write_slurm

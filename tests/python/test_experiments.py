@@ -82,6 +82,12 @@ check(pd["pan-top-0.10"]["baseline"][1] == "**not reproduced**" and pd["pan-top-
       f"the pan variant's hardpan case with the baseline's hard-dry one: {pd['pan-top-0.10']['result']}")
 check(pd["pan-top-0.20"]["result"] is None, "a variant that has not run has no verdict")
 check(rows["soil-parameters"]["variants"][0]["baseline"] is None, "an experiment whose baseline cases are missing: none")
+check(all(want in ex.outcome(b, v) for b, v, want in (
+          ("**reproduced**", "**reproduced**", "holds with and without"),
+          ("**not significant**", "**not significant**", "cannot tell"),
+          ("**not reproduced**", "**not reproduced**", "not the reason"),
+          ("**not reproduced**", "**not significant**", "moves the verdict"))),
+      "an unchanged verdict is read by what it is: a finding that holds, one the spread hides, one not reproduced")
 text = open(write_report(out, finished_cases(out), 1.0)).read()
 section = text[text.index("## Targeted experiments"):]
 check("### pan-depth: finding 5" in section and "In the study: **not reproduced**" in section
