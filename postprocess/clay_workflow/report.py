@@ -4,6 +4,7 @@ against the run-to-run spread of the same case in bins of another seed (the
 runner's spread cases): a difference smaller than that spread is "not
 significant". Disagreement is reported as disagreement; nothing is tuned per
 case."""
+import collections
 import glob
 import json
 import math
@@ -168,7 +169,7 @@ def comparison_plot(out_dir, res):
 
 def wall_time_lines(res):
     """Per case the pull's wall time and ranks, per bin its build time, and the total."""
-    lines = ["| case | pull wall h | ranks | bin build min |", "|---|---|---|---|"]
+    lines = ["| case | pull wall h | ranks (processor grid) | bin build min |", "|---|---|---|---|"]
     total = 0.0
     bins = {}
     for n in sorted(res):
@@ -177,7 +178,8 @@ def wall_time_lines(res):
         total += w or 0.0
         if b is not None:
             bins[(s["soil"], s.get("seed"))] = b
-        lines.append(f"| {n} | {fmt(w / 3600, '{:.2f}') if w else 'n/a'} | {s.get('ranks') or 'n/a'} | "
+        grids = " (" + ", ".join(s["processor_grids"]) + ")" if s.get("processor_grids") else ""
+        lines.append(f"| {n} | {fmt(w / 3600, '{:.2f}') if w else 'n/a'} | {', '.join(map(str, s['ranks'])) if s.get('ranks') else 'n/a'}{grids} | "
                      f"{fmt(b / 60, '{:.1f}') if b else 'n/a'} |")
     total += sum(bins.values())
     lines += ["", f"Total: {total / 3600:.1f} h of wall time for {len(res)} pulls and {len(bins)} bins "
@@ -196,15 +198,30 @@ def mass_scale_flag(res):
     return f" --mass-scale {factors[0]:g}" if len(factors) == 1 and factors[0] != 1 else ""
 
 
+def grid_flags(res):
+    """The pull deck's processor grid of most cases as runner options (' --pull-var px=.. --pull-var
+    py=..', '' on one rank or when not recorded), and the cases that ran on another grid."""
+    counts = collections.Counter(g for s in res.values() for g in (s.get("processor_grids") or []))
+    if not counts:
+        return "", []
+    grid = counts.most_common(1)[0][0]
+    px, py, _ = grid.split("x")
+    flags = "" if grid == "1x1x1" else f" --pull-var px={px} --pull-var py={py}"
+    others = [f"{n} ({', '.join(s['processor_grids'])})" for n, s in sorted(res.items())
+              if s.get("processor_grids") and s["processor_grids"] != [grid]]
+    return flags, others
+
+
 def rerun_lines(res, scale):
     """The commands that rerun one case, the matrix and its SLURM arrays with this study's
-    scale, density scaling and ranks, and the targeted experiments."""
+    scale, density scaling, ranks and processor grid, and the targeted experiments."""
     factors = mass_scales(res)
     ranks = sorted({r for s in res.values() for r in (s.get("ranks") or [])})
     f = mass_scale_flag(res)
     np_ = ranks[-1] if ranks else 1
+    grid, others = grid_flags(res)
     base = (f"postprocess/tillage_runner.py --scale {scale:g} --travel 0.5{f} --np-per-case {np_} --jobs 1 "
-            "--dx-checkpoint 0.025 --out OUT")
+            f"--dx-checkpoint 0.025{grid} --out OUT")
     scaling = ("density scaling F = " + ", ".join(f"{x:g}" for x in factors)
                + (": **the cases differ in F**" if len(factors) > 1 else " in every pull")) if factors else \
         "density scaling not recorded"
@@ -213,7 +230,9 @@ def rerun_lines(res, scale):
             f"- one case: `{base} --cases chisel:hard-dry`",
             f"- the matrix (the paper's seven cases and the spread cases): `{base}`",
             f"- the same as SLURM job arrays (bins, pulls, report): `{base} --slurm` (`--dry-run` prints the scripts)",
-            f"- the targeted experiments: `postprocess/tillage_runner.py --experiments all{f} --np-per-case 1 --out OUT`"]
+            f"- the targeted experiments: `postprocess/tillage_runner.py --experiments all{f} --np-per-case 1 --out OUT`"] + \
+        (["", "The processor grid (`--pull-var px=.. --pull-var py=..`, the pull deck's variables) only splits the "
+          "work between the ranks; these cases ran on another one: " + "; ".join(others) + "."] if others else [])
 
 
 def soil_lines(res):

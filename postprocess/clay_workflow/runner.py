@@ -93,6 +93,17 @@ def wall_record(seconds, ranks):
     return f"{seconds:.1f} {ranks} {' '.join(load)}\n"
 
 
+def processor_grids(folder):
+    """The MPI processor grids ("PXxPYxPZ") a case's segments ran on, as LIGGGHTS printed them
+    to its screen.txt (appended by every segment; the pull deck's px and py choose the grid,
+    `processors * * 1` by default), sorted; None when nothing was recorded."""
+    path = os.path.join(folder, "screen.txt")
+    if not os.path.exists(path):
+        return None
+    grids = re.findall(r"^\s*(\d+) by (\d+) by (\d+) MPI processor grid", open(path).read(), re.M)
+    return sorted({"x".join(g) for g in grids}) or None
+
+
 def case_name(args, tool, soil, seed):
     """OUT/cases/<name>: TOOL-SOIL, and -seedN for a bin of another seed than the run's."""
     return f"{tool}-{soil}" + ("" if seed == args.seed else f"-seed{seed}")
@@ -252,6 +263,7 @@ def run_case(args, tool, soil, seed):
         if os.path.exists(os.path.join(folder, "wall_s.txt")) else []
     summary["wall_s"] = round(sum(float(w[0]) for w in segments), 1) if segments else None
     summary["ranks"] = sorted({int(w[1]) for w in segments}) if segments else None
+    summary["processor_grids"] = processor_grids(folder)
     summary["seed"] = seed
     bwall = os.path.join(args_bin_dir(args, soil, seed), "build_wall_s.txt")
     summary["bin_wall_s"] = float(open(bwall).read().split()[0]) if os.path.exists(bwall) else None

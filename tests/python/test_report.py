@@ -10,6 +10,7 @@ import numpy as np
 
 from clay_checks import check, finish
 from synthetic_cases import write_case
+from clay_workflow.runner import processor_grids
 from clay_workflow.report import finished_cases, findings, judge, relative_difference, seed_spread, write_report
 
 # mean drafts, N, and CVs: the chisel's two seeds are 10 % apart (the spread); the knife
@@ -26,6 +27,20 @@ for name, (draft, cv) in CASES.items():
 # a case that has not finished is not in the report
 os.makedirs(os.path.join(out, "cases", "knife-hardpan"))
 json.dump({"case": "knife-hardpan"}, open(os.path.join(out, "cases", "knife-hardpan", "summary.json"), "w"))
+
+# the processor grid as LIGGGHTS prints it to a case's screen.txt (every segment appends):
+# the chisel's two segments on the x cut, every other case on the y cut
+for name in CASES:
+    folder = os.path.join(out, "cases", name)
+    grid = "2 by 1 by 1" if name == "chisel-hard-dry" else "1 by 2 by 1"
+    with open(os.path.join(folder, "screen.txt"), "w") as fh:
+        fh.write(f"LIGGGHTS (Version)\n  {grid} MPI processor grid\nLIGGGHTS (Version)\n  {grid} MPI processor grid\n")
+    summary = json.load(open(os.path.join(folder, "summary.json")))
+    summary["processor_grids"] = processor_grids(folder)
+    json.dump(summary, open(os.path.join(folder, "summary.json"), "w"))
+check(processor_grids(os.path.join(out, "cases", "chisel-hard-dry")) == ["2x1x1"]
+      and processor_grids(os.path.join(out, "cases", "knife-hardpan")) is None,
+      "a case's processor grid is read off its screen.txt, None without one")
 
 res = finished_cases(out)
 check(sorted(res) == sorted(CASES), f"finished cases only: {sorted(res)}")
@@ -56,8 +71,10 @@ check("| cultivator-soft-wet | stand-in |" in text and "| chisel-hard-dry | cali
       and "**1 of the 4 fragments are not calibrated**" in text
       and text.count("not calibrated: cultivator-soft-wet (stand-in)") == 2,
       "each case's soil fragment and its calibration are in the table, a stand-in is flagged")
-check("--scale 1 --travel 0.5 --mass-scale 9 --np-per-case 2 --jobs 1 --dx-checkpoint 0.025 --out OUT --cases "
-      "chisel:hard-dry" in text and "--slurm" in text and "--experiments all --mass-scale 9" in text
+check("--scale 1 --travel 0.5 --mass-scale 9 --np-per-case 2 --jobs 1 --dx-checkpoint 0.025 --pull-var px=1 "
+      "--pull-var py=2 --out OUT --cases chisel:hard-dry" in text
+      and "ran on another one: chisel-hard-dry (2x1x1)." in text and "| chisel-hard-dry | 2.00 | 2 (2x1x1) |" in text and "--slurm" in text and "--experiments all --mass-scale 9" in text
       and "density scaling F = 9 in every pull" in text,
-      "the report says how to rerun a case, the matrix, its SLURM arrays and the experiments")
+      "the report says how to rerun a case, the matrix, its SLURM arrays and the experiments, on the grid "
+      "of most cases, and which case ran on another")
 finish()
