@@ -56,6 +56,7 @@ class Variant:
     soils: str = CALIBRATED    # the fragments it starts from
     extra: object = None       # extra(soil, fragment path) -> lines appended to that soil's copy
     changes: tuple = None      # the soils it changes (None: all): a case of another soil is the baseline's
+    pull_only: bool = False    # its extra lines are the pulls' only: it pulls through the baseline's bins
 
 
 VARIANTS = {
@@ -64,8 +65,13 @@ VARIANTS = {
                         "end of the travel, half scale), nothing else", bin_length=LONG_BIN),
     "uncalibrated": Variant("clay-soil's uncalibrated fragments (input/soils/: Table 2's parameters) in place of "
                             "the calibrated ones", soils=UNCALIBRATED),
+    # in the pull only: a soft-wet bed prepared with brittle bonds does not come to rest when it is
+    # demoulded (its bonds break as it expands and it creeps on), so the two states could not be
+    # prepared alike; pulled through the baseline's bins, only the bonds' failure under the tool
+    # differs (docs/tillage.md, targeted experiments)
     "brittle": Variant("brittle bonds (clayBrittleBond 1 for every pair: a bond breaks for good when its "
-                       "contact slides), in the bin's preparation and the pull alike", extra=brittle_lines),
+                       "contact slides) in the pull, through the baseline's bins", extra=brittle_lines,
+                       pull_only=True),
 }
 for _top in PAN_TOPS:
     VARIANTS[f"pan-top-{_top:.2f}"] = Variant(
@@ -175,8 +181,13 @@ def variant_args(args, variant, cases, write=True):
     vargs.out = variant_dir(args.out, variant)
     vargs.study_out = args.out  # where OUT/STOP pauses it
     vargs.scale = EXPERIMENT_SCALE
-    vargs.bin_length = VARIANTS[variant].bin_length
+    v = VARIANTS[variant]
+    vargs.bin_length = v.bin_length
     vargs.soils = write_soils(variant, os.path.join(vargs.out, "soils"), sorted({s for _, s, _ in cases}), write)
+    if v.pull_only:
+        # the baseline's bins, built (or checked) from the baseline's fragments
+        vargs.bins_out = variant_dir(args.out, "baseline")
+        vargs.bin_soils = VARIANTS["baseline"].soils
     return vargs
 
 

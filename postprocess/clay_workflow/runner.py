@@ -73,13 +73,22 @@ def bin_dir(out, soil, scale, compaction=COMPACTION_FACTOR, seed=0, length=1.0):
 
 
 def args_bin_dir(args, soil, seed):
-    """The bin of a case of this run: bin_dir with the run's scale, compaction and length."""
-    return bin_dir(args.out, soil, args.scale, args.compaction, seed, args.bin_length)
+    """The bin of a case of this run: bin_dir with the run's scale, compaction and length, in
+    its OUT or in args.bins_out (a targeted experiment's variant that pulls through the
+    baseline's bins)."""
+    return bin_dir(getattr(args, "bins_out", None) or args.out, soil, args.scale, args.compaction, seed,
+                   args.bin_length)
 
 
 def fragment(args, soil):
-    """The soil fragment of a soil state: <soil>.liggghts in --soils."""
+    """The soil fragment of a soil state's pulls: <soil>.liggghts in --soils."""
     return os.path.join(args.soils, f"{soil}.liggghts")
+
+
+def bin_fragment(args, soil):
+    """The soil fragment a bin is built from: the pull's, or <soil>.liggghts in args.bin_soils
+    (a variant that changes the pull only)."""
+    return os.path.join(getattr(args, "bin_soils", None) or args.soils, f"{soil}.liggghts")
 
 
 def fragment_hash(path):
@@ -121,21 +130,21 @@ def build_bin(args, soil, seed):
         if not os.path.exists(stamp):
             raise RuntimeError(f"soil bin {folder} does not say which soil fragment it was built from "
                                "(built before the runner recorded it): delete it or use another --out")
-        if open(stamp).read().split()[0] != fragment_hash(fragment(args, soil)):
+        if open(stamp).read().split()[0] != fragment_hash(bin_fragment(args, soil)):
             raise RuntimeError(f"soil bin {folder} was built from another soil fragment than "
-                               f"{fragment(args, soil)}: delete it or use another --out")
+                               f"{bin_fragment(args, soil)}: delete it or use another --out")
         return folder
     os.makedirs(folder, exist_ok=True)
     with open(stamp, "w") as f:
-        f.write(f"{fragment_hash(fragment(args, soil))}  {fragment(args, soil)}\n")
+        f.write(f"{fragment_hash(bin_fragment(args, soil))}  {bin_fragment(args, soil)}\n")
     t0 = time.time()
-    status = calibration_status(fragment(args, soil))
+    status = calibration_status(bin_fragment(args, soil))
     how = ("to its compaction stress" if status == "calibrated" else f"to the bound {args.compaction:g} q_u")
     print(f"[bin] {soil}, scale {args.scale:g}: filling, settling, compacting (the one preparation: "
           f"{status} fragment, pressed {how})", flush=True)
     rc = mpirun(args.exe, args.np_per_case, ["-in", "input/soilbin/soilbin.liggghts", "-echo", "none",
                                    "-log", os.path.join(folder, "log.lammps"),
-                                   "-var", "soil", fragment(args, soil),
+                                   "-var", "soil", bin_fragment(args, soil),
                                    "-var", "scale", str(args.scale), "-var", "out", folder,
                                    "-var", "compactionFactor", str(args.compaction),
                                    "-var", "seed", str(seed), "-var", "binLengthFactor", str(args.bin_length)],
@@ -387,7 +396,7 @@ def main():
         for label, vargs, t, s, seed in runs:
             print(f"{t}:{s}:{seed}" if not args.experiments else
                   f"{label} {t}:{s}:{seed} scale {vargs.scale:g} bin-length {vargs.bin_length:g} "
-                  f"soils {vargs.soils} out {vargs.out}")
+                  f"soils {vargs.soils} out {vargs.out} bin {args_bin_dir(vargs, s, seed)}")
         return 0
     if not (0 < args.scale <= 1.0):
         raise SystemExit("tillage_runner: --scale must be in (0, 1]")

@@ -17,7 +17,7 @@ from clay_workflow import experiments as ex
 from clay_workflow.deck_io import read_fragment
 from clay_workflow.paths import ROOT
 from clay_workflow.report import finished_cases, write_report
-from clay_workflow.runner import bin_dir
+from clay_workflow.runner import COMPACTION_FACTOR, args_bin_dir, bin_dir, bin_fragment, fragment
 
 RUNNER = os.path.join(ROOT, "postprocess", "tillage_runner.py")
 rng = np.random.default_rng(2)
@@ -49,12 +49,20 @@ check(read_fragment(os.path.join(pan, "hardpan.liggghts"))[0]["clayPanTop"] == 0
 check(ex.write_soils("uncalibrated", os.path.join(work, "u"), ["hard-dry"]) == ex.UNCALIBRATED
       and not os.path.exists(os.path.join(work, "u")), "a variant without extra lines uses its fragments in place")
 class Args:  # the runner's options that variant_args reads or keeps
-    out, scale, bin_length, soils, travel, seed = work, 1.0, 1.0, ex.CALIBRATED, 0.5, 0
+    out, scale, bin_length, soils, travel, seed, compaction = work, 1.0, 1.0, ex.CALIBRATED, 0.5, 0, COMPACTION_FACTOR
 va = ex.variant_args(Args(), "long-bin", [("chisel", "hard-dry", 0)], write=False)
 check(va.out == os.path.join(work, "experiments", "long-bin") and va.study_out == work and va.scale == 0.5
       and va.bin_length == ex.LONG_BIN and va.travel == 0.5 and Args.scale == 1.0,
       "a variant runs in OUT/experiments/<variant> at half scale with its bin length, paused by the study's OUT/STOP, "
       "the run's own options untouched")
+vb = ex.variant_args(Args(), "brittle", [("cultivator", "soft-wet", 0)], write=False)
+check(args_bin_dir(vb, "soft-wet", 0) == bin_dir(ex.variant_dir(work, "baseline"), "soft-wet", 0.5)
+      and bin_fragment(vb, "soft-wet") == os.path.join(ex.CALIBRATED, "soft-wet.liggghts")
+      and fragment(vb, "soft-wet") == os.path.join(ex.variant_dir(work, "brittle"), "soils", "soft-wet.liggghts")
+      and args_bin_dir(va, "hard-dry", 0) == bin_dir(va.out, "hard-dry", 0.5, length=ex.LONG_BIN)
+      and bin_fragment(va, "hard-dry") == fragment(va, "hard-dry"),
+      "the brittle variant pulls with its fragment through the baseline's bins, built from the baseline's; "
+      "another variant builds its own bins from its own fragments")
 check(os.path.basename(bin_dir(work, "hard-dry", 0.5, length=2.5)) == "hard-dry-s0.5-len2.5"
       and os.path.basename(bin_dir(work, "hard-dry", 0.5)) == "hard-dry-s0.5",
       "a long bin's folder name carries its length factor, the paper's length does not")
