@@ -2,8 +2,9 @@
 synthetic finished cases: what they run (each case once, the baseline with the spread
 cases, a pan variant only the hardpan case), the variants' soil fragments as LIGGGHTS and
 postprocess/ read them, the verdicts of a variant against its baseline's seed spread, the
-report's section (a finished variant, one not run), what --publish copies, and the runner's errors for an unknown
-experiment and a bin length out of range."""
+report's section (a finished variant, one not run), what --publish copies, the bins --list names (the
+brittle variant's are the baseline's), and the runner's errors for an unknown experiment and a bin length
+out of range."""
 import os
 import subprocess
 import sys
@@ -127,7 +128,15 @@ p = subprocess.run([sys.executable, RUNNER, "--out", out, "--publish", os.path.j
 check(p.returncode != 0 and "cases/knife-hard-dry/loosening.png" in p.stderr,
       f"a plot the report links and OUT lacks stops --publish with its name (exit {p.returncode})")
 
-# 5. the runner's errors
+# 5. --list names each run's bin: the brittle variant's are the baseline's
+p = subprocess.run([sys.executable, RUNNER, "--out", work, "--experiments", "brittle-bonds", "--list"],
+                   capture_output=True, text=True)
+listed = [line.split() for line in p.stdout.splitlines() if line.startswith("brittle/")]
+check(p.returncode == 0 and len(listed) == 2 and all(
+          line[-1] == bin_dir(ex.variant_dir(work, "baseline"), line[1].split(":")[1], 0.5) for line in listed),
+      f"--list: the brittle variant's runs pull through the baseline's bins ({listed})")
+
+# 6. the runner's errors
 for argv, want in ((["--experiments", "walls"], "unknown experiment walls"),
                    (["--bin-length", "0.5", "--exe", "/bin/true"], "--bin-length (the bin length over 650 mm x scale, -) "
                                                                     "must be in [1, 4]")):
