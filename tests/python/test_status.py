@@ -1,7 +1,7 @@
 """Tier 1 (unit): the progress and ETA of a study (postprocess/clay_workflow/status.py,
 tillage_runner.py --status) on synthetic case folders: a finished case, one under way (its
 travel from its CSV parts, its rate so far), one not started (the mean of the finished), a
-bin to build (the mean of the built)."""
+bin to build (the mean of the built), a case and a bin 2.5 times as long (those means times 2.5)."""
 import os
 import tempfile
 
@@ -49,9 +49,17 @@ text = "\n".join(lines)
 # the hardpan bin at the built mean (40 min): 4.67 h
 check("| knife-hard-dry | under way | 100 of 500 | 0.50 | 2.00 |" in text
       and "| combined-hardpan | not started | 0 of 500 | 0.00 | 2.00 |" in text
-      and "1 built, 1 to build (about 40 min each)" in text and "Left: about 4.7 h" in text,
+      and "1 built, 1 to build (about 40 min each" in text and "Left: about 4.7 h" in text,
       "the knife's 400 mm left at its rate (2 h), the combined case at the finished mean (2 h), the bin at "
       "the built mean (40 min): about 4.7 h") or print(text)
+# a case in a bin 2.5 times as long, not started, and its bin not built: 2.5 times the
+# finished mean (5 h) and 2.5 times the built mean (100 min): 4.67 + 5 + 1.67 h
+b3 = bin_folder("hard-dry-s1-len2.5")
+long_case = os.path.join(work, "cases", "long-chisel")
+text = "\n".join(status_lines([("chisel-hard-dry", done, b1), ("knife-hard-dry", going, b1),
+                               ("combined-hardpan", fresh, b2), ("long-chisel", long_case, b3)], 0.5))
+check("| long-chisel | not started | 0 of 500 | 0.00 | 5.00 |" in text and "Left: about 11.3 h" in text,
+      "a long bin's case and bin are estimated at the finished and built means times its length factor") or print(text)
 check("Left: no estimate yet" in "\n".join(status_lines([("x", fresh, b2)], 0.5)),
       "with nothing finished there is no estimate, and the status says so")
 finish()
