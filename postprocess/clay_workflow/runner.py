@@ -72,6 +72,12 @@ def bin_dir(out, soil, scale, compaction=COMPACTION_FACTOR, seed=0, length=1.0):
     return os.path.join(out, "bins", f"{soil}-s{scale:g}{tag}")
 
 
+def bin_length_of(folder):
+    """The length factor a bin folder's name carries (bin_dir's '-lenF'; 1 without it)."""
+    m = re.search(r"-len([0-9.]+)$", os.path.normpath(folder))
+    return float(m.group(1)) if m else 1.0
+
+
 def args_bin_dir(args, soil, seed):
     """The bin of a case of this run: bin_dir with the run's scale, compaction and length, in
     its OUT or in args.bins_out (a targeted experiment's variant that pulls through the

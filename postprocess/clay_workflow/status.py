@@ -10,9 +10,9 @@ length factor (the -lenF of its folder's name: the spheres, and so the cost of a
 the bin's length), so that a long bin's case is not estimated at a short one's cost."""
 import glob
 import os
-import re
 
 from .deck_io import read_csv
+from .runner import bin_length_of
 
 
 def wall_seconds(path):
@@ -45,22 +45,16 @@ def case_state(folder, travel_m):
     return ("under way" if x > 0 else "not started"), x, wall
 
 
-def length_factor(bin_folder):
-    """The bin's length factor from its folder's name (runner.bin_dir: '-lenF', none for 1)."""
-    m = re.search(r"-len([0-9.]+)$", os.path.normpath(bin_folder))
-    return float(m.group(1)) if m else 1.0
-
-
 def status_lines(runs, travel_m):
     """runs: [(label, case folder, bin folder)]. The table of the cases and bins, and the total
     estimate of what is left (h)."""
     states = [(label, case_state(folder, travel_m), b) for label, folder, b in runs]
     # wall times per unit length factor
-    finished = [w / length_factor(b) for _, (st, _, w), b in states if st == "done" and w > 0]
+    finished = [w / bin_length_of(b) for _, (st, _, w), b in states if st == "done" and w > 0]
     per_case = sum(finished) / len(finished) if finished else None
     built = {b: wall_seconds(os.path.join(b, "build_wall_s.txt")) for _, _, b in runs
              if os.path.exists(os.path.join(b, "soilbin.restart"))}
-    per_bin = sum(w / length_factor(b) for b, w in built.items()) / len(built) if built else None
+    per_bin = sum(w / bin_length_of(b) for b, w in built.items()) / len(built) if built else None
     lines = ["| case | state | travel mm | wall h | left h (estimate) |", "|---|---|---|---|---|"]
     left, unknown = 0.0, 0
     for label, (st, x, w), b in states:
@@ -69,7 +63,7 @@ def status_lines(runs, travel_m):
         elif st == "under way" and w > 0:
             rest = w / x * (travel_m - x)
         else:
-            rest = per_case * length_factor(b) if per_case is not None else None
+            rest = per_case * bin_length_of(b) if per_case is not None else None
         if rest is None:
             unknown += 1
         else:
@@ -81,7 +75,7 @@ def status_lines(runs, travel_m):
         if per_bin is None:
             unknown += len(missing_bins)
         else:
-            left += per_bin * sum(length_factor(b) for b in missing_bins)
+            left += per_bin * sum(bin_length_of(b) for b in missing_bins)
     lines += ["", f"Bins: {len(built)} built, {len(missing_bins)} to build"
               + (f" (about {per_bin / 60:.0f} min each, times its length factor)" if missing_bins and per_bin else "") + ".",
               (f"Left: about {left / 3600:.1f} h of wall time, one run after another (--jobs N side by side "

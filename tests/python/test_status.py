@@ -7,6 +7,7 @@ import tempfile
 
 from clay_checks import check, finish
 from clay_workflow.interface import CSV_COLUMNS
+from clay_workflow.runner import bin_dir
 from clay_workflow.status import case_state, status_lines
 
 work = tempfile.mkdtemp(prefix="clay-status-")
@@ -54,7 +55,7 @@ check("| knife-hard-dry | under way | 100 of 500 | 0.50 | 2.00 |" in text
       "the built mean (40 min): about 4.7 h") or print(text)
 # a case in a bin 2.5 times as long, not started, and its bin not built: 2.5 times the
 # finished mean (5 h) and 2.5 times the built mean (100 min): 4.67 + 5 + 1.67 h
-b3 = bin_folder("hard-dry-s1-len2.5")
+b3 = bin_folder(os.path.basename(bin_dir(work, "hard-dry", 1.0, length=2.5)))
 long_case = os.path.join(work, "cases", "long-chisel")
 text = "\n".join(status_lines([("chisel-hard-dry", done, b1), ("knife-hard-dry", going, b1),
                                ("combined-hardpan", fresh, b2), ("long-chisel", long_case, b3)], 0.5))
