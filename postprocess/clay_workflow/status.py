@@ -77,7 +77,7 @@ def status_lines(runs, travel_m):
         else:
             left += per_bin * sum(bin_length_of(b) for b in missing_bins)
     lines += ["", f"Bins: {len(built)} built, {len(missing_bins)} to build"
-              + (f" (about {per_bin / 60:.0f} min each, times its length factor)" if missing_bins and per_bin else "") + ".",
+              + (f" (about {per_bin / 60:.0f} min each at the paper's length, times a bin's length factor)" if missing_bins and per_bin else "") + ".",
               (f"Left: about {left / 3600:.1f} h of wall time, one run after another (--jobs N side by side "
                "divides it)" if left > 0 or not unknown else "Left: no estimate yet")
               + (f"; {unknown} cases or bins without an estimate (nothing of their kind finished yet)" if unknown else "")

@@ -50,7 +50,7 @@ text = "\n".join(lines)
 # the hardpan bin at the built mean (40 min): 4.67 h
 check("| knife-hard-dry | under way | 100 of 500 | 0.50 | 2.00 |" in text
       and "| combined-hardpan | not started | 0 of 500 | 0.00 | 2.00 |" in text
-      and "1 built, 1 to build (about 40 min each" in text and "Left: about 4.7 h" in text,
+      and "1 built, 1 to build (about 40 min each at the paper's length, times a bin's length factor)." in text and "Left: about 4.7 h" in text,
       "the knife's 400 mm left at its rate (2 h), the combined case at the finished mean (2 h), the bin at "
       "the built mean (40 min): about 4.7 h") or print(text)
 # a case in a bin 2.5 times as long, not started, and its bin not built: 2.5 times the
