@@ -271,10 +271,12 @@ def write_report(out_dir, res, scale):
                      f"{fmt(mm(s, 'path_displacement_m'))} | {fmt(mm(s, 'background_displacement_m'))} | "
                      f"{fmt(a.get('mckyes_2d_N'))} | {fmt(a['mckyes_ali_N'])} | {fmt(a['asabe_d497_model_N'])} |")
     lines += ["", "Path and far field: the median displacement over the steady window of the spheres in the tool's "
-              "path, and of those more than 2.5 tool widths beside it (docs/tillage.md, metrics). A far field that "
-              "is a sizeable part of the path's means the bed moved as a block, against the bin's rear wall: "
-              "that case's draft is carried partly by the walls (docs/tillage.md, the bin's length; the "
-              "bin-walls experiments below)."]
+              "path, and of those more than 2.5 tool widths beside it (docs/tillage.md, metrics). The disturbed "
+              "area counts each sphere's displacement less the bed's own motion, fitted to the far field (a "
+              "translation, rotation and uniform strain), so a bed lifted or tilted as a plate is not counted "
+              "as loosened. A far field that is a sizeable part of the path's still means the tool moved the "
+              "bed as a whole: the bin's walls and floor carry part of that case's draft (docs/tillage.md, the "
+              "bin's length; the bin-walls experiments below)."]
     lines += soil_lines(res)
     lines += ["", "## Run-to-run spread", ""]
     if pairs:

@@ -8,9 +8,10 @@ usage: tillage_metrics.py CASE_DIR TOOL SOIL [--scale S] [--travel T]
 
 Steady window: the paper reads 200-500 mm of a 500 mm travel; here the
 window is the same fraction, 40-100 % of the travel. Disturbed soil: a
-particle whose displacement when the pull ends exceeds DISTURBED_FRACTION x
-the top layer's mean diameter (8.5 mm) and three times the background
-displacement away from the tool's path (docs/tillage.md).
+particle whose displacement when the pull ends, less the far field's (the
+bed's motion away from the tool's path), exceeds DISTURBED_FRACTION x the top
+layer's mean diameter (8.5 mm) and three times the far field's scatter about
+that motion (docs/tillage.md).
 """
 import argparse
 import json
@@ -47,6 +48,37 @@ def tool_tip_x(step, start_step, x0, speed, dt):
     return x0 + speed * dt * (step - start_step)
 
 
+class BedMotion:
+    """The bed's own motion: displacement u(X) = c + G X of the starting position X (m)."""
+
+    def __init__(self, c, gradient):
+        self.c, self.gradient = c, gradient
+
+    def __call__(self, X):
+        return self.c + X @ self.gradient.T
+
+    def summary(self, X):
+        """For summary.json: the motion at the centroid of the positions X (the tool's
+        path), m, and the rotation about the three axes, rad (the antisymmetric part of G:
+        the pitch about y is what a bonded bed lifted at the tool's side shows)."""
+        centre = X.mean(axis=0) if len(X) else np.zeros(3)
+        w = 0.5 * (self.gradient - self.gradient.T)
+        return {"displacement_at_path_m": [float(v) for v in self(centre)],
+                "rotation_rad": [float(w[2, 1]), float(w[0, 2]), float(w[1, 0])]}
+
+
+def bed_motion(X, u):
+    """Least-squares affine fit u = c + G X to the far field's starting positions X and
+    displacements u (m, rows of 3). Affine, not a translation alone: a bonded bed that the
+    tool lifts pivots as a plate (the half-scale hard-dry cultivator's far field turned
+    0.2 rad about y, a translation left 12 mm of scatter there, the affine fit 4.5 mm),
+    and a rigid rotation is exactly affine. The far field lies on both sides of the path,
+    so the fit is read inside it by interpolation across y."""
+    A = np.c_[np.ones(len(X)), X]
+    coef, *_ = np.linalg.lstsq(A, u, rcond=None)
+    return BedMotion(coef[0], coef[1:].T)
+
+
 def disturbed_section(folder, scale, tool_width, surface, x_window, timing, depth, *, top_diameter):
     """Disturbed cross-section (m^2): the particles of the steady window's slab
     that the tool moved, their volume over the slab length and the bed's solid
@@ -54,10 +86,16 @@ def disturbed_section(folder, scale, tool_width, surface, x_window, timing, dept
 
     The displacement counted is the one while the tool passes: from the last
     dump before the tool's tip reached the slab to the last dump (by particle
-    id), so that an early sag of the open face is not counted. A particle is
-    disturbed when that displacement exceeds half a top-layer diameter and
-    three times the median of the slab's particles beyond 2.5 working widths
-    (and 25 mm, scaled) to the side of the tool's path."""
+    id), so that an early sag of the open face is not counted. The far field
+    (the slab's particles beyond 2.5 working widths, and 25 mm scaled, to the
+    side of the tool's path) gives the bed's own motion: an affine field of
+    the starting position (a translation, a rotation and a uniform strain,
+    fitted by least squares to the far field's displacements; see
+    bed_motion) is taken out of every particle's displacement, so that a
+    bonded bed lifted, tilted or shoved as a block is not counted as loosened
+    (nor its motion made a threshold that no loosened sphere exceeds). A
+    particle is disturbed when what is left exceeds half a top-layer diameter
+    and three times the far field's median of what is left (its scatter)."""
     files = dump_files(folder, "particles")
     if not files:
         return float("nan"), None
@@ -74,7 +112,8 @@ def disturbed_section(folder, scale, tool_width, surface, x_window, timing, dept
     # it is left out of every count below and the number is reported (not
     # counted as undisturbed)
     start = np.array([ref.get(int(i), (np.nan, np.nan, np.nan)) for i in a["id"]]).reshape(-1, 3)
-    dsp = np.linalg.norm(p - start, axis=1)
+    move = p - start  # displacement while the tool passes, m
+    dsp = np.linalg.norm(move, axis=1)
     known = np.isfinite(dsp)
     missing = int((~known).sum())
     if missing:
@@ -89,6 +128,10 @@ def disturbed_section(folder, scale, tool_width, surface, x_window, timing, dept
     # no sphere that far beside the path (a tool wider than a fifth of the bin: the combined
     # subsoiler): no far field to measure, NaN, not a 0 that reads as a bed at rest
     background = float(np.median(dsp[far])) if far.any() else float("nan")
+    # the bed's own motion, taken out below; none without a far field
+    motion = bed_motion(start[far], move[far]) if far.any() else None
+    rel = np.linalg.norm(move - motion(start), axis=1) if motion else dsp
+    scatter = float(np.median(rel[far])) if motion else float("nan")
     # the soil the tool went through: particles of the slab that were, in the
     # reference dump, within the tool's half width and a top-layer diameter of
     # its centre line and within its working depth; their median displacement,
@@ -96,14 +139,18 @@ def disturbed_section(folder, scale, tool_width, surface, x_window, timing, dept
     path = slab & (np.abs(start[:, 1] - yc) <= 0.5 * tool_width + top_diameter) & \
         (start[:, 2] >= surface - depth)
     in_path = float(np.median(dsp[path])) if path.any() else float("nan")
-    threshold = max(DISTURBED_FRACTION * top_diameter, 3.0 * background if far.any() else 0.0)
-    dist = slab & (dsp > threshold)
-    below = slab & (p[:, 2] <= surface)
+    threshold = max(DISTURBED_FRACTION * top_diameter, 3.0 * scatter if motion else 0.0)
+    dist = slab & (rel > threshold)
+    # the bed's solid fraction as it was before the tool came (positions of the reference
+    # dump): a bed the tool lifted has spheres above its surface that it still holds
+    below = slab & (start[:, 2] <= surface)
     width = float(np.ptp(p[:, 1])) + 2 * float(r.max()) if len(p) else 0.0
     solid = (4.0 / 3.0 * math.pi * r[below] ** 3).sum() / max((x1w - x0w) * width * surface, 1e-12)
     area = (4.0 / 3.0 * math.pi * r[dist] ** 3).sum() / max((x1w - x0w) * max(solid, 1e-3), 1e-12)
-    return area, {"y": p[slab, 1], "z": p[slab, 2], "dsp": dsp[slab], "threshold": threshold,
+    return area, {"y": p[slab, 1], "z": p[slab, 2], "dsp": rel[slab], "threshold": threshold,
                   "solid_fraction": solid, "background_m": background,
+                  "far_field_scatter_m": scatter,
+                  "bed_motion": motion.summary(start[path]) if motion else None,
                   "reference_dump": os.path.basename(ref_file),
                   "particles_not_in_reference": missing, "path_displacement_m": in_path}
 
@@ -136,7 +183,8 @@ def plot_loosening(folder, section, name, ycentre):
     fig, ax = plt.subplots(figsize=(6, 3.5))
     sc = ax.scatter((section["y"] - ycentre) * 1000, section["z"] * 1000, c=section["dsp"] * 1000,
                     s=6, cmap="viridis", vmin=0, vmax=2 * section["threshold"] * 1000)
-    fig.colorbar(sc, ax=ax, label=f"displacement (mm); disturbed > {section['threshold'] * 1000:.1f} mm")
+    fig.colorbar(sc, ax=ax, label=f"displacement less the far field's (mm); disturbed > "
+                 f"{section['threshold'] * 1000:.1f} mm")
     ax.set_aspect("equal")
     ax.set_xlabel("across travel, y (mm)")
     ax.set_ylabel("height, z (mm)")
@@ -191,6 +239,11 @@ def case_metrics(folder, tool, soil, scale, travel, fragment=None):
         "work_J": work, "disturbed_area_m2": area,
         "specific_draft_kPa": mean / area / 1000 if area and area > 0 else float("nan"),
         "disturbed_threshold_m": threshold, "background_displacement_m": background,
+        # the bed's own motion fitted to the far field and taken out before the threshold
+        # (bed_motion; None where there is no far field), and the far field's median
+        # displacement less that motion (m; NaN where there is no far field)
+        "bed_motion": section["bed_motion"] if section else None,
+        "far_field_scatter_m": section["far_field_scatter_m"] if section else float("nan"),
         "particles_not_in_reference_dump": section["particles_not_in_reference"] if section else None,
         # median displacement of the slab's particles in the tool's path, m
         "path_displacement_m": section["path_displacement_m"] if section else float("nan"),

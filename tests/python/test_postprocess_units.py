@@ -254,6 +254,36 @@ class DisturbedSection(unittest.TestCase):
         self.assertEqual(sec["particles_not_in_reference"], 0)
         self.assertGreater(sec["path_displacement_m"], 10 * sec["background_m"])
 
+    def test_a_furrow_in_a_bed_lifted_and_tilted_as_a_plate(self):
+        """The same furrow in a bed the tool lifted 20 mm and tilted 0.1 rad about y (a
+        bonded bed pivoting as a plate, as the hard-dry beds do): the bed's motion, fitted to
+        the far field, is taken out, so the furrow's 10 cm^2 is found again. Threshold by the
+        far field's raw displacement (about 20 mm, times 3) would find none of it."""
+        r = 0.0025
+        theta, lift = 0.1, 0.02
+        c, s = math.cos(theta), math.sin(theta)
+        pts = [(0.0125 + 0.025 * i, -0.0975 + 0.005 * j, 0.0025 + 0.005 * k)
+               for i in range(4) for j in range(40) for k in range(20)]
+
+        def plate(x, y, z):  # rotation about the line x = 0.05 m, z = 0 (along y), then the lift
+            dx, dz = x - 0.05, z
+            return (0.05 + c * dx + s * dz, y, -s * dx + c * dz + lift)
+
+        moved = []
+        for x, y, z in pts:
+            X, Y, Z = plate(x, y, z)
+            moved.append((X, Y, Z - 0.03) if abs(y) < 0.01 and z > 0.05 else (X, Y, Z))
+        with tempfile.TemporaryDirectory() as d:
+            write_dump(os.path.join(d, "particles_0.vtk"), pts, r)
+            write_dump(os.path.join(d, "particles_100.vtk"), moved, r)
+            area, sec = tillage.disturbed_section(d, 1.0, 0.02, 0.1, (0.0, 0.1), (0, -1.0, 1.0, 1.0), 0.05,
+                                                  top_diameter=0.0085)
+        self.assertGreater(sec["background_m"], 0.015)  # the far field moved with the plate
+        self.assertLess(sec["far_field_scatter_m"], 1e-6)  # a rigid motion is affine: fitted exactly
+        self.assertAlmostEqual(sec["threshold"], 0.5 * 0.0085, places=9)
+        self.assertAlmostEqual(sec["bed_motion"]["rotation_rad"][1], s, places=6)
+        self.assertAlmostEqual(area, 0.02 * 0.05, delta=1e-6)
+
     def test_no_far_field_beside_a_wide_tool(self):
         """A tool 80 mm wide in the 200 mm bed: no sphere is 2.5 widths beside its path, so
         the far field is not measured (NaN, not 0) and the threshold is half a top diameter."""
@@ -267,6 +297,8 @@ class DisturbedSection(unittest.TestCase):
             area, sec = tillage.disturbed_section(d, 1.0, 0.08, 0.1, (0.0, 0.1), (0, -1.0, 1.0, 1.0), 0.05,
                                                   top_diameter=0.0085)
         self.assertTrue(math.isnan(sec["background_m"]))
+        self.assertTrue(math.isnan(sec["far_field_scatter_m"]))
+        self.assertIsNone(sec["bed_motion"])
         self.assertAlmostEqual(sec["threshold"], 0.5 * 0.0085, places=9)
         self.assertEqual(area, 0.0)
 
