@@ -183,12 +183,12 @@ def plot_loosening(folder, section, name, ycentre):
     fig, ax = plt.subplots(figsize=(6, 3.5))
     sc = ax.scatter((section["y"] - ycentre) * 1000, section["z"] * 1000, c=section["dsp"] * 1000,
                     s=6, cmap="viridis", vmin=0, vmax=2 * section["threshold"] * 1000)
-    fig.colorbar(sc, ax=ax, label=f"displacement less the far field's (mm); disturbed > "
-                 f"{section['threshold'] * 1000:.1f} mm")
+    fig.colorbar(sc, ax=ax, label=f"displacement less the bed's motion (mm)\n"
+                 f"disturbed > {section['threshold'] * 1000:.1f} mm")
     ax.set_aspect("equal")
     ax.set_xlabel("across travel, y (mm)")
     ax.set_ylabel("height, z (mm)")
-    ax.set_title(f"{name}: loosening pattern in the steady window")
+    ax.set_title(f"{name}: loosening pattern in the steady window", fontsize=10)
     fig.tight_layout()
     fig.savefig(os.path.join(folder, "loosening.png"), dpi=100)
     plt.close(fig)
