@@ -79,6 +79,36 @@ def bed_motion(X, u):
     return BedMotion(coef[0], coef[1:].T)
 
 
+# the far field: beyond FAR_WIDTHS working widths (and FAR_MIN_M x scale) of the path's centre
+# line; where the bin has fewer than FAR_MIN_SPHERES there, its outer quarter each side
+FAR_WIDTHS = 2.5
+FAR_MIN_M = 0.025
+FAR_MIN_SPHERES = 50
+OUTER_SHARE = 0.75
+
+
+def far_field(slab, y, tool_width, scale, top_diameter):
+    """The slab's spheres away from the tool's path (y: across travel from the path's centre
+    line, m) whose motion is the bed's own, and the rule that chose them. Beyond 2.5 working
+    widths where the bin has room (the narrow tines); for a tool so wide that the bin has
+    fewer than FAR_MIN_SPHERES there (the combined subsoiler, 150 mm wide in a 400 mm bin, for
+    which 2.5 widths is outside the bin), the outer quarter of each side, if that is beyond the
+    tool's half width and a top-layer diameter; else none. The outer quarter is inside the
+    wide tool's reach in a weak soil, but the calibrated beds move there as a plate (the
+    half-scale combined subsoiler's bed rose 14 mm and moved 10 mm along the travel in the
+    outer quarter and in the quarter inside it alike), and without it a bed lifted whole would
+    count as loosened whole."""
+    ay = np.abs(y)
+    far = slab & (ay > max(FAR_WIDTHS * tool_width, FAR_MIN_M * scale))
+    if far.sum() >= FAR_MIN_SPHERES:
+        return far, f"beyond {FAR_WIDTHS:g} working widths"
+    half = 0.5 * float(np.ptp(y[slab])) if slab.any() else 0.0
+    edge = OUTER_SHARE * half
+    if edge <= 0.5 * tool_width + top_diameter:
+        return slab & False, "none: the tool is nearly as wide as the bin"
+    return slab & (ay > edge), "the outer quarter of each side"
+
+
 def disturbed_section(folder, scale, tool_width, surface, x_window, timing, depth, *, top_diameter):
     """Disturbed cross-section (m^2): the particles of the steady window's slab
     that the tool moved, their volume over the slab length and the bed's solid
@@ -87,8 +117,8 @@ def disturbed_section(folder, scale, tool_width, surface, x_window, timing, dept
     The displacement counted is the one while the tool passes: from the last
     dump before the tool's tip reached the slab to the last dump (by particle
     id), so that an early sag of the open face is not counted. The far field
-    (the slab's particles beyond 2.5 working widths, and 25 mm scaled, to the
-    side of the tool's path) gives the bed's own motion: an affine field of
+    (the slab's particles away from the tool's path, far_field) gives the
+    bed's own motion: an affine field of
     the starting position (a translation, a rotation and a uniform strain,
     fitted by least squares to the far field's displacements; see
     bed_motion) is taken out of every particle's displacement, so that a
@@ -124,9 +154,9 @@ def disturbed_section(folder, scale, tool_width, surface, x_window, timing, dept
     x0w, x1w = x_window
     slab = known & (p[:, 0] >= x0w) & (p[:, 0] <= x1w) & (p[:, 2] <= surface + 0.2 * scale)
     yc = 0.5 * (float(p[:, 1].min()) + float(p[:, 1].max())) if len(p) else 0.0
-    far = slab & (np.abs(p[:, 1] - yc) > max(2.5 * tool_width, 0.025 * scale))
-    # no sphere that far beside the path (a tool wider than a fifth of the bin: the combined
-    # subsoiler): no far field to measure, NaN, not a 0 that reads as a bed at rest
+    far, far_rule = far_field(slab, p[:, 1] - yc, tool_width, scale, top_diameter)
+    # no far field (a tool nearly as wide as the bin): nothing to measure, NaN, not a 0 that
+    # reads as a bed at rest
     background = float(np.median(dsp[far])) if far.any() else float("nan")
     # the bed's own motion, taken out below; none without a far field
     motion = bed_motion(start[far], move[far]) if far.any() else None
@@ -149,7 +179,7 @@ def disturbed_section(folder, scale, tool_width, surface, x_window, timing, dept
     area = (4.0 / 3.0 * math.pi * r[dist] ** 3).sum() / max((x1w - x0w) * max(solid, 1e-3), 1e-12)
     return area, {"y": p[slab, 1], "z": p[slab, 2], "dsp": rel[slab], "threshold": threshold,
                   "solid_fraction": solid, "background_m": background,
-                  "far_field_scatter_m": scatter,
+                  "far_field_scatter_m": scatter, "far_field_rule": far_rule,
                   "bed_motion": motion.summary(start[path]) if motion else None,
                   "reference_dump": os.path.basename(ref_file),
                   "particles_not_in_reference": missing, "path_displacement_m": in_path}
@@ -244,6 +274,7 @@ def case_metrics(folder, tool, soil, scale, travel, fragment=None):
         # displacement less that motion (m; NaN where there is no far field)
         "bed_motion": section["bed_motion"] if section else None,
         "far_field_scatter_m": section["far_field_scatter_m"] if section else float("nan"),
+        "far_field_rule": section["far_field_rule"] if section else None,
         "particles_not_in_reference_dump": section["particles_not_in_reference"] if section else None,
         # median displacement of the slab's particles in the tool's path, m
         "path_displacement_m": section["path_displacement_m"] if section else float("nan"),

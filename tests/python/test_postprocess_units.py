@@ -249,6 +249,7 @@ class DisturbedSection(unittest.TestCase):
             area, sec = tillage.disturbed_section(d, 1.0, 0.02, 0.1, (0.0, 0.1), (0, -1.0, 1.0, 1.0), 0.05,
                                                   top_diameter=0.0085)
         self.assertAlmostEqual(sec["background_m"], 0.001, places=6)
+        self.assertEqual(sec["far_field_rule"], "beyond 2.5 working widths")
         self.assertAlmostEqual(sec["threshold"], 0.5 * 0.0085, places=9)
         self.assertAlmostEqual(area, 0.02 * 0.05, delta=1e-6)
         self.assertEqual(sec["particles_not_in_reference"], 0)
@@ -284,9 +285,29 @@ class DisturbedSection(unittest.TestCase):
         self.assertAlmostEqual(sec["bed_motion"]["rotation_rad"][1], s, places=6)
         self.assertAlmostEqual(area, 0.02 * 0.05, delta=1e-6)
 
-    def test_no_far_field_beside_a_wide_tool(self):
-        """A tool 80 mm wide in the 200 mm bed: no sphere is 2.5 widths beside its path, so
-        the far field is not measured (NaN, not 0) and the threshold is half a top diameter."""
+    def test_the_outer_quarter_beside_a_wide_tool(self):
+        """A tool 80 mm wide in the 200 mm bed: no sphere is 2.5 widths beside its path, so the
+        far field is the outer quarter of each side (beyond 73 mm); the bed lifted whole by
+        20 mm and the furrow under the tool moved 30 mm more: the lift is taken out, the
+        furrow (40 x 50 mm) is found."""
+        r = 0.0025
+        pts = [(0.0125 + 0.025 * i, -0.0975 + 0.005 * j, 0.0025 + 0.005 * k)
+               for i in range(4) for j in range(40) for k in range(20)]
+        moved = [(x, y, z + 0.02 - (0.03 if abs(y) < 0.02 and z > 0.05 else 0.0)) for x, y, z in pts]
+        with tempfile.TemporaryDirectory() as d:
+            write_dump(os.path.join(d, "particles_0.vtk"), pts, r)
+            write_dump(os.path.join(d, "particles_100.vtk"), moved, r)
+            area, sec = tillage.disturbed_section(d, 1.0, 0.08, 0.1, (0.0, 0.1), (0, -1.0, 1.0, 1.0), 0.05,
+                                                  top_diameter=0.0085)
+        self.assertEqual(sec["far_field_rule"], "the outer quarter of each side")
+        self.assertAlmostEqual(sec["background_m"], 0.02, places=6)
+        self.assertAlmostEqual(sec["bed_motion"]["displacement_at_path_m"][2], 0.02, places=6)
+        self.assertAlmostEqual(area, 0.04 * 0.05, delta=1e-6)
+
+    def test_no_far_field_beside_a_tool_as_wide_as_the_bin(self):
+        """A tool 160 mm wide in the 200 mm bed: even the outer quarter is inside its half width
+        and a top diameter, so the far field is not measured (NaN, not 0), nothing is taken out
+        and the threshold is half a top diameter."""
         r = 0.0025
         pts = [(0.0125 + 0.025 * i, -0.0975 + 0.005 * j, 0.0025 + 0.005 * k)
                for i in range(4) for j in range(40) for k in range(20)]
@@ -294,8 +315,9 @@ class DisturbedSection(unittest.TestCase):
         with tempfile.TemporaryDirectory() as d:
             write_dump(os.path.join(d, "particles_0.vtk"), pts, r)
             write_dump(os.path.join(d, "particles_100.vtk"), moved, r)
-            area, sec = tillage.disturbed_section(d, 1.0, 0.08, 0.1, (0.0, 0.1), (0, -1.0, 1.0, 1.0), 0.05,
+            area, sec = tillage.disturbed_section(d, 1.0, 0.16, 0.1, (0.0, 0.1), (0, -1.0, 1.0, 1.0), 0.05,
                                                   top_diameter=0.0085)
+        self.assertTrue(sec["far_field_rule"].startswith("none"))
         self.assertTrue(math.isnan(sec["background_m"]))
         self.assertTrue(math.isnan(sec["far_field_scatter_m"]))
         self.assertIsNone(sec["bed_motion"])
