@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 from .deck_io import fix_prefix, property_line, read_fragment
 from .paths import ROOT
-from .report import finished_cases, findings, seed_spread
+from .report import finished_cases, findings, spreads_of
 
 # the bin and tool scale of every experiment: half the paper's size, the bin's radii (4-10 mm)
 EXPERIMENT_SCALE = 0.5
@@ -230,7 +230,7 @@ def results(out):
     """Per experiment: its finding, reason, and per variant the half-scale verdicts and numbers
     of the baseline and the variant, or what is missing. Every case read is a finished one."""
     base = finished_cases(variant_dir(out, "baseline"))
-    spreads = (seed_spread(base)[0], seed_spread(base, "draft_cv", relative=False)[0])
+    spreads = spreads_of(base)
     rows = []
     for e in EXPERIMENTS:
         names = [f"{t}-{s}" for t, s in e.cases]

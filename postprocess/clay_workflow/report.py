@@ -45,15 +45,25 @@ def relative_difference(a, b):
 def seed_spread(res, key="draft_mean_N", relative=True):
     """The largest difference of `key` between a case and the same case in a bin of another
     seed (TOOL-SOIL and TOOL-SOIL-seedN), relative (for drafts) or absolute (for CVs), and
-    the pairs it was taken from; (None, []) when no case was run twice."""
+    the pairs it was taken from; (None, []) when no case was run twice. A pair whose value
+    is not a finite number (a specific draft without a disturbed area) gives no spread."""
     pairs = []
     for n in res:
         if "-seed" in n:
             base = n.split("-seed")[0]
             if base in res:
-                a, b = res[base][key], res[n][key]
-                pairs.append((base, n, abs(relative_difference(a, b)) if relative else abs(b - a)))
+                a, b = res[base].get(key), res[n].get(key)
+                if all(isinstance(v, (int, float)) and math.isfinite(v) for v in (a, b)):
+                    pairs.append((base, n, abs(relative_difference(a, b)) if relative else abs(b - a)))
     return (max(p[2] for p in pairs), pairs) if pairs else (None, [])
+
+
+def spreads_of(res):
+    """The seed spreads the findings are judged against: of the mean draft (relative), of the
+    CV (absolute) and of the specific draft (relative; the disturbed area has its own noise
+    beside the draft's)."""
+    return (seed_spread(res)[0], seed_spread(res, "draft_cv", relative=False)[0],
+            seed_spread(res, "specific_draft_kPa")[0])
 
 
 def judge(diff, spread, expected):
@@ -75,13 +85,16 @@ def combined(verdicts):
 
 
 def findings(res, scale, spreads=None):
-    """The paper's five findings: (finding, verdict, the numbers). spreads: (relative draft
-    spread, absolute CV spread) to judge against, when they are not those of res's own seed
-    cases (a targeted experiment's variant is judged against its baseline's)."""
+    """The paper's five findings: (finding, verdict, the numbers). spreads: spreads_of's
+    (relative draft spread, absolute CV spread, relative specific-draft spread) to judge
+    against, when they are not those of res's own seed cases (a targeted experiment's variant
+    is judged against its baseline's)."""
     g = lambda name, key: res.get(name, {}).get(key)  # noqa: E731
     have = lambda *v: all(x is not None and math.isfinite(x) for x in v)  # noqa: E731
-    spread, cv_spread = spreads if spreads else (seed_spread(res)[0], seed_spread(res, "draft_cv", relative=False)[0])
+    spread, cv_spread, specific_spread = spreads if spreads else spreads_of(res)
     sp = f"seed spread {fmt(100 * spread, '{:.0f}')} %" if spread is not None else "no seed spread measured"
+    ssp = (f"its seed spread {fmt(100 * specific_spread, '{:.0f}')} %" if specific_spread is not None
+           else "no seed spread measured")
     def soil_note(*cases):
         """'; not calibrated: ...' for the cases whose soil fragment is not a calibrated one."""
         off = [f"{c} ({res[c].get('soil_calibration', 'not recorded')})" for c in cases
@@ -126,9 +139,9 @@ def findings(res, scale, spreads=None):
     f4 = "The combined subsoiler needs more draft but less specific draft than the chisel"
     if have(cb, c, cbs, cs):
         x, y = relative_difference(c, cb), relative_difference(cs, cbs)
-        v = combined([judge(x, spread, lambda x: x > 0), judge(y, spread, lambda y: y < 0)])
-        out.append((f4, v, f"draft {fmt(cb)} vs {fmt(c)} N ({fmt(100 * x, '{:+.0f}')} %); specific draft "
-                    f"{fmt(cbs)} vs {fmt(cs)} kPa ({fmt(100 * y, '{:+.0f}')} %; {sp})"))
+        v = combined([judge(x, spread, lambda x: x > 0), judge(y, specific_spread, lambda y: y < 0)])
+        out.append((f4, v, f"draft {fmt(cb)} vs {fmt(c)} N ({fmt(100 * x, '{:+.0f}')} %; {sp}); specific draft "
+                    f"{fmt(cbs)} vs {fmt(cs)} kPa ({fmt(100 * y, '{:+.0f}')} %; {ssp})"))
     else:
         out.append((f4, "not run", ""))
     # 5. hardpan about the same as fully hard soil: a finding of no difference
@@ -281,9 +294,13 @@ def write_report(out_dir, res, scale):
     lines += ["", "## Run-to-run spread", ""]
     if pairs:
         lines += [f"- {b} against {n}: mean drafts {fmt(res[b]['draft_mean_N'])} and {fmt(res[n]['draft_mean_N'])} N, "
-                  f"{fmt(100 * x, '{:.1f}')} % apart (CV {fmt(res[b]['draft_cv'])} and {fmt(res[n]['draft_cv'])})"
+                  f"{fmt(100 * x, '{:.1f}')} % apart (CV {fmt(res[b]['draft_cv'])} and {fmt(res[n]['draft_cv'])}; "
+                  f"specific draft {fmt(res[b]['specific_draft_kPa'])} and {fmt(res[n]['specific_draft_kPa'])} kPa)"
                   for b, n, x in pairs]
-        lines += ["", f"A difference between cases smaller than {fmt(100 * spread, '{:.1f}')} % is not significant."]
+        specific = spreads_of(res)[2]
+        lines += ["", f"A difference between cases smaller than {fmt(100 * spread, '{:.1f}')} % in draft, or "
+                  f"{fmt(100 * specific, '{:.1f}') if specific is not None else 'n/a'} % in specific draft, "
+                  "is not significant."]
     else:
         lines += ["No case was run in a bin of a second seed: the findings are judged without a spread."]
     lines += ["", "## The paper's findings", "", "| finding | this model | numbers |", "|---|---|---|"]

@@ -59,6 +59,16 @@ want = {"Cultivator draft rises from soft-wet to friable to hard-dry, by about 0
         "About the same draft in the hardpan profile as in fully hard soil": "**not reproduced**"}
 for f, verdict in want.items():
     check(v.get(f) == verdict, f"{f}: {v.get(f)} (expected {verdict})")
+# the specific draft is judged against its own seed spread: with the chisel's second bin at
+# 1,300 kPa (26 % from 1,000) the combined subsoiler's 800 kPa (-22 %) is within it
+noisy = dict(res, **{"chisel-hard-dry-seed1": dict(res["chisel-hard-dry-seed1"], specific_draft_kPa=1300.0)})
+f4 = [x for x in findings(noisy, 1.0) if x[0].startswith("The combined subsoiler")][0]
+check(f4[1] == "**not significant**" and "its seed spread 26 %" in f4[2] and "seed spread 10 %" in f4[2],
+      f"finding 4's specific draft against the specific draft's seed spread: {f4[1]}, {f4[2]}")
+check(seed_spread(dict(noisy, **{"chisel-hard-dry-seed1": dict(res["chisel-hard-dry-seed1"],
+                                                                 specific_draft_kPa=float("nan"))}),
+                  "specific_draft_kPa") == (None, []),
+      "a specific draft that is not a number gives no spread (not a NaN spread)")
 path = write_report(out, res, 1.0)
 text = open(path).read()
 for name in ("fig5_cultivator.png", "fig6_chisel_knife.png", "fig7_combined.png", "energy.png", "drafts.png"):
