@@ -89,8 +89,8 @@ class Experiment:
 
 
 WALLS = ("the rear wall: the calibrated hard-dry packing's passive wedge is longer than the bin ahead of the "
-         "tool, so the bed is shoved against the wall as a block and the draft is set by the bin as much as "
-         "by the tool (docs/results/full-scale/README.md)")
+         "tool, so the tool moves the whole bed (pushed toward the wall, lifted and tilted as a plate) and "
+         "the draft is set by the bin as much as by the tool (docs/results/full-scale/README.md)")
 EXPERIMENTS = (
     Experiment("soil-parameters", 1,
                "the calibration's fitted parameters order the three states' strengths otherwise than Table 2's "
