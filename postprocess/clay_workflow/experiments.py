@@ -201,16 +201,18 @@ def planned_runs(args, experiments):
     return runs
 
 
-def run_experiments(args, experiments, run_cases):
-    """Runs every variant's cases (run_cases(args, cases): the runner's own loop)."""
+def run_experiments(args, experiments, run_tasks, jobs):
+    """Runs every variant's cases in one pool of `jobs` (run_tasks(tasks, jobs, bins_only): the
+    runner's own loop): all the bins first (the brittle variant pulls through the baseline's),
+    then all the pulls, the baseline's first."""
+    tasks = []
     for variant, cases in plan(experiments, args.seed).items():
         if cases:
             print(f"[experiment] {variant}: {VARIANTS[variant].change}: "
                   f"{', '.join(f'{t}:{s}:{seed}' for t, s, seed in cases)}", flush=True)
-            rc = run_cases(variant_args(args, variant, cases), cases)
-            if rc:
-                return rc
-    return 0
+            vargs = variant_args(args, variant, cases)
+            tasks += [(vargs, c) for c in cases]
+    return run_tasks(tasks, jobs, args.bins_only)
 
 
 def outcome(baseline, variant):

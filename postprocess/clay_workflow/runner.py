@@ -294,17 +294,30 @@ def run_case(args, tool, soil, seed):
     return name, summary
 
 
-def run_cases(args, cases):
-    """Builds the cases' bins, then pulls the cases, --jobs at a time; 0, or 3 when OUT/STOP
-    paused a case (the report waits for it)."""
-    jobs = args.jobs or max(1, (os.cpu_count() or 1) // args.np_per_case)
-    bins = sorted({(s, seed) for _, s, seed in cases})
+def jobs_of(args):
+    """Cases side by side: --jobs, or as many as the cores hold at --np-per-case ranks."""
+    return args.jobs or max(1, (os.cpu_count() or 1) // args.np_per_case)
+
+
+def run_tasks(tasks, jobs, bins_only=False):
+    """Builds the bins of tasks [(runner options, (tool, soil, seed))], each bin folder once,
+    then pulls the cases, `jobs` at a time, in one pool: runs of different options (the
+    targeted experiments' variants) share the cores, where a pool per variant left one idle
+    behind a variant of one case. 0, or 3 when OUT/STOP paused a case (the report waits)."""
+    bins = {}
+    for a, (_, s, seed) in tasks:
+        bins.setdefault(args_bin_dir(a, s, seed), (a, s, seed))
     with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
-        list(pool.map(lambda b: build_bin(args, *b), bins))
-        if args.bins_only:
+        list(pool.map(lambda b: build_bin(*b), [bins[k] for k in sorted(bins)]))
+        if bins_only:
             return 0
-        results = dict(pool.map(lambda c: run_case(args, *c), cases))
-    return 3 if any(r is None for r in results.values()) else 0
+        results = list(pool.map(lambda t: run_case(t[0], *t[1]), tasks))
+    return 3 if any(summary is None for _, summary in results) else 0
+
+
+def run_cases(args, cases):
+    """Builds the cases' bins, then pulls the cases, --jobs at a time (run_tasks)."""
+    return run_tasks([(args, c) for c in cases], jobs_of(args), args.bins_only)
 
 
 def parse_cases(spec, seed=0):
@@ -433,7 +446,7 @@ def main():
     if args.experiments:
         if args.slurm:
             raise SystemExit("tillage_runner: --experiments runs on this machine only (not with --slurm)")
-        return run_experiments(args, chosen, run_cases)
+        return run_experiments(args, chosen, run_tasks, jobs_of(args))
     args.soils = os.path.abspath(args.soils)
     missing = sorted({fragment(args, s) for _, s, _ in cases if not os.path.exists(fragment(args, s))})
     if missing:

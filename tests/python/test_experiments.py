@@ -136,6 +136,26 @@ check(p.returncode == 0 and len(listed) == 2 and all(
           line[-1] == bin_dir(ex.variant_dir(work, "baseline"), line[1].split(":")[1], 0.5) for line in listed),
       f"--list: the brittle variant's runs pull through the baseline's bins ({listed})")
 
+# 5b. one pool over every variant: every bin folder built once (11: the baseline 5, uncalibrated 3,
+# the long bin 1, the pans 2; the brittle variant's are the
+# baseline's), all of them before the first pull, then every planned pull, the baseline's first
+from clay_workflow import runner
+events = []
+runner.build_bin = lambda a, s, seed: events.append(("bin", args_bin_dir(a, s, seed)))
+runner.run_case = lambda a, t, s, seed: (events.append(("pull", os.path.basename(a.out), t, s, seed)),
+                                         (f"{t}-{s}", {}))[1]
+class RunArgs(Args):  # noqa: E302 (the runner's options run_experiments reads besides)
+    out, bins_only = os.path.join(work, "pool"), False
+rc = ex.run_experiments(RunArgs(), ex.EXPERIMENTS, runner.run_tasks, 2)
+bins = [e[1] for e in events if e[0] == "bin"]
+pulls = [e[1:] for e in events if e[0] == "pull"]
+planned = [(v, *c) for v, cases in ex.plan(ex.EXPERIMENTS, 0).items() for c in cases]
+check(rc == 0 and len(bins) == len(set(bins)) == 11 and events.index(("bin", bins[-1])) < events.index(("pull", *pulls[0]))
+      and not any("brittle" in b for b in bins) and sorted(pulls) == sorted(planned)
+      and pulls[0][0] == "baseline",
+      f"one pool: {len(bins)} bins, each once and none the brittle variant's own, before {len(pulls)} pulls "
+      f"(planned {len(planned)}), the baseline's first")
+
 # 6. the runner's errors
 for argv, want in ((["--experiments", "walls"], "unknown experiment walls"),
                    (["--bin-length", "0.5", "--exe", "/bin/true"], "--bin-length (the bin length over 650 mm x scale, -) "
