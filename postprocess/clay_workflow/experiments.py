@@ -20,7 +20,9 @@ from dataclasses import dataclass
 
 from .deck_io import fix_prefix, property_line, read_fragment
 from .paths import ROOT
-from .report import finished_cases, findings, spreads_of
+from .report import finished_cases, findings, fmt, relative_difference, spreads_of
+
+REPRODUCED, NOT_REPRODUCED, NOT_SIGNIFICANT = "**reproduced**", "**not reproduced**", "**not significant**"
 
 # the bin and tool scale of every experiment: half the paper's size, the bin's radii (4-10 mm)
 EXPERIMENT_SCALE = 0.5
@@ -57,6 +59,9 @@ class Variant:
     extra: object = None       # extra(soil, fragment path) -> lines appended to that soil's copy
     changes: tuple = None      # the soils it changes (None: all): a case of another soil is the baseline's
     pull_only: bool = False    # its extra lines are the pulls' only: it pulls through the baseline's bins
+    # the verdict the likely reason predicts under this change: reproduced, for a change that
+    # removes the reason; not reproduced, for a control that moves the other way
+    predicts: str = REPRODUCED
 
 
 VARIANTS = {
@@ -76,7 +81,10 @@ VARIANTS = {
 for _top in PAN_TOPS:
     VARIANTS[f"pan-top-{_top:.2f}"] = Variant(
         f"the pan's top at {_top:g} m below the surface (full scale) in place of the hardpan fragment's 0.15 m",
-        extra=pan_top_lines(_top), changes=("hardpan",))
+        extra=pan_top_lines(_top), changes=("hardpan",),
+        # deeper than the fragment's 0.15 m the pan meets less of the tine: the reason predicts a
+        # hardpan draft further below the hard-dry one, the finding further from reproduced
+        predicts=REPRODUCED if _top < 0.15 else NOT_REPRODUCED)
 
 
 @dataclass(frozen=True)
@@ -215,17 +223,64 @@ def run_experiments(args, experiments, run_tasks, jobs):
     return run_tasks(tasks, jobs, args.bins_only)
 
 
-def outcome(baseline, variant):
-    """What a variant's verdict says against the baseline's, in words."""
-    if baseline == variant == "**reproduced**":
+def outcome(baseline, variant, moved=True, predicts=REPRODUCED):
+    """What a variant's verdict says against the baseline's, in words. moved: whether the change
+    moved one of its cases beyond the seed spread (change_of); a verdict that flips while no
+    case moved is the spread's doing. predicts: the verdict the reason predicts (Variant)."""
+    if baseline == variant == REPRODUCED:
         return "the finding holds with and without the change: nothing to explain at this scale"
-    if baseline == variant == "**not significant**":
+    if not moved:
+        return ("the change moved none of its cases beyond the seed spread: the experiment cannot tell, "
+                "at this scale")
+    if baseline == variant == NOT_SIGNIFICANT:
         return "not significant with or without the change: the experiment cannot tell, at this scale"
+    if variant == predicts != baseline:
+        if variant == REPRODUCED:
+            return f"with the change the finding is reproduced (baseline: {baseline}): the reason is supported"
+        return f"the change moves the verdict from {baseline} to {variant}, as the reason predicts: it is supported"
     if baseline == variant:
+        if variant == predicts:
+            return (f"the verdict stays {variant}, as the reason predicts for this change: consistent with it, "
+                    "not a test of it")
         return f"the change leaves the verdict as it is ({variant}): it is not the reason, at this scale"
-    if variant == "**reproduced**":
-        return f"with the change the finding is reproduced (baseline: {baseline}): the reason is supported"
+    if variant in (REPRODUCED, NOT_REPRODUCED):
+        return (f"the change moves the verdict from {baseline} to {variant}, against the reason's prediction "
+                f"({predicts}): the reason is not supported")
     return f"the change moves the verdict from {baseline} to {variant}"
+
+
+def change_of(base, own, cases, finding, spreads):
+    """What the variant did to its own cases: [(case, quantity, baseline's, variant's,
+    difference, seed spread)], the quantity the finding compares (the CV for finding 2, the
+    draft and the specific draft for finding 4, the draft otherwise), the difference relative
+    (over the pair's mean) for drafts, absolute for the CV."""
+    draft, cv, specific = spreads
+    keys = [("draft_cv", cv, False)] if finding == 2 else [("draft_mean_N", draft, True)]
+    if finding == 4:
+        keys.append(("specific_draft_kPa", specific, True))
+    rows = []
+    for n in cases:
+        for key, spread, relative in keys:
+            a, b = base.get(n, {}).get(key), own.get(n, {}).get(key)
+            if all(isinstance(x, (int, float)) and x == x for x in (a, b)):
+                rows.append((n, key, a, b, relative_difference(a, b) if relative else b - a, spread, relative))
+    return rows
+
+
+def moved(changes):
+    """Whether a change moved a case beyond the seed spread (without a spread: at all)."""
+    return any(abs(d) > (spread if spread is not None else 0.0) for *_, d, spread, _ in changes)
+
+
+def change_text(changes):
+    names = {"draft_cv": "CV", "draft_mean_N": "draft", "specific_draft_kPa": "specific draft"}
+    units = {"draft_cv": "", "draft_mean_N": " N", "specific_draft_kPa": " kPa"}
+    def diff(d, spread, relative):
+        if relative:
+            return f"{fmt(100 * d, '{:+.0f}')} % against a seed spread of {fmt(100 * spread, '{:.0f}') if spread is not None else 'n/a'} %"
+        return f"{fmt(d, '{:+.3f}')} against a seed spread of {fmt(spread) if spread is not None else 'n/a'}"
+    return "; ".join(f"{n} {names[k]} {fmt(a)} → {fmt(b)}{units[k]} ({diff(d, spread, rel)})"
+                     for n, k, a, b, d, spread, rel in changes)
 
 
 def results(out):
@@ -246,8 +301,11 @@ def results(out):
             sources = {n: own if n in mine else base for n in names}
             res = {n: src[n] for n, src in sources.items() if n in src}
             got = findings(res, EXPERIMENT_SCALE, spreads)[e.finding - 1] if len(res) == len(names) else None
+            changes = change_of(base, own, [n for n in names if n in mine], e.finding, spreads)
             row["variants"].append({"variant": v, "change": VARIANTS[v].change, "baseline": b, "result": got,
-                                    "outcome": outcome(b[1], got[1]) if b and got else None})
+                                    "changes": changes,
+                                    "outcome": outcome(b[1], got[1], moved(changes), VARIANTS[v].predicts)
+                                    if b and got else None})
         rows.append(row)
     return rows
 
@@ -281,6 +339,7 @@ def report_lines(out, full_scale, flags=""):
                 continue
             lines += [f"  - baseline: {v['baseline'][1]}: {v['baseline'][2]}",
                       f"  - variant: {v['result'][1]}: {v['result'][2]}",
+                      f"  - what the change did: {change_text(v['changes'])}",
                       f"  - {v['outcome']}"]
         lines.append("")
     return lines

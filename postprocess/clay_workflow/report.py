@@ -151,8 +151,8 @@ def findings(res, scale, spreads=None):
         x = relative_difference(hd, hp)
         limit = spread if spread is not None else 0.2
         v = "**reproduced**" if abs(x) <= limit else "**not reproduced**"
-        out.append((f5, v, f"hardpan {fmt(hp)} N, hard-dry {fmt(hd)} N ({fmt(100 * x, '{:+.0f}')} %; the same "
-                    f"within {'the ' + sp if spread is not None else '20 % (no seed spread measured)'})"))
+        out.append((f5, v, f"hardpan {fmt(hp)} N, hard-dry {fmt(hd)} N ({fmt(100 * x, '{:+.0f}')} %; about the "
+                    f"same: within {'the ' + sp if spread is not None else '20 % (no seed spread measured)'})"))
     else:
         out.append((f5, "not run", ""))
     return out

@@ -97,10 +97,27 @@ check(all(want in ex.outcome(b, v) for b, v, want in (
           ("**not reproduced**", "**not reproduced**", "not the reason"),
           ("**not reproduced**", "**not significant**", "moves the verdict"))),
       "an unchanged verdict is read by what it is: a finding that holds, one the spread hides, one not reproduced")
+check("cannot tell" in ex.outcome("**not reproduced**", "**reproduced**", moved=False)
+      and "against the reason's prediction" in ex.outcome("**not reproduced**", "**reproduced**", True,
+                                                          "**not reproduced**")
+      and "consistent with it, not a test" in ex.outcome("**not reproduced**", "**not reproduced**", True,
+                                                          "**not reproduced**")
+      and ex.VARIANTS["pan-top-0.20"].predicts == "**not reproduced**"
+      and ex.VARIANTS["pan-top-0.10"].predicts == "**reproduced**",
+      "a verdict that flips while no case moved beyond the spread cannot tell; a control variant (the pan "
+      "deeper) that reproduces the finding goes against the reason, one that does not is consistent, no test")
+base = {"combined-hardpan": {"draft_mean_N": 5000.0}, "cultivator-hard-dry": {"draft_cv": 0.35}}
+near = ex.change_of(base, {"combined-hardpan": {"draft_mean_N": 4700.0}}, ["combined-hardpan"], 5, (0.1, 0.05, 0.2))
+far = ex.change_of(base, {"cultivator-hard-dry": {"draft_cv": 0.45}}, ["cultivator-hard-dry"], 2, (0.1, 0.05, 0.2))
+check(not ex.moved(near) and ex.moved(far) and abs(far[0][4] - 0.10) < 1e-12
+      and "CV 0.35 → 0.45 (+0.100 against a seed spread of 0.05)" in ex.change_text(far),
+      f"what a change did, against the spread: a draft 6 % off within 10 %, a CV 0.10 up beyond 0.05 "
+      f"({ex.change_text(near)}; {ex.change_text(far)})")
 text = open(write_report(out, finished_cases(out), 1.0)).read()
 section = text[text.index("## Targeted experiments"):]
 check("### pan-depth: finding 5" in section and "In the study: **not reproduced**" in section
       and "the reason is supported" in section
+      and "what the change did: combined-hardpan draft 5e+03 → 3.87e+03 N (-25 % against a seed spread of 10 %)" in section
       and section.count("**the finding is not reproduced and this variant has not run**") == 1
       and "--experiments pan-depth --mass-scale 9 --np-per-case 1 --out OUT" in section,
       "the report: each experiment under its finding, the finished ones with their verdicts, the missing "
