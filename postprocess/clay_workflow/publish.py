@@ -11,6 +11,9 @@ import shutil
 
 # per kind of folder, the files that are published (glob patterns)
 CASE_FILES = ("summary.json", "forces.csv", "*.png", "wall_s.txt", "pull_start.liggghts", "bin.txt")
+# a targeted experiment's case: the same without its ParaView picture (a third of a megabyte
+# each, twenty-odd cases; the report shows the study's cases' pictures, not the experiments')
+EXPERIMENT_CASE_FILES = tuple(p for p in CASE_FILES if p != "*.png") + ("forces.png", "loosening.png")
 BIN_FILES = ("soilbin_info.liggghts", "packing.txt", "build_wall_s.txt", "fragment.sha256")
 STUDY_FILES = ("report.md", "*.png")
 
@@ -37,7 +40,8 @@ def publish(out, dest):
     for rel, root in roots:
         for case in sorted(glob.glob(os.path.join(root, "cases", "*"))):
             if os.path.exists(os.path.join(case, "done")):
-                n += _copy(case, os.path.join(dest, rel, "cases", os.path.basename(case)), CASE_FILES)
+                n += _copy(case, os.path.join(dest, rel, "cases", os.path.basename(case)),
+                           EXPERIMENT_CASE_FILES if rel else CASE_FILES)
         for b in sorted(glob.glob(os.path.join(root, "bins", "*"))):
             n += _copy(b, os.path.join(dest, rel, "bins", os.path.basename(b)), BIN_FILES)
         n += _copy(os.path.join(root, "soils"), os.path.join(dest, rel, "soils"), ("*.liggghts",))

@@ -127,6 +127,9 @@ check("### pan-depth: finding 5" in section and "In the study: **not reproduced*
 # variants' small files, never a restart or a VTK dump, and every link of the report resolves
 for big in ("checkpoint.100.restart", "particles_100.vtk", "screen.txt"):
     open(os.path.join(out, "cases", "chisel-hard-dry", big), "w").close()
+for case in (os.path.join(out, "cases", "chisel-hard-dry"), os.path.join(ex.variant_dir(out, "long-bin"), "cases",
+                                                                          "knife-hard-dry")):
+    open(os.path.join(case, "paraview.png"), "w").close()
 os.makedirs(os.path.join(out, "bins", "hard-dry-s1"))
 for name in ("soilbin.restart", "soilbin_info.liggghts", "packing.txt"):
     open(os.path.join(out, "bins", "hard-dry-s1", name), "w").close()
@@ -136,8 +139,12 @@ copied = sorted(os.path.relpath(os.path.join(d, f), dest) for d, _, fs in os.wal
 check(p.returncode == 0 and "report.md" in copied and "cases/chisel-hard-dry/forces.csv" in copied
       and "experiments/long-bin/cases/knife-hard-dry/summary.json" in copied
       and "bins/hard-dry-s1/soilbin_info.liggghts" in copied
+      and "cases/chisel-hard-dry/paraview.png" in copied
+      and "experiments/long-bin/cases/knife-hard-dry/loosening.png" in copied
+      and "experiments/long-bin/cases/knife-hard-dry/paraview.png" not in copied
       and not any(f.endswith((".restart", ".vtk")) or f.endswith("screen.txt") for f in copied),
-      f"--publish copies {len(copied)} files, no restart, VTK dump or log (exit {p.returncode}; {p.stderr[-200:]})")
+      f"--publish copies {len(copied)} files, no restart, VTK dump or log, and no experiment's ParaView "
+      f"picture (exit {p.returncode}; {p.stderr[-200:]})")
 
 os.remove(os.path.join(out, "cases", "knife-hard-dry", "loosening.png"))
 p = subprocess.run([sys.executable, RUNNER, "--out", out, "--publish", os.path.join(work, "again")],
