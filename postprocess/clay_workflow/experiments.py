@@ -251,13 +251,14 @@ def outcome(baseline, variant, moved=True, predicts=REPRODUCED):
 
 def change_of(base, own, cases, finding, spreads):
     """What the variant did to its own cases: [(case, quantity, baseline's, variant's,
-    difference, seed spread)], the quantity the finding compares (the CV for finding 2, the
-    draft and the specific draft for finding 4, the draft otherwise), the difference relative
-    (over the pair's mean) for drafts, absolute for the CV."""
-    draft, cv, specific = spreads
-    keys = [("draft_cv", cv, False)] if finding == 2 else [("draft_mean_N", draft, True)]
+    difference, seed spread, relative)], the quantity the finding compares (the fluctuation
+    about the trend for finding 2, the draft and the specific draft for finding 4, the draft
+    otherwise), the difference relative (over the pair's mean) for drafts, absolute for the
+    fluctuation; spreads: a report.Spreads."""
+    keys = ([("draft_cv_detrended", spreads.fluctuation, False)] if finding == 2
+            else [("draft_mean_N", spreads.draft, True)])
     if finding == 4:
-        keys.append(("specific_draft_kPa", specific, True))
+        keys.append(("specific_draft_kPa", spreads.specific, True))
     rows = []
     for n in cases:
         for key, spread, relative in keys:
@@ -273,8 +274,8 @@ def moved(changes):
 
 
 def change_text(changes):
-    names = {"draft_cv": "CV", "draft_mean_N": "draft", "specific_draft_kPa": "specific draft"}
-    units = {"draft_cv": "", "draft_mean_N": " N", "specific_draft_kPa": " kPa"}
+    names = {"draft_cv_detrended": "fluctuation", "draft_mean_N": "draft", "specific_draft_kPa": "specific draft"}
+    units = {"draft_cv_detrended": "", "draft_mean_N": " N", "specific_draft_kPa": " kPa"}
     def diff(d, spread, relative):
         if relative:
             return f"{fmt(100 * d, '{:+.0f}')} % against a seed spread of {fmt(100 * spread, '{:.0f}') if spread is not None else 'n/a'} %"
@@ -315,6 +316,38 @@ def command(e, flags):
     return f"`postprocess/tillage_runner.py --experiments {e.name}{flags} --np-per-case 1 --out OUT`"
 
 
+def cases_lines(out):
+    """The report's table of every variant's finished cases, and the baseline's figures in the
+    paper's form (report_plots, drawn into OUT/experiments/baseline/)."""
+    from .report_plots import study_figures
+    from .report import mm
+    rows = []
+    for v in VARIANTS:
+        for n, s in sorted(finished_cases(variant_dir(out, v)).items()):
+            pitch = (s.get("bed_motion") or {}).get("rotation_rad", [None] * 3)[1]
+            rows.append(f"| {v} | {n} | {s.get('particles') or 'n/a'} | {fmt(s['draft_mean_N'])} | {fmt(s['draft_cv'])} | "
+                        f"{fmt(s.get('draft_cv_detrended'))} | "
+                        f"{fmt(100 * s['draft_drift'] if 'draft_drift' in s else None, '{:+.0f}')} | "
+                        f"{fmt(s['disturbed_area_m2'] * 1e4)} | {fmt(s['specific_draft_kPa'])} | "
+                        f"{fmt(mm(s, 'path_displacement_m'))} | {fmt(mm(s, 'background_displacement_m'))} | "
+                        f"{fmt(1000 * pitch if pitch is not None else None)} | "
+                        f"{fmt(s['wall_s'] / 3600 if s.get('wall_s') else None, '{:.2f}')} |")
+    if not rows:
+        return []
+    lines = ["### The experiments' cases", "",
+             "| variant | case | particles | draft mean N | CV | fluctuation | drift % | disturbed area cm² | "
+             "specific draft kPa | path mm | far field mm | bed pitch mrad | pull wall h |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"] + rows
+    lines += ["", "Bed pitch: the rotation about the across-travel axis of the bed's own motion, fitted to the far "
+              "field (summary.json `bed_motion`; positive: the top moved along the travel): a bonded bed the tool "
+              "tilts as a plate (docs/tillage.md, metrics). Pull wall time on one rank, two pulls side by side.", ""]
+    base_dir = variant_dir(out, "baseline")
+    for title, name in study_figures(base_dir, finished_cases(base_dir)):
+        lines += [f"#### Baseline, half scale: {title}", "",
+                  f"![{title}]({os.path.relpath(os.path.join(base_dir, name), out)})", ""]
+    return lines
+
+
 def report_lines(out, full_scale, flags=""):
     """The report's section: for each finding (its verdict in the study), the experiments that
     test its likely reason and what they found; a finding not reproduced without a finished
@@ -325,6 +358,7 @@ def report_lines(out, full_scale, flags=""):
              "study's preparation (baseline) and in a variant that changes one thing; both judged against "
              "the baseline's own seed spread (docs/tillage.md, targeted experiments). "
              f"Run them with `postprocess/tillage_runner.py --experiments all{flags} --np-per-case 1 --out OUT`.", ""]
+    lines += cases_lines(out)
     for row in results(out):
         e = row["experiment"]
         f, verdict, _ = full_scale[e.finding - 1]

@@ -45,6 +45,8 @@ def publish(out, dest):
         for b in sorted(glob.glob(os.path.join(root, "bins", "*"))):
             n += _copy(b, os.path.join(dest, rel, "bins", os.path.basename(b)), BIN_FILES)
         n += _copy(os.path.join(root, "soils"), os.path.join(dest, rel, "soils"), ("*.liggghts",))
+        if rel:  # a variant's own figures (the baseline's in the paper's form)
+            n += _copy(root, os.path.join(dest, rel), ("*.png",))
     text = open(os.path.join(dest, "report.md")).read()
     broken = [link for link in re.findall(r"!\[[^\]]*\]\(([^)]+)\)", text)
               if not os.path.exists(os.path.join(dest, link))]

@@ -44,6 +44,25 @@ def read_case_summary(run_folder, case="chisel-hard-dry"):
     return json.load(open(path))
 
 
+def draft_trend(x, draft):
+    """The draft's straight-line trend over the steady window (least squares over its rows x, m,
+    and draft, N): (drift, fluctuation). drift: the trend's change across the window over the
+    mean draft, -; fluctuation: the standard deviation about the trend over the mean draft, -.
+    The paper's "force fluctuation" is the oscillation as the soil fails ahead of the tool; a
+    draft that climbs through the window (a bonded bed the tool tilts as a plate: the half-scale
+    hard-dry cultivator's rose by 111 % of its mean across the window) has a large standard
+    deviation about its mean without fluctuating more (0.357 about the mean, 0.156 about the
+    trend), so the fluctuation is measured about the trend."""
+    if len(x) < 3 or not np.ptp(x) > 0:
+        return float("nan"), float("nan")
+    mean = float(draft.mean())
+    slope, icept = np.polyfit(x, draft, 1)
+    resid = draft - (slope * x + icept)
+    if mean == 0:
+        return float("nan"), float("nan")
+    return float(slope * np.ptp(x) / mean), float(resid.std() / mean)
+
+
 def tool_tip_x(step, start_step, x0, speed, dt):
     return x0 + speed * dt * (step - start_step)
 
@@ -256,6 +275,7 @@ def case_metrics(folder, tool, soil, scale, travel, fragment=None):
     background = section["background_m"] if section else float("nan")
     mean = float(draft[w].mean()) if w.any() else float("nan")
     std = float(draft[w].std()) if w.any() else float("nan")
+    drift, fluctuation = draft_trend(x[w], draft[w])
     analytic = analytical_drafts(tool, t, fragment, scale, speed)
     summary = {
         "case": f"{tool}-{soil}", "tool": tool, "soil": soil, "scale": scale,
@@ -264,6 +284,9 @@ def case_metrics(folder, tool, soil, scale, travel, fragment=None):
         "mass_scale": pull["pullMassScale"],  # density scaling of the pull
         "draft_mean_N": mean, "draft_std_N": std,
         "draft_cv": std / mean if mean and math.isfinite(mean) and mean != 0 else float("nan"),
+        # the standard deviation about the straight-line trend over the window, and the trend's
+        # change across it, both over the mean draft (draft_trend)
+        "draft_cv_detrended": fluctuation, "draft_drift": drift,
         "vertical_mean_N": float(d["vertical_N"][w].mean()) if w.any() else float("nan"),
         "lateral_mean_N": float(d["lateral_N"][w].mean()) if w.any() else float("nan"),
         "work_J": work, "disturbed_area_m2": area,

@@ -17,7 +17,7 @@ from synthetic_cases import write_case
 from clay_workflow import experiments as ex
 from clay_workflow.deck_io import read_fragment
 from clay_workflow.paths import ROOT
-from clay_workflow.report import finished_cases, write_report
+from clay_workflow.report import Spreads, finished_cases, write_report
 from clay_workflow.runner import COMPACTION_FACTOR, args_bin_dir, bin_dir, bin_fragment, fragment
 
 RUNNER = os.path.join(ROOT, "postprocess", "tillage_runner.py")
@@ -106,12 +106,13 @@ check("cannot tell" in ex.outcome("**not reproduced**", "**reproduced**", moved=
       and ex.VARIANTS["pan-top-0.10"].predicts == "**reproduced**",
       "a verdict that flips while no case moved beyond the spread cannot tell; a control variant (the pan "
       "deeper) that reproduces the finding goes against the reason, one that does not is consistent, no test")
-base = {"combined-hardpan": {"draft_mean_N": 5000.0}, "cultivator-hard-dry": {"draft_cv": 0.35}}
-near = ex.change_of(base, {"combined-hardpan": {"draft_mean_N": 4700.0}}, ["combined-hardpan"], 5, (0.1, 0.05, 0.2))
-far = ex.change_of(base, {"cultivator-hard-dry": {"draft_cv": 0.45}}, ["cultivator-hard-dry"], 2, (0.1, 0.05, 0.2))
+base = {"combined-hardpan": {"draft_mean_N": 5000.0}, "cultivator-hard-dry": {"draft_cv_detrended": 0.35}}
+sp = Spreads(draft=0.1, cv=None, specific=0.2, fluctuation=0.05)
+near = ex.change_of(base, {"combined-hardpan": {"draft_mean_N": 4700.0}}, ["combined-hardpan"], 5, sp)
+far = ex.change_of(base, {"cultivator-hard-dry": {"draft_cv_detrended": 0.45}}, ["cultivator-hard-dry"], 2, sp)
 check(not ex.moved(near) and ex.moved(far) and abs(far[0][4] - 0.10) < 1e-12
-      and "CV 0.35 → 0.45 (+0.100 against a seed spread of 0.05)" in ex.change_text(far),
-      f"what a change did, against the spread: a draft 6 % off within 10 %, a CV 0.10 up beyond 0.05 "
+      and "fluctuation 0.35 → 0.45 (+0.100 against a seed spread of 0.05)" in ex.change_text(far),
+      f"what a change did, against the spread: a draft 6 % off within 10 %, a fluctuation 0.10 up beyond 0.05 "
       f"({ex.change_text(near)}; {ex.change_text(far)})")
 text = open(write_report(out, finished_cases(out), 1.0)).read()
 section = text[text.index("## Targeted experiments"):]

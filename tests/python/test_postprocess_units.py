@@ -1,6 +1,7 @@
 """Unit tests of postprocess/'s pure functions: the analytical drafts against
 textbook closed forms, the Mohr-Coulomb strength and fit, the UCS summary, the
-calibration objective, the merge of a case's segment CSVs.
+calibration objective, the merge of a case's segment CSVs, the draft's trend and the
+disturbed cross-section.
 
 usage: PYTHONPATH=postprocess /usr/bin/python3 tests/python/test_postprocess_units.py
 """
@@ -11,6 +12,8 @@ import subprocess
 import sys
 import tempfile
 import unittest
+
+import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 from clay_workflow import analytical, calibration, runner, shear, tillage, ucs
@@ -227,6 +230,22 @@ class ReadDumpsFromThreads(unittest.TestCase):
             p = subprocess.run([sys.executable, "-c", code, path], capture_output=True, text=True)
         self.assertEqual(p.returncode, 0, p.stderr[-500:])
         self.assertEqual(p.stdout.strip(), "[5]")
+
+
+class DraftTrend(unittest.TestCase):
+    def test_a_ramp_with_a_cosine(self):
+        """A draft 1000 + 2000 x N (x in m, over 0.3 m) plus 100 cos(2 pi x / 0.03) N (whole periods,
+        uncorrelated with x and with 1 over the window, so the fit sees the line alone): the trend
+        rises 600 N across the window, over the mean 1300 N; about it the cosine's sd, 100/sqrt 2."""
+        x = np.linspace(0.0, 0.3, 3001)
+        d = 1000 + 2000 * x + 100 * np.cos(2 * np.pi * x / 0.03)
+        drift, fluctuation = tillage.draft_trend(x, d)
+        self.assertAlmostEqual(drift, 600 / 1300, delta=2e-3)
+        self.assertAlmostEqual(fluctuation, 100 / math.sqrt(2) / 1300, delta=1e-3)
+        self.assertGreater(d.std() / d.mean(), 2 * fluctuation)  # the CV counts the ramp
+
+    def test_too_few_rows(self):
+        self.assertTrue(all(math.isnan(v) for v in tillage.draft_trend(np.array([0.1, 0.2]), np.array([1.0, 2.0]))))
 
 
 class DisturbedSection(unittest.TestCase):

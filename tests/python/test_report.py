@@ -69,6 +69,17 @@ check(seed_spread(dict(noisy, **{"chisel-hard-dry-seed1": dict(res["chisel-hard-
                                                                  specific_draft_kPa=float("nan"))}),
                   "specific_draft_kPa") == (None, []),
       "a specific draft that is not a number gives no spread (not a NaN spread)")
+# the fluctuation finding is judged about the draft's trend: a hard-dry draft that climbs (CV
+# 0.50, against soft-wet's 0.30) but fluctuates less about its trend (0.20) is not reproduced
+climbing = dict(res, **{"cultivator-hard-dry": dict(res["cultivator-hard-dry"], draft_cv_detrended=0.20,
+                                                       draft_drift=1.1)})
+f2 = [x for x in findings(climbing, 1.0) if x[0] == "Larger force fluctuation in hard-dry soil"][0]
+check(f2[1] == "**not reproduced**" and "soft-wet 0.3, hard-dry 0.2" in f2[2] and "+110 %" in f2[2],
+      f"finding 2 on the fluctuation about the trend, not the CV: {f2[1]}, {f2[2]}")
+old_summary = {n: {k: v for k, v in s.items() if k != "draft_cv_detrended"} for n, s in res.items()}
+f2 = [x for x in findings(old_summary, 1.0) if x[0] == "Larger force fluctuation in hard-dry soil"][0]
+check(f2[1] == "not judged" and "recompute" in f2[2],
+      f"a summary written before the fluctuation was measured is not judged on its CV: {f2[1]}")
 path = write_report(out, res, 1.0)
 text = open(path).read()
 for name in ("fig5_cultivator.png", "fig6_chisel_knife.png", "fig7_combined.png", "energy.png", "drafts.png"):

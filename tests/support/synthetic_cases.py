@@ -24,7 +24,9 @@ def write_case(out, name, draft, cv, rng, specific_kPa=None):
     if specific_kPa is None:
         specific_kPa = 1000.0 if tool != "combined" else 800.0
     json.dump({"case": name, "tool": tool, "soil": soil, "seed": int(name.split("-seed")[1]) if "-seed" in name else 0,
-               "draft_mean_N": draft, "draft_std_N": cv * draft, "draft_cv": cv, "vertical_mean_N": 0.0,
+               "draft_mean_N": draft, "draft_std_N": cv * draft, "draft_cv": cv,
+               # no trend in the made-up draft: the fluctuation about it is the CV
+               "draft_cv_detrended": cv, "draft_drift": 0.0, "vertical_mean_N": 0.0,
                "lateral_mean_N": 0.0, "work_J": draft * 0.5, "disturbed_area_m2": 0.01 * draft / 10000,
                "specific_draft_kPa": specific_kPa, "particles": 40000,
                "steady_window_m": [0.2, 0.5], "mass_scale": 9.0, "path_displacement_m": 0.04, "background_displacement_m": 0.006, "wall_s": 7200.0, "ranks": [2], "bin_wall_s": 1800.0,
