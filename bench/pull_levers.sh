@@ -1,30 +1,33 @@
 #!/bin/sh
 # Short pulls from one soil bin with different settings of the pull deck
-# (neighbour skin, processor grid, ...): the chisel in hard-dry soil through
+# (neighbour skin, processor grid, ...): the chisel (or TOOL) in hard-dry soil through
 # the runner, TRAVEL m of full-scale travel (the first 20 mm are the approach
 # to the front wall, so the cost is the bed's), each setting REPEAT times,
 # interleaved. Prints one line per run and the medians.
 #   BIN_OUT=out/levers SCALE=1 TRAVEL=0.005 RANKS=2 REPEAT=2 \
 #     SETTINGS="skin=0.004 skin=0.002 skin=0.001 skin=0.002,px=2,py=1" bench/pull_levers.sh
+# TOOL: the tool pulled (default chisel); MASS_SCALE: the pull's density scaling (default 1).
 # BIN_OUT: a runner --out folder that holds bins/hard-dry-s<SCALE> (built if absent).
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
 bin_out=$(mkdir -p "${BIN_OUT:-$here/out/levers}" && cd "${BIN_OUT:-$here/out/levers}" && pwd)
 scale=${SCALE:-1}; travel=${TRAVEL:-0.005}; ranks=${RANKS:-2}; repeat=${REPEAT:-2}
+tool=${TOOL:-chisel}; mass_scale=${MASS_SCALE:-1}
 settings=${SETTINGS:-skin=0.004 skin=0.002 skin=0.001}
 runner="/usr/bin/python3 $here/postprocess/tillage_runner.py --scale $scale --travel $travel
-  --cases chisel:hard-dry --np-per-case $ranks --jobs 1 --no-report --dx-checkpoint 0 --dx-dump 0"
+  --cases $tool:hard-dry --np-per-case $ranks --jobs 1 --no-report --dx-checkpoint 0 --dx-dump 0
+  --mass-scale $mass_scale"
 $runner --out "$bin_out" --bins-only >/dev/null
 results=$(mktemp)
 for r in $(seq "$repeat"); do
   for s in $settings; do
-    trial=$bin_out/trials/$(echo "$s" | tr ',=' '_-')-np$ranks-r$r
+    trial=$bin_out/trials/$tool-$(echo "$s" | tr ',=' '_-')-np$ranks-r$r
     rm -rf "$trial"; mkdir -p "$trial"; ln -s "$bin_out/bins" "$trial/bins"
     vars=""
     for v in $(echo "$s" | tr ',' ' '); do vars="$vars --pull-var $v"; done
     # shellcheck disable=SC2086
     $runner --out "$trial" $vars >/dev/null
-    log=$trial/cases/chisel-hard-dry/log.lammps
+    log=$trial/cases/$tool-hard-dry/log.lammps
     loop=$(awk '/^Loop time of/ {t += $4; n = $(NF-3)} END {print t}' "$log")
     steps=$(awk '/^Loop time of/ {s += $9} END {print s}' "$log")
     atoms=$(awk '/^Loop time of/ {a = $12} END {print a}' "$log")
