@@ -314,12 +314,13 @@ def write_report(out_dir, res, scale):
     if pairs:
         lines += [f"- {b} against {n}: mean drafts {fmt(res[b]['draft_mean_N'])} and {fmt(res[n]['draft_mean_N'])} N, "
                   f"{fmt(100 * x, '{:.1f}')} % apart (CV {fmt(res[b]['draft_cv'])} and {fmt(res[n]['draft_cv'])}; "
+                  f"fluctuation {fmt(res[b].get('draft_cv_detrended'))} and {fmt(res[n].get('draft_cv_detrended'))}; "
                   f"specific draft {fmt(res[b]['specific_draft_kPa'])} and {fmt(res[n]['specific_draft_kPa'])} kPa)"
                   for b, n, x in pairs]
-        specific = spreads_of(res)[2]
-        lines += ["", f"A difference between cases smaller than {fmt(100 * spread, '{:.1f}')} % in draft, or "
-                  f"{fmt(100 * specific, '{:.1f}') if specific is not None else 'n/a'} % in specific draft, "
-                  "is not significant."]
+        sp = spreads_of(res)
+        lines += ["", f"A difference between cases smaller than {fmt(100 * spread, '{:.1f}')} % in draft, "
+                  f"{fmt(100 * sp.specific, '{:.1f}') if sp.specific is not None else 'n/a'} % in specific draft "
+                  f"or {fmt(sp.fluctuation) if sp.fluctuation is not None else 'n/a'} in fluctuation is not significant."]
     else:
         lines += ["No case was run in a bin of a second seed: the findings are judged without a spread."]
     lines += ["", "## The paper's findings", "", "| finding | this model | numbers |", "|---|---|---|"]

@@ -50,7 +50,7 @@ def draft_trend(x, draft):
     mean draft, -; fluctuation: the standard deviation about the trend over the mean draft, -.
     The paper's "force fluctuation" is the oscillation as the soil fails ahead of the tool; a
     draft that climbs through the window (a bonded bed the tool tilts as a plate: the half-scale
-    hard-dry cultivator's rose by 111 % of its mean across the window) has a large standard
+    hard-dry cultivator's rose by 110 % of its mean across the window) has a large standard
     deviation about its mean without fluctuating more (0.357 about the mean, 0.156 about the
     trend), so the fluctuation is measured about the trend."""
     if len(x) < 3 or not np.ptp(x) > 0:

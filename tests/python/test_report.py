@@ -86,6 +86,8 @@ for name in ("fig5_cultivator.png", "fig6_chisel_knife.png", "fig7_combined.png"
     check(os.path.getsize(os.path.join(out, name)) > 10000 and name in text, f"{name} is drawn and shown")
 check("Total: 18.5 h of wall time for 8 pulls and 5 bins" in text,
       "the wall time: 8 pulls of 2 h and 5 bins (soil, seed) of 0.5 h, each bin once")
+check("smaller than 10.0 % in draft, 0.0 % in specific draft or 0.05 in fluctuation is not significant" in text,
+      "the spread section gives the draft's, the specific draft's and the fluctuation's spreads")
 check("10.0 % apart" in text and "McKyes 2-D N" in text and "| 40 | 6 | 1 | 2 | 3 |" in text, "the spread, the path and far-field displacements (mm) and the analytical columns are in the report")
 check("| cultivator-soft-wet | stand-in |" in text and "| chisel-hard-dry | calibrated |" in text
       and "`input/soils/calibrated/soft-wet.liggghts`: stand-in" in text
