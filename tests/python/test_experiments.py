@@ -2,7 +2,8 @@
 synthetic finished cases: what they run (each case once, the baseline with the spread
 cases, a pan variant only the hardpan case), the variants' soil fragments as LIGGGHTS and
 postprocess/ read them, the verdicts of a variant against its baseline's seed spread, the
-report's section (a finished variant, one not run), what --publish copies, the bins --list names (the
+report's section (a finished variant, one not run; the table of their cases, the baseline's figures), what
+--publish copies, the bins --list names (the
 brittle variant's are the baseline's), and the runner's errors for an unknown experiment and a bin length
 out of range."""
 import os
@@ -119,6 +120,8 @@ section = text[text.index("## Targeted experiments"):]
 check("### pan-depth: finding 5" in section and "In the study: **not reproduced**" in section
       and "the reason is supported" in section
       and "what the change did: combined-hardpan draft 5e+03 → 3.87e+03 N (-25 % against a seed spread of 10 %)" in section
+      and "### The experiments' cases" in section and "| long-bin | chisel-hard-dry | 40000 | 2e+03 | 0.3 | 0.3 | +0 |" in section
+      and "(experiments/baseline/fig6_chisel_knife.png)" in section
       and section.count("**the finding is not reproduced and this variant has not run**") == 1
       and "--experiments pan-depth --mass-scale 9 --np-per-case 1 --out OUT" in section,
       "the report: each experiment under its finding, the finished ones with their verdicts, the missing "
@@ -142,6 +145,7 @@ check(p.returncode == 0 and "report.md" in copied and "cases/chisel-hard-dry/for
       and "bins/hard-dry-s1/soilbin_info.liggghts" in copied
       and "cases/chisel-hard-dry/paraview.png" in copied
       and "experiments/long-bin/cases/knife-hard-dry/loosening.png" in copied
+      and "experiments/baseline/fig6_chisel_knife.png" in copied
       and "experiments/long-bin/cases/knife-hard-dry/paraview.png" not in copied
       and not any(f.endswith((".restart", ".vtk")) or f.endswith("screen.txt") for f in copied),
       f"--publish copies {len(copied)} files, no restart, VTK dump or log, and no experiment's ParaView "
