@@ -7,9 +7,16 @@ segment grew over the travel in the full-scale pulls, so this is a lower bound);
 started costs the mean wall time of the finished cases (or, with none finished, is not
 estimated); a bin not built, the mean build time of the built ones. Both per unit of the bin's
 length factor (the -lenF of its folder's name: the spheres, and so the cost of a step, grow with
-the bin's length), so that a long bin's case is not estimated at a short one's cost."""
+the bin's length), so that a long bin's case is not estimated at a short one's cost.
+
+The machine's speed varies between the sessions a study spans (bench/README.md: the same first
+segment of the same bin took 399 s in one session and 935 s in another), and the finished cases
+carry the speed of the sessions they ran in; the status compares the first segments (mostly the
+tool's approach: the bed's cost) of the cases under way with the finished cases' and says by how
+much the estimates of the cases not started may be off."""
 import glob
 import os
+import statistics
 
 from .deck_io import read_csv
 from .runner import bin_length_of
@@ -20,6 +27,15 @@ def wall_seconds(path):
     if not os.path.exists(path):
         return 0.0
     return sum(float(line.split()[0]) for line in open(path) if line.strip())
+
+
+def first_segment(folder):
+    """The wall time of a case's first segment, s (the first line of its wall_s.txt), or None."""
+    path = os.path.join(folder, "wall_s.txt")
+    if not os.path.exists(path):
+        return None
+    lines = [line for line in open(path) if line.strip()]
+    return float(lines[0].split()[0]) if lines else None
 
 
 def travelled(folder):
@@ -49,6 +65,7 @@ def status_lines(runs, travel_m):
     """runs: [(label, case folder, bin folder)]. The table of the cases and bins, and the total
     estimate of what is left (h)."""
     states = [(label, case_state(folder, travel_m), b) for label, folder, b in runs]
+    folders = [folder for _, folder, _ in runs]
     # wall times per unit length factor
     finished = [w / bin_length_of(b) for _, (st, _, w), b in states if st == "done" and w > 0]
     per_case = sum(finished) / len(finished) if finished else None
@@ -76,10 +93,18 @@ def status_lines(runs, travel_m):
             unknown += len(missing_bins)
         else:
             left += per_bin * sum(bin_length_of(b) for b in missing_bins)
+    firsts = {st: [first_segment(f) / bin_length_of(b) for (_, (state, _, _), b), f in zip(states, folders)
+                   if state == st and first_segment(f)] for st in ("done", "under way")}
+    speed = []
+    if firsts["done"] and firsts["under way"]:
+        now, then = statistics.median(firsts["under way"]), statistics.median(firsts["done"])
+        speed = [f"Speed: the cases under way ran their first segment in {now:.0f} s, the finished ones in "
+                 f"{then:.0f} s (medians per unit bin length): {now / then:.2f} times. The estimates of the cases "
+                 "not started take the finished cases' wall times and may be off by about that factor."]
     lines += ["", f"Bins: {len(built)} built, {len(missing_bins)} to build"
               + (f" (about {per_bin / 60:.0f} min each at the paper's length, times a bin's length factor)" if missing_bins and per_bin else "") + ".",
               (f"Left: about {left / 3600:.1f} h of wall time, one run after another (--jobs N side by side "
                "divides it)" if left > 0 or not unknown else "Left: no estimate yet")
               + (f"; {unknown} cases or bins without an estimate (nothing of their kind finished yet)" if unknown else "")
               + ". A case under way is estimated at its rate so far: a lower bound where the cost grows with travel."]
-    return lines
+    return lines + speed

@@ -1,7 +1,8 @@
 """Tier 1 (unit): the progress and ETA of a study (postprocess/clay_workflow/status.py,
 tillage_runner.py --status) on synthetic case folders: a finished case, one under way (its
 travel from its CSV parts, its rate so far), one not started (the mean of the finished), a
-bin to build (the mean of the built), a case and a bin 2.5 times as long (those means times 2.5)."""
+bin to build (the mean of the built), a case and a bin 2.5 times as long (those means times 2.5),
+and the first segments of the cases under way against the finished ones' (the machine's speed)."""
 import os
 import tempfile
 
@@ -53,6 +54,10 @@ check("| knife-hard-dry | under way | 100 of 500 | 0.50 | 2.00 |" in text
       and "1 built, 1 to build (about 40 min each at the paper's length, times a bin's length factor)." in text and "Left: about 4.7 h" in text,
       "the knife's 400 mm left at its rate (2 h), the combined case at the finished mean (2 h), the bin at "
       "the built mean (40 min): about 4.7 h") or print(text)
+check("Speed: the cases under way ran their first segment in 1800 s, the finished ones in 3600 s (medians per "
+      "unit bin length): 0.50 times." in text,
+      "the status compares the first segments of the cases under way and the finished ones (the machine's "
+      "speed between sessions)") or print(text)
 # a case in a bin 2.5 times as long, not started, and its bin not built: 2.5 times the
 # finished mean (5 h) and 2.5 times the built mean (100 min): 4.67 + 5 + 1.67 h
 b3 = bin_folder(os.path.basename(bin_dir(work, "hard-dry", 1.0, length=2.5)))
