@@ -15,6 +15,7 @@ is tuned: a variant is the same for every case it runs.
   tillage_runner.py --experiments bin-walls-chisel-knife --list
 """
 import copy
+import math
 import os
 from dataclasses import dataclass
 
@@ -263,7 +264,7 @@ def change_of(base, own, cases, finding, spreads):
     for n in cases:
         for key, spread, relative in keys:
             a, b = base.get(n, {}).get(key), own.get(n, {}).get(key)
-            if all(isinstance(x, (int, float)) and x == x for x in (a, b)):
+            if all(isinstance(x, (int, float)) and math.isfinite(x) for x in (a, b)):
                 rows.append((n, key, a, b, relative_difference(a, b) if relative else b - a, spread, relative))
     return rows
 

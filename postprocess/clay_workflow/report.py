@@ -59,14 +59,13 @@ def seed_spread(res, key="draft_mean_N", relative=True):
 
 
 # the seed spreads the findings are judged against (None where no case ran twice): of the mean
-# draft (relative), of the CV (absolute), of the specific draft (relative: the disturbed area
-# has its own noise beside the draft's) and of the fluctuation about the trend (absolute)
-Spreads = collections.namedtuple("Spreads", "draft cv specific fluctuation")
+# draft (relative), of the specific draft (relative: the disturbed area has its own noise
+# beside the draft's) and of the fluctuation about the trend (absolute)
+Spreads = collections.namedtuple("Spreads", "draft specific fluctuation")
 
 
 def spreads_of(res):
-    return Spreads(seed_spread(res)[0], seed_spread(res, "draft_cv", relative=False)[0],
-                   seed_spread(res, "specific_draft_kPa")[0],
+    return Spreads(seed_spread(res)[0], seed_spread(res, "specific_draft_kPa")[0],
                    seed_spread(res, "draft_cv_detrended", relative=False)[0])
 
 

@@ -65,7 +65,6 @@ def status_lines(runs, travel_m):
     """runs: [(label, case folder, bin folder)]. The table of the cases and bins, and the total
     estimate of what is left (h)."""
     states = [(label, case_state(folder, travel_m), b) for label, folder, b in runs]
-    folders = [folder for _, folder, _ in runs]
     # wall times per unit length factor
     finished = [w / bin_length_of(b) for _, (st, _, w), b in states if st == "done" and w > 0]
     per_case = sum(finished) / len(finished) if finished else None
@@ -93,8 +92,11 @@ def status_lines(runs, travel_m):
             unknown += len(missing_bins)
         else:
             left += per_bin * sum(bin_length_of(b) for b in missing_bins)
-    firsts = {st: [first_segment(f) / bin_length_of(b) for (_, (state, _, _), b), f in zip(states, folders)
-                   if state == st and first_segment(f)] for st in ("done", "under way")}
+    firsts = {"done": [], "under way": []}  # first segments' wall s per unit length factor
+    for (_, folder, b), (_, (state, _, _), _) in zip(runs, states):
+        first = first_segment(folder)
+        if state in firsts and first:
+            firsts[state].append(first / bin_length_of(b))
     speed = []
     if firsts["done"] and firsts["under way"]:
         now, then = statistics.median(firsts["under way"]), statistics.median(firsts["done"])

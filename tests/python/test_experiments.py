@@ -108,7 +108,7 @@ check("cannot tell" in ex.outcome("**not reproduced**", "**reproduced**", moved=
       "a verdict that flips while no case moved beyond the spread cannot tell; a control variant (the pan "
       "deeper) that reproduces the finding goes against the reason, one that does not is consistent, no test")
 base = {"combined-hardpan": {"draft_mean_N": 5000.0}, "cultivator-hard-dry": {"draft_cv_detrended": 0.35}}
-sp = Spreads(draft=0.1, cv=None, specific=0.2, fluctuation=0.05)
+sp = Spreads(draft=0.1, specific=0.2, fluctuation=0.05)
 near = ex.change_of(base, {"combined-hardpan": {"draft_mean_N": 4700.0}}, ["combined-hardpan"], 5, sp)
 far = ex.change_of(base, {"cultivator-hard-dry": {"draft_cv_detrended": 0.45}}, ["cultivator-hard-dry"], 2, sp)
 check(not ex.moved(near) and ex.moved(far) and abs(far[0][4] - 0.10) < 1e-12
