@@ -53,6 +53,7 @@ add_test(NAME tillage.report_judges_against_the_seed_spread
 add_test(NAME tillage.targeted_experiments
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_experiments.py)
 add_test(NAME tillage.study_status COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_status.py)
+add_test(NAME tillage.restore_published_cases COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_restore.py)
 add_test(NAME calibration.slurm_dry_run COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/calibration_slurm_dry_run.py)
 
 # --- tillage: tool meshes; a tiny bin and short pulls (physical sense, resume)
@@ -87,7 +88,8 @@ add_test(NAME paraview.case_picture
 set_tests_properties(soil.cli soil.committed_states_are_current calibration.states_driver_unit
                      postprocess.pure_functions postprocess.interfaces_agree_with_the_decks
                      calibration.slurm_dry_run tillage.slurm_dry_run tillage.report_judges_against_the_seed_spread
-                     tillage.targeted_experiments tillage.study_status docs.links_resolve
+                     tillage.targeted_experiments tillage.study_status tillage.restore_published_cases
+                     docs.links_resolve
                      PROPERTIES LABELS unit)
 foreach(case restitution rolling pull_apart shear wall wall_check_types restart bad_input timestep_limit defaults_only
              unequal_spheres)

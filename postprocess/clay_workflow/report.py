@@ -14,7 +14,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
+from .paths import ROOT
 from .report_plots import study_figures
+from .restore import RECORD, is_restored
 
 
 def mm(summary, key):
@@ -27,6 +29,12 @@ def fmt(v, f="{:.3g}"):
     return f.format(v) if isinstance(v, (int, float)) and math.isfinite(v) else "n/a"
 
 
+def repo_relative(path):
+    """A path inside this checkout relative to it (a committed report names no machine's folders)."""
+    inside = os.path.commonpath([os.path.abspath(path), ROOT]) == ROOT
+    return os.path.relpath(path, ROOT) if inside else path
+
+
 def finished_cases(out_dir):
     """{case: summary} of every case in OUT/cases that finished (its 'done' marker)."""
     res = {}
@@ -34,6 +42,8 @@ def finished_cases(out_dir):
         folder = os.path.dirname(path)
         if os.path.exists(os.path.join(folder, "done")):
             res[os.path.basename(folder)] = json.load(open(path))
+            if is_restored(folder):  # its metrics are those it was published with
+                res[os.path.basename(folder)]["restored_from"] = open(os.path.join(folder, RECORD)).read().strip()
     return res
 
 
@@ -309,6 +319,12 @@ def write_report(out_dir, res, scale):
               "bed as a whole: the bin's walls and floor carry part of that case's draft (docs/tillage.md, the "
               "bin's length; the bin-walls experiments below)."]
     lines += soil_lines(res)
+    restored = sorted(n for n in res if res[n].get("restored_from"))
+    if restored:
+        lines += ["", "Restored from a published folder (the runner's `--restore`: pulled before this folder's "
+                  "machine started anew, through the bin rebuilt here, checked to be the same; their metrics are "
+                  "those they were published with, not recomputed here): "
+                  + "; ".join(f"{n} (`{repo_relative(res[n]['restored_from'])}`)" for n in restored) + "."]
     lines += ["", "## Run-to-run spread", ""]
     if pairs:
         lines += [f"- {b} against {n}: mean drafts {fmt(res[b]['draft_mean_N'])} and {fmt(res[n]['draft_mean_N'])} N, "

@@ -29,6 +29,7 @@ from .deck_io import calibration_status
 from .interface import CSV_COLUMNS
 from .liggghts import mpirun_command, run_logged
 from .paths import DEFAULT_EXE, ROOT
+from .restore import RECORD as RESTORE_RECORD, check_restored, is_restored, restore_case
 
 SOILS = ("soft-wet", "friable", "hard-dry", "hardpan")
 TOOLS = ("cultivator", "chisel", "knife", "combined")
@@ -217,6 +218,13 @@ def run_case(args, tool, soil, seed):
     folder = os.path.join(args.out, "cases", name)
     os.makedirs(folder, exist_ok=True)
     check_case_bin(folder, args_bin_dir(args, soil, seed))
+    if is_restored(folder):
+        # taken back from the study's published folder (--restore): not pulled, metrics as published
+        summary = check_restored(folder, args_bin_dir(args, soil, seed))
+        print(f"[case] {name}: restored from {open(os.path.join(folder, RESTORE_RECORD)).read().strip()} "
+              f"(the bin rebuilt here is the one it was pulled through), mean draft "
+              f"{summary['draft_mean_N']:.3g} N", flush=True)
+        return name, summary
     if os.path.exists(os.path.join(folder, "done")):
         print(f"[case] {name}: finished earlier, skipped", flush=True)
     else:
@@ -320,6 +328,26 @@ def run_cases(args, cases):
     return run_tasks([(args, c) for c in cases], jobs_of(args), args.bins_only)
 
 
+def restore_cases(args, cases):
+    """--restore FROM: every case of this run that OUT does not hold finished and FROM (a
+    study's published folder) does is copied into OUT and counts as finished (restore.py);
+    the names of those restored."""
+    restored = []
+    for tool, soil, seed in cases:
+        name = case_name(args, tool, soil, seed)
+        folder = os.path.join(args.out, "cases", name)
+        if os.path.exists(os.path.join(folder, "done")):
+            continue
+        if os.path.exists(folder) and os.listdir(folder):
+            raise SystemExit(f"tillage_runner: --restore: {folder} holds a pull under way: finish it or delete it")
+        settings = {"scale": args.scale, "travel_m": args.travel * args.scale, "mass_scale": args.mass_scale}
+        if restore_case(args.restore, name, folder, args_bin_dir(args, soil, seed),
+                        fragment_hash(bin_fragment(args, soil)), settings):
+            restored.append(name)
+            print(f"[case] {name}: restored from {args.restore}", flush=True)
+    return restored
+
+
 def parse_cases(spec, seed=0):
     """(tool, soil, bin seed) of every case: 'all' (default) is the paper's matrix in a bin of
     the run's seed and the spread cases in a bin of the next one; TOOL:SOIL[:SEED]."""
@@ -395,6 +423,11 @@ def main():
     ap.add_argument("--status", action="store_true",
                     help="print the progress of the cases in OUT (or, with --experiments, of the experiments' "
                          "runs): state, travel, wall time and an estimate of what is left; runs nothing")
+    ap.add_argument("--restore", metavar="FROM",
+                    help="take the cases finished in FROM (a study's published folder, e.g. docs/results/full-scale) "
+                         "that OUT lacks back into OUT: they count as finished, with their published metrics, once "
+                         "the bin OUT builds is checked to be the one they were pulled through (an output folder "
+                         "lost with its machine)")
     ap.add_argument("--bins-only", action="store_true", help="build the cases' soil bins and stop")
     ap.add_argument("--slurm", action="store_true",
                     help="write SLURM job arrays (bins, pulls, report) to OUT/slurm/ and submit them")
@@ -444,13 +477,17 @@ def main():
     if not (0 <= args.compaction <= 50):
         raise SystemExit("tillage_runner: --compaction (multiple of q_u, -) must be in [0, 50]")
     if args.experiments:
-        if args.slurm:
-            raise SystemExit("tillage_runner: --experiments runs on this machine only (not with --slurm)")
+        if args.slurm or args.restore:
+            raise SystemExit("tillage_runner: --experiments runs on this machine only and restores nothing "
+                             "(not with --slurm or --restore)")
         return run_experiments(args, chosen, run_tasks, jobs_of(args))
     args.soils = os.path.abspath(args.soils)
     missing = sorted({fragment(args, s) for _, s, _ in cases if not os.path.exists(fragment(args, s))})
     if missing:
         raise SystemExit(f"tillage_runner: no soil fragment {', '.join(missing)} (--soils {args.soils})")
+    if args.restore:
+        args.restore = os.path.abspath(args.restore)
+        restore_cases(args, cases)
     if args.slurm:
         bins = sorted({(s, seed) for _, s, seed in cases})
         from .slurm import write_slurm

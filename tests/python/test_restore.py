@@ -1,0 +1,116 @@
+"""Tier 1 (unit): a study's finished cases taken back from its published folder into an output
+folder that lost them (postprocess/clay_workflow/restore.py, tillage_runner.py --restore), on
+synthetic folders: what is copied and marked, the refusals (another bin, another fragment,
+another density scaling, a pull under way in OUT), the check of the rebuilt bin against the
+published one, and the report's line naming the restored cases."""
+import argparse
+import hashlib
+import os
+import shutil
+
+import numpy as np
+
+from clay_checks import check, finish, work_dir
+from clay_workflow import runner
+from clay_workflow.report import finished_cases, write_report
+from clay_workflow.restore import BIN_INFO, RECORD, check_restored, restore_case
+from synthetic_cases import write_case
+
+work = work_dir("restore")
+fragment = os.path.join(work, "hard-dry.liggghts")
+open(fragment, "w").write("# a soil fragment\n")
+sha = hashlib.sha256(open(fragment, "rb").read()).hexdigest()
+
+
+def bin_info(folder, particles=40670, surface=0.287865569240775):
+    os.makedirs(folder, exist_ok=True)
+    with open(os.path.join(folder, "soilbin_info.liggghts"), "w") as f:
+        f.write("# written by input/soilbin/soilbin.liggghts\nvariable binL equal 0.65\n"
+                f"variable binScale equal 1.0\nvariable soilSurface equal {surface!r}\n"
+                f"variable binParticles equal {particles}\nvariable binSeed equal 0\n")
+
+
+# the published study: a finished chisel pulled through bins/hard-dry-s1, its bin's info and stamp
+pub = os.path.join(work, "published")
+case = write_case(pub, "chisel-hard-dry", 36800.0, 0.2, np.random.default_rng(1))
+os.remove(os.path.join(case, "done"))  # publish.py copies no marker
+open(os.path.join(case, "bin.txt"), "w").write("/some/machine/out/bins/hard-dry-s1\n")
+summary = os.path.join(case, "summary.json")
+text = open(summary).read().replace('"mass_scale": 9.0', '"mass_scale": 9.0, "scale": 1.0, "travel_m": 0.5')
+open(summary, "w").write(text)
+bin_info(os.path.join(pub, "bins", "hard-dry-s1"))
+open(os.path.join(pub, "bins", "hard-dry-s1", "fragment.sha256"), "w").write(f"{sha}  {fragment}\n")
+
+out = os.path.join(work, "out")
+settings = {"scale": 1.0, "travel_m": 0.5, "mass_scale": 9.0}
+folder = os.path.join(out, "cases", "chisel-hard-dry")
+rebuilt = os.path.join(out, "bins", "hard-dry-s1")
+check(restore_case(pub, "chisel-hard-dry", folder, rebuilt, sha, settings),
+      "a case finished in the published folder is restored")
+check(all(os.path.exists(os.path.join(folder, f)) for f in ("summary.json", "forces.csv", "bin.txt", "done",
+                                                            RECORD, BIN_INFO)),
+      "its summary, forces, bin record and the published bin's info are copied, and it is marked finished")
+check(not restore_case(pub, "knife-hard-dry", os.path.join(out, "cases", "knife-hard-dry"), rebuilt, sha, settings)
+      and not os.path.exists(os.path.join(out, "cases", "knife-hard-dry")),
+      "a case the published folder does not hold is not restored and leaves nothing behind")
+
+
+def refused(why, *call_args):
+    try:
+        restore_case(*call_args)
+    except SystemExit as e:
+        return why in str(e)
+    return False
+
+
+fresh = os.path.join(work, "other-out", "cases", "chisel-hard-dry")
+check(refused("was pulled through the bin hard-dry-s1", pub, "chisel-hard-dry", fresh,
+              os.path.join(out, "bins", "hard-dry-s1-seed1"), sha, settings),
+      "a case pulled through another bin than the run's is refused")
+check(refused("another soil fragment", pub, "chisel-hard-dry", fresh, rebuilt, "0" * 64, settings),
+      "a case whose bin was built from another soil fragment is refused")
+check(refused("mass_scale = 9.0, this run asks for 4", pub, "chisel-hard-dry", fresh, rebuilt, sha,
+              dict(settings, mass_scale=4.0)),
+      "a case pulled with another density scaling is refused, naming it")
+check(not os.path.exists(fresh), "a refused case leaves nothing in OUT")
+
+# the bin OUT built: the same packing as the published one, or not
+bin_info(rebuilt)
+check(check_restored(folder, rebuilt)["draft_mean_N"] == 36800.0,
+      "a restored case counts as finished when the rebuilt bin is the published one")
+bin_info(rebuilt, particles=40671)
+try:
+    check_restored(folder, rebuilt)
+    check(False, "a rebuilt bin of another packing is an error")
+except RuntimeError as e:
+    check("binParticles 40670.0 there, 40671.0 here" in str(e) and "delete" in str(e),
+          "a rebuilt bin of another packing is an error that names the difference and the way out")
+bin_info(rebuilt)
+
+# through the runner: a case under way in OUT is neither overwritten nor restored over
+args = argparse.Namespace(out=out, scale=1.0, compaction=runner.COMPACTION_FACTOR, bin_length=1.0, seed=0,
+                          soils=work, travel=0.5, mass_scale=9.0, restore=pub)
+knife = os.path.join(out, "cases", "knife-hard-dry")
+os.makedirs(knife)
+open(os.path.join(knife, "forces_from0.csv"), "w").close()
+try:
+    runner.restore_cases(args, [("knife", "hard-dry", 0)])
+    check(False, "a pull under way in OUT is not restored over")
+except SystemExit as e:
+    check("a pull under way" in str(e), "a pull under way in OUT is not restored over")
+shutil.rmtree(knife)
+check(runner.restore_cases(args, [("chisel", "hard-dry", 0), ("knife", "hard-dry", 0)]) == [],
+      "a case already finished in OUT is left as it is, one not published is left to pull")
+
+name, restored = runner.run_case(args, "chisel", "hard-dry", 0)
+check(name == "chisel-hard-dry" and restored["draft_mean_N"] == 36800.0 and not os.path.exists(
+      os.path.join(folder, "screen.txt")), "the runner takes a restored case as finished and pulls nothing")
+
+# the report says which cases were restored, by a path inside the checkout or as given
+res = finished_cases(out)
+check(res["chisel-hard-dry"].get("restored_from") == os.path.join(pub, "cases", "chisel-hard-dry"),
+      "the report's cases know which were restored and from where")
+report = open(write_report(out, res, 1.0)).read()
+check("Restored from a published folder" in report and "chisel-hard-dry (`" in report,
+      "the report names the restored cases") or print(report)
+finish()
