@@ -210,10 +210,10 @@ def planned_runs(args, experiments):
     return runs
 
 
-def run_experiments(args, experiments, run_tasks, jobs):
+def run_experiments(args, experiments, run_tasks, jobs, restore=None):
     """Runs every variant's cases in one pool of `jobs` (run_tasks(tasks, jobs, bins_only): the
     runner's own loop): all the bins first (the brittle variant pulls through the baseline's),
-    then all the pulls, the baseline's first."""
+    then all the pulls, the baseline's first. restore(tasks): the runner's --restore, first."""
     tasks = []
     for variant, cases in plan(experiments, args.seed).items():
         if cases:
@@ -221,6 +221,8 @@ def run_experiments(args, experiments, run_tasks, jobs):
                   f"{', '.join(f'{t}:{s}:{seed}' for t, s, seed in cases)}", flush=True)
             vargs = variant_args(args, variant, cases)
             tasks += [(vargs, c) for c in cases]
+    if restore:
+        restore(tasks)
     return run_tasks(tasks, jobs, args.bins_only)
 
 

@@ -16,7 +16,7 @@ import matplotlib.pyplot as plt
 
 from .paths import ROOT
 from .report_plots import study_figures
-from .restore import RECORD, is_restored
+from .restore import RECORD as RESTORED, is_restored, source_of
 
 
 def mm(summary, key):
@@ -43,7 +43,7 @@ def finished_cases(out_dir):
         if os.path.exists(os.path.join(folder, "done")):
             res[os.path.basename(folder)] = json.load(open(path))
             if is_restored(folder):  # its metrics are those it was published with
-                res[os.path.basename(folder)]["restored_from"] = open(os.path.join(folder, RECORD)).read().strip()
+                res[os.path.basename(folder)]["restored_from"] = source_of(folder)
     return res
 
 
@@ -320,11 +320,14 @@ def write_report(out_dir, res, scale):
               "bin's length; the bin-walls experiments below)."]
     lines += soil_lines(res)
     restored = sorted(n for n in res if res[n].get("restored_from"))
-    if restored:
+    experiments = len(glob.glob(os.path.join(out_dir, "experiments", "*", "cases", "*", RESTORED)))
+    if restored or experiments:
         lines += ["", "Restored from a published folder (the runner's `--restore`: pulled before this folder's "
-                  "machine started anew, through the bin rebuilt here, checked to be the same; their metrics are "
-                  "those they were published with, not recomputed here): "
-                  + "; ".join(f"{n} (`{repo_relative(res[n]['restored_from'])}`)" for n in restored) + "."]
+                  "machine started anew; their metrics are those they were published with, not recomputed here; "
+                  "a bin built here again for a case still to pull is checked to be the one they were pulled "
+                  "through): " + "; ".join(f"{n} (`{repo_relative(res[n]['restored_from'])}`)" for n in restored)
+                  + (("; and " if restored else "") + f"{experiments} of the targeted experiments' cases"
+                     if experiments else "") + "."]
     lines += ["", "## Run-to-run spread", ""]
     if pairs:
         lines += [f"- {b} against {n}: mean drafts {fmt(res[b]['draft_mean_N'])} and {fmt(res[n]['draft_mean_N'])} N, "

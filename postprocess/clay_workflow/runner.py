@@ -29,7 +29,7 @@ from .deck_io import calibration_status
 from .interface import CSV_COLUMNS
 from .liggghts import mpirun_command, run_logged
 from .paths import DEFAULT_EXE, ROOT
-from .restore import RECORD as RESTORE_RECORD, check_restored, is_restored, restore_case
+from .restore import check_restored, check_restored_in, is_restored, restore_case, source_of
 
 SOILS = ("soft-wet", "friable", "hard-dry", "hardpan")
 TOOLS = ("cultivator", "chisel", "knife", "combined")
@@ -220,10 +220,9 @@ def run_case(args, tool, soil, seed):
     check_case_bin(folder, args_bin_dir(args, soil, seed))
     if is_restored(folder):
         # taken back from the study's published folder (--restore): not pulled, metrics as published
-        summary = check_restored(folder, args_bin_dir(args, soil, seed))
-        print(f"[case] {name}: restored from {open(os.path.join(folder, RESTORE_RECORD)).read().strip()} "
-              f"(the bin rebuilt here is the one it was pulled through), mean draft "
-              f"{summary['draft_mean_N']:.3g} N", flush=True)
+        summary = check_restored(folder)
+        print(f"[case] {name}: restored from {source_of(folder)}, mean draft {summary['draft_mean_N']:.3g} N",
+              flush=True)
         return name, summary
     if os.path.exists(os.path.join(folder, "done")):
         print(f"[case] {name}: finished earlier, skipped", flush=True)
@@ -313,10 +312,14 @@ def run_tasks(tasks, jobs, bins_only=False):
     targeted experiments' variants) share the cores, where a pool per variant left one idle
     behind a variant of one case. 0, or 3 when OUT/STOP paused a case (the report waits)."""
     bins = {}
-    for a, (_, s, seed) in tasks:
-        bins.setdefault(args_bin_dir(a, s, seed), (a, s, seed))
+    for a, (t, s, seed) in tasks:
+        # a restored case (--restore) needs no bin: nothing is pulled through it
+        if not is_restored(os.path.join(a.out, "cases", case_name(a, t, s, seed))):
+            bins.setdefault(args_bin_dir(a, s, seed), (a, s, seed))
     with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
         list(pool.map(lambda b: build_bin(*b), [bins[k] for k in sorted(bins)]))
+        # a bin built (or found) for a new case is the one its restored cases were pulled through
+        check_restored_in(sorted({a.out for a, _ in tasks}))
         if bins_only:
             return 0
         results = list(pool.map(lambda t: run_case(t[0], *t[1]), tasks))
@@ -328,23 +331,26 @@ def run_cases(args, cases):
     return run_tasks([(args, c) for c in cases], jobs_of(args), args.bins_only)
 
 
-def restore_cases(args, cases):
-    """--restore FROM: every case of this run that OUT does not hold finished and FROM (a
-    study's published folder) does is copied into OUT and counts as finished (restore.py);
-    the names of those restored."""
+def restore_tasks(tasks, source, out):
+    """--restore FROM: every case of the tasks [(runner options, (tool, soil, seed))] that its
+    OUT does not hold finished and FROM (a study's published folder: publish.py keeps OUT's
+    layout, so OUT/x is FROM/x) does is copied into its OUT and counts as finished
+    (restore.py); the labels of those restored."""
+    def published(path):
+        return os.path.join(source, os.path.relpath(path, out))
     restored = []
-    for tool, soil, seed in cases:
-        name = case_name(args, tool, soil, seed)
-        folder = os.path.join(args.out, "cases", name)
+    for a, (tool, soil, seed) in tasks:
+        folder = os.path.join(a.out, "cases", case_name(a, tool, soil, seed))
         if os.path.exists(os.path.join(folder, "done")):
             continue
         if os.path.exists(folder) and os.listdir(folder):
             raise SystemExit(f"tillage_runner: --restore: {folder} holds a pull under way: finish it or delete it")
-        settings = {"scale": args.scale, "travel_m": args.travel * args.scale, "mass_scale": args.mass_scale}
-        if restore_case(args.restore, name, folder, args_bin_dir(args, soil, seed),
-                        fragment_hash(bin_fragment(args, soil)), settings):
-            restored.append(name)
-            print(f"[case] {name}: restored from {args.restore}", flush=True)
+        bfolder = args_bin_dir(a, soil, seed)
+        settings = {"scale": a.scale, "travel_m": a.travel * a.scale, "mass_scale": a.mass_scale}
+        if restore_case(published(folder), published(bfolder), folder, bfolder,
+                        fragment_hash(bin_fragment(a, soil)), settings):
+            restored.append(os.path.relpath(folder, out))
+            print(f"[case] {os.path.relpath(folder, out)}: restored from {published(folder)}", flush=True)
     return restored
 
 
@@ -424,10 +430,10 @@ def main():
                     help="print the progress of the cases in OUT (or, with --experiments, of the experiments' "
                          "runs): state, travel, wall time and an estimate of what is left; runs nothing")
     ap.add_argument("--restore", metavar="FROM",
-                    help="take the cases finished in FROM (a study's published folder, e.g. docs/results/full-scale) "
-                         "that OUT lacks back into OUT: they count as finished, with their published metrics, once "
-                         "the bin OUT builds is checked to be the one they were pulled through (an output folder "
-                         "lost with its machine)")
+                    help="take the cases finished in FROM (a study's published folder, e.g. docs/results/full-scale; "
+                         "with --experiments, the experiments' cases in it) that OUT lacks back into OUT (an output "
+                         "folder lost with its machine): they count as finished, with their published metrics; a bin "
+                         "built again for a case still to pull is checked to be the one they were pulled through")
     ap.add_argument("--bins-only", action="store_true", help="build the cases' soil bins and stop")
     ap.add_argument("--slurm", action="store_true",
                     help="write SLURM job arrays (bins, pulls, report) to OUT/slurm/ and submit them")
@@ -477,17 +483,17 @@ def main():
     if not (0 <= args.compaction <= 50):
         raise SystemExit("tillage_runner: --compaction (multiple of q_u, -) must be in [0, 50]")
     if args.experiments:
-        if args.slurm or args.restore:
-            raise SystemExit("tillage_runner: --experiments runs on this machine only and restores nothing "
-                             "(not with --slurm or --restore)")
-        return run_experiments(args, chosen, run_tasks, jobs_of(args))
+        if args.slurm:
+            raise SystemExit("tillage_runner: --experiments runs on this machine only (not with --slurm)")
+        restore = (lambda tasks: restore_tasks(tasks, os.path.abspath(args.restore), args.out)) \
+            if args.restore else None
+        return run_experiments(args, chosen, run_tasks, jobs_of(args), restore)
     args.soils = os.path.abspath(args.soils)
     missing = sorted({fragment(args, s) for _, s, _ in cases if not os.path.exists(fragment(args, s))})
     if missing:
         raise SystemExit(f"tillage_runner: no soil fragment {', '.join(missing)} (--soils {args.soils})")
     if args.restore:
-        args.restore = os.path.abspath(args.restore)
-        restore_cases(args, cases)
+        restore_tasks([(args, c) for c in cases], os.path.abspath(args.restore), args.out)
     if args.slurm:
         bins = sorted({(s, seed) for _, s, seed in cases})
         from .slurm import write_slurm
