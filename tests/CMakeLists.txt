@@ -54,6 +54,7 @@ add_test(NAME tillage.targeted_experiments
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_experiments.py)
 add_test(NAME tillage.study_status COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_status.py)
 add_test(NAME tillage.restore_published_cases COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_restore.py)
+add_test(NAME tillage.fullscale_study_script COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_fullscale_study.py)
 add_test(NAME calibration.slurm_dry_run COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/calibration_slurm_dry_run.py)
 
 # --- tillage: tool meshes; a tiny bin and short pulls (physical sense, resume)
@@ -97,6 +98,7 @@ foreach(case restitution rolling pull_apart shear wall wall_check_types restart 
 endforeach()
 set_tests_properties(engine.pull_apart_2ranks engine.ranks_1_vs_2 PROPERTIES LABELS engine)
 set_tests_properties(calibration.identifiability tillage.tool_meshes decks.timestep_fragment
+                     tillage.fullscale_study_script
                      decks.soilbin_length_factor
                      decks.press_runs_out_is_an_error paraview.case_picture
                      PROPERTIES LABELS decks)

@@ -375,6 +375,17 @@ def parse_cases(spec, seed=0):
     return cases
 
 
+def by_bin(cases):
+    """The cases grouped by their bin (soil and seed), the bin with the most cases first (ties in
+    the order the bins first appear), each group in the given order: a study run one case
+    after another builds each bin once and pulls its cases after it."""
+    groups = {}
+    for c in cases:
+        groups.setdefault((c[1], c[2]), []).append(c)
+    ordered = sorted(groups.values(), key=len, reverse=True)  # sorted() is stable
+    return [c for g in ordered for c in g]
+
+
 def main():
     ap = argparse.ArgumentParser(description="Run the paper's tillage matrix.",
                                  formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)

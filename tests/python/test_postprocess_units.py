@@ -192,6 +192,17 @@ class SegmentMerge(unittest.TestCase):
         self.assertEqual([int(x.split(",")[0]) for x in lines[1:]], [0, 100, 200, 300])
 
 
+class StudyOrder(unittest.TestCase):
+    def test_cases_grouped_by_bin_the_fullest_bin_first(self):
+        cases = [("cultivator", "soft-wet", 0), ("cultivator", "hard-dry", 0), ("chisel", "hard-dry", 0),
+                 ("combined", "hardpan", 0), ("chisel", "hard-dry", 1), ("knife", "hard-dry", 1),
+                 ("knife", "hard-dry", 0)]
+        self.assertEqual(runner.by_bin(cases),
+                         [("cultivator", "hard-dry", 0), ("chisel", "hard-dry", 0), ("knife", "hard-dry", 0),
+                          ("chisel", "hard-dry", 1), ("knife", "hard-dry", 1),
+                          ("cultivator", "soft-wet", 0), ("combined", "hardpan", 0)])
+
+
 class CaseBin(unittest.TestCase):
     def test_a_case_pulled_in_one_bin_is_not_taken_for_another(self):
         with tempfile.TemporaryDirectory() as d:
