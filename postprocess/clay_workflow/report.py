@@ -265,6 +265,9 @@ def rerun_lines(res, scale):
             f"- the matrix (the paper's seven cases and the spread cases): `{base}`",
             f"- the same as SLURM job arrays (bins, pulls, report): `{base} --slurm` (`--dry-run` prints the scripts)",
             f"- the targeted experiments: `postprocess/tillage_runner.py --experiments all{f} --np-per-case 1 --out OUT`"] + \
+        (["- the whole study at this scale, case by case, restoring what docs/results/full-scale holds and "
+          "publishing it again after every case (what to run again after any interruption, also on a machine "
+          "that starts anew): `scripts/fullscale-study.sh OUT`"] if scale == 1 else []) + \
         (["", "The processor grid (`--pull-var px=.. --pull-var py=..`, the pull deck's variables) only splits the "
           "work between the ranks; these cases ran on another one: " + "; ".join(others) + "."] if others else [])
 

@@ -96,7 +96,7 @@ check("| cultivator-soft-wet | stand-in |" in text and "| chisel-hard-dry | cali
 check("--scale 1 --travel 0.5 --mass-scale 9 --np-per-case 2 --jobs 1 --dx-checkpoint 0.025 --pull-var px=1 "
       "--pull-var py=2 --out OUT --cases chisel:hard-dry" in text
       and "ran on another one: chisel-hard-dry (2x1x1)." in text and "| chisel-hard-dry | 2.00 | 2 (2x1x1) |" in text and "--slurm" in text and "--experiments all --mass-scale 9" in text
-      and "density scaling F = 9 in every pull" in text,
-      "the report says how to rerun a case, the matrix, its SLURM arrays and the experiments, on the grid "
-      "of most cases, and which case ran on another")
+      and "density scaling F = 9 in every pull" in text and "`scripts/fullscale-study.sh OUT`" in text,
+      "the report says how to rerun a case, the matrix, its SLURM arrays, the experiments and the full-scale "
+      "study, on the grid of most cases, and which case ran on another")
 finish()
