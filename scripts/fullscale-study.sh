@@ -10,8 +10,9 @@
 #   PUBLISHED  the study's published folder (default docs/results/full-scale)
 # - every case finished in PUBLISHED and missing in OUT is restored (tillage_runner.py
 #   --restore), the targeted experiments' too: nothing finished is pulled again;
-# - the cases are pulled bin by bin, the bin with the most cases first (a bin is built
-#   once, its cases follow it), a killed case going on from its last checkpoint;
+# - a case under way in OUT goes on first from its last checkpoint; then the cases are
+#   pulled bin by bin, the bin with the most cases first (a bin is built once, its cases
+#   follow it);
 # - after every case that finishes, OUT is published to PUBLISHED again (report, plots,
 #   summaries, forces CSV, one ParaView picture per case): commit PUBLISHED then, and a
 #   machine lost later loses only the case under way.
@@ -30,9 +31,13 @@ study="--scale 1 --travel 0.5 --mass-scale 9 --np-per-case ${RANKS:-2} --jobs 1 
 # the targeted experiments (half scale, one rank each): taken back only; one not published
 # gets its bin built and is left for `tillage_runner.py --experiments all` to pull
 $runner --experiments all --mass-scale 9 --np-per-case 1 --restore "$published" --bins-only
-# the study's cases, grouped by bin (the runner's own matrix and spread cases)
-cases=$(PYTHONPATH=$here/postprocess /usr/bin/python3 -c \
-  "from clay_workflow.runner import parse_cases, by_bin; print(' '.join(f'{t}:{s}:{n}' for t, s, n in by_bin(parse_cases('all'))))")
+# the study's cases (the runner's own matrix and spread cases): one under way first, then by bin
+cases=$(PYTHONPATH=$here/postprocess /usr/bin/python3 - "$out" <<'PY'
+import argparse, sys
+from clay_workflow.runner import parse_cases, study_order
+print(" ".join(f"{t}:{s}:{n}" for t, s, n in study_order(argparse.Namespace(out=sys.argv[1], seed=0), parse_cases("all"))))
+PY
+)
 for c in $cases; do
   echo "=== $c $(date -u +%FT%TZ) load $(cut -d' ' -f1-3 /proc/loadavg)"
   rc=0

@@ -386,6 +386,16 @@ def by_bin(cases):
     return [c for g in ordered for c in g]
 
 
+def study_order(args, cases):
+    """The order a study runs its cases one after another: a case under way in OUT (a
+    checkpoint of it there) first, to finish what has cost the most, then by_bin."""
+    def under_way(c):
+        folder = os.path.join(args.out, "cases", case_name(args, *c))
+        return bool(checkpoints(folder)) and not os.path.exists(os.path.join(folder, "done"))
+    ordered = by_bin(cases)
+    return [c for c in ordered if under_way(c)] + [c for c in ordered if not under_way(c)]
+
+
 def main():
     ap = argparse.ArgumentParser(description="Run the paper's tillage matrix.",
                                  formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)

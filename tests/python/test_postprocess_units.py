@@ -5,6 +5,7 @@ disturbed cross-section.
 
 usage: PYTHONPATH=postprocess /usr/bin/python3 tests/python/test_postprocess_units.py
 """
+import argparse
 import json
 import math
 import os
@@ -201,6 +202,18 @@ class StudyOrder(unittest.TestCase):
                          [("cultivator", "hard-dry", 0), ("chisel", "hard-dry", 0), ("knife", "hard-dry", 0),
                           ("chisel", "hard-dry", 1), ("knife", "hard-dry", 1),
                           ("cultivator", "soft-wet", 0), ("combined", "hardpan", 0)])
+
+
+    def test_a_case_under_way_goes_first(self):
+        cases = [("cultivator", "soft-wet", 0), ("chisel", "hard-dry", 0), ("knife", "hard-dry", 0)]
+        with tempfile.TemporaryDirectory() as d:
+            args = argparse.Namespace(out=d, seed=0)
+            for name in ("knife-hard-dry", "chisel-hard-dry"):
+                os.makedirs(os.path.join(d, "cases", name))
+                open(os.path.join(d, "cases", name, "checkpoint.1000.restart"), "w").close()
+            open(os.path.join(d, "cases", "chisel-hard-dry", "done"), "w").close()  # finished: not under way
+            self.assertEqual(runner.study_order(args, cases),
+                             [("knife", "hard-dry", 0), ("chisel", "hard-dry", 0), ("cultivator", "soft-wet", 0)])
 
 
 class CaseBin(unittest.TestCase):
