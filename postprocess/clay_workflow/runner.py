@@ -341,10 +341,12 @@ def restore_tasks(tasks, source, out):
     restored = []
     for a, (tool, soil, seed) in tasks:
         folder = os.path.join(a.out, "cases", case_name(a, tool, soil, seed))
-        if os.path.exists(os.path.join(folder, "done")):
-            continue
+        if os.path.exists(os.path.join(folder, "done")) or \
+                not os.path.exists(os.path.join(published(folder), "summary.json")):
+            continue  # finished here, or nothing to restore (a pull under way here goes on)
         if os.path.exists(folder) and os.listdir(folder):
-            raise SystemExit(f"tillage_runner: --restore: {folder} holds a pull under way: finish it or delete it")
+            raise SystemExit(f"tillage_runner: --restore: {folder} holds a pull under way and {published(folder)} "
+                             "the case finished: delete one of them")
         bfolder = args_bin_dir(a, soil, seed)
         settings = {"scale": a.scale, "travel_m": a.travel * a.scale, "mass_scale": a.mass_scale}
         if restore_case(published(folder), published(bfolder), folder, bfolder,

@@ -100,12 +100,16 @@ args = argparse.Namespace(out=out, scale=1.0, compaction=runner.COMPACTION_FACTO
                           soils=work, travel=0.5, mass_scale=9.0)
 os.makedirs(knife)
 open(os.path.join(knife, "forces_from0.csv"), "w").close()
+check(runner.restore_tasks([(args, ("knife", "hard-dry", 0))], pub, out) == [],
+      "a pull under way in OUT that FROM does not hold is left to go on")
+shutil.copytree(pub_case, os.path.join(pub, "cases", "knife-hard-dry"))
 try:
     runner.restore_tasks([(args, ("knife", "hard-dry", 0))], pub, out)
     check(False, "a pull under way in OUT is not restored over")
 except SystemExit as e:
     check("a pull under way" in str(e), "a pull under way in OUT is not restored over")
 shutil.rmtree(knife)
+shutil.rmtree(os.path.join(pub, "cases", "knife-hard-dry"))
 check(runner.restore_tasks([(args, ("chisel", "hard-dry", 0)), (args, ("knife", "hard-dry", 0))], pub, out) == [],
       "a case already finished in OUT is left as it is, one not published is left to pull")
 name, restored = runner.run_case(args, "chisel", "hard-dry", 0)
