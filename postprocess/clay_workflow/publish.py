@@ -18,7 +18,7 @@ BIN_FILES = ("soilbin_info.liggghts", "packing.txt", "build_wall_s.txt", "fragme
 STUDY_FILES = ("report.md", "*.png")
 
 
-def _copy(src_dir, dest_dir, patterns):
+def copy_matching(src_dir, dest_dir, patterns):
     n = 0
     for pattern in patterns:
         for path in glob.glob(os.path.join(src_dir, pattern)):
@@ -34,19 +34,19 @@ def publish(out, dest):
     error that names it."""
     if not os.path.exists(os.path.join(out, "report.md")):
         raise SystemExit(f"publish: {out}/report.md missing: write the report first (tillage_runner.py without --no-report)")
-    n = _copy(out, dest, STUDY_FILES)
+    n = copy_matching(out, dest, STUDY_FILES)
     roots = [("", out)] + [(os.path.join("experiments", os.path.basename(v)), v)
                            for v in sorted(glob.glob(os.path.join(out, "experiments", "*"))) if os.path.isdir(v)]
     for rel, root in roots:
         for case in sorted(glob.glob(os.path.join(root, "cases", "*"))):
             if os.path.exists(os.path.join(case, "done")):
-                n += _copy(case, os.path.join(dest, rel, "cases", os.path.basename(case)),
+                n += copy_matching(case, os.path.join(dest, rel, "cases", os.path.basename(case)),
                            EXPERIMENT_CASE_FILES if rel else CASE_FILES)
         for b in sorted(glob.glob(os.path.join(root, "bins", "*"))):
-            n += _copy(b, os.path.join(dest, rel, "bins", os.path.basename(b)), BIN_FILES)
-        n += _copy(os.path.join(root, "soils"), os.path.join(dest, rel, "soils"), ("*.liggghts",))
+            n += copy_matching(b, os.path.join(dest, rel, "bins", os.path.basename(b)), BIN_FILES)
+        n += copy_matching(os.path.join(root, "soils"), os.path.join(dest, rel, "soils"), ("*.liggghts",))
         if rel:  # a variant's own figures (the baseline's in the paper's form)
-            n += _copy(root, os.path.join(dest, rel), ("*.png",))
+            n += copy_matching(root, os.path.join(dest, rel), ("*.png",))
     text = open(os.path.join(dest, "report.md")).read()
     broken = [link for link in re.findall(r"!\[[^\]]*\]\(([^)]+)\)", text)
               if not os.path.exists(os.path.join(dest, link))]

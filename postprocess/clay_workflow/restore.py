@@ -15,7 +15,7 @@ import json
 import os
 import shutil
 
-from .publish import CASE_FILES, _copy
+from .publish import CASE_FILES, copy_matching
 
 RECORD = "restored.txt"
 BIN_INFO = "restored_bin_info.liggghts"
@@ -59,7 +59,7 @@ def restore_case(src, src_bin, folder, bin_folder, fragment_sha256, settings):
             raise SystemExit(f"tillage_runner: --restore: {src} ran with {key} = {summary.get(key)}, this run "
                              f"asks for {value:g}")
     os.makedirs(folder, exist_ok=True)
-    _copy(src, folder, CASE_FILES)
+    copy_matching(src, folder, CASE_FILES)
     shutil.copy2(os.path.join(src_bin, "soilbin_info.liggghts"), os.path.join(folder, BIN_INFO))
     with open(os.path.join(folder, RECORD), "w") as f:
         f.write(f"{os.path.abspath(src)}\n{os.path.abspath(bin_folder)}\n")
