@@ -19,6 +19,8 @@ STUDY_FILES = ("report.md", "*.png")
 
 
 def copy_matching(src_dir, dest_dir, patterns):
+    """Copies SRC_DIR's files that match any of the glob PATTERNS into DEST_DIR (made only when
+    there is something to copy); the number copied."""
     n = 0
     for pattern in patterns:
         for path in glob.glob(os.path.join(src_dir, pattern)):
