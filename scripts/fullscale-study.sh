@@ -45,7 +45,10 @@ for c in $cases; do
   $runner $study --cases "$c" --restore "$published" --pictures --no-report || rc=$?
   # a finished case is published at once (status 3: paused by OUT/STOP before its end)
   if [ "$rc" -eq 0 ]; then $runner --scale 1 --publish "$published"; fi
-  if [ -e "$out/STOP" ]; then echo "=== paused at $c: remove $out/STOP and run again"; exit 0; fi
+  if [ -e "$out/STOP" ]; then
+    if [ "$rc" -eq 0 ]; then where="after $c (finished)"; else where="in $c, before its next segment"; fi
+    echo "=== paused $where: remove $out/STOP and run again"; exit 0
+  fi
   [ "$rc" -eq 0 ] || exit "$rc"
 done
 $runner --scale 1 --status

@@ -56,7 +56,7 @@ paused = os.path.join(work, "paused")
 os.makedirs(paused)
 open(os.path.join(paused, "STOP"), "w").close()
 r = study(paused)
-check(r.returncode == 0 and "=== paused at cultivator:hard-dry:0" in r.stdout
+check(r.returncode == 0 and "=== paused after cultivator:hard-dry:0 (finished)" in r.stdout
       and len(os.listdir(os.path.join(paused, "cases"))) == 1,
       "OUT/STOP pauses the study after the case under way, with status 0") or print(r.stdout, r.stderr)
 check("cultivator-hard-dry" in open(os.path.join(published, "report.md")).read(),
