@@ -201,6 +201,11 @@ def comparison_plot(out_dir, res):
     return path
 
 
+def count_of(n, noun):
+    """'1 bin', '3 bins': a count with its noun (the report's totals)."""
+    return f"{n} {noun}" if n == 1 else f"{n} {noun}s"
+
+
 def wall_time_lines(res):
     """Per case the pull's wall time and ranks, per bin its build time, and the total."""
     lines = ["| case | pull wall h | ranks (processor grid) | bin build min |", "|---|---|---|---|"]
@@ -216,7 +221,8 @@ def wall_time_lines(res):
         lines.append(f"| {n} | {fmt(w / 3600, '{:.2f}') if w else 'n/a'} | {', '.join(map(str, s['ranks'])) if s.get('ranks') else 'n/a'}{grids} | "
                      f"{fmt(b / 60, '{:.1f}') if b else 'n/a'} |")
     total += sum(bins.values())
-    lines += ["", f"Total: {total / 3600:.1f} h of wall time for {len(res)} pulls and {len(bins)} bins "
+    lines += ["", f"Total: {total / 3600:.1f} h of wall time for {count_of(len(res), 'pull')} and "
+              f"{count_of(len(bins), 'bin')} "
               "(each bin counted once)."]
     return lines
 

@@ -10,7 +10,8 @@ import numpy as np
 from clay_checks import check, finish, work_dir
 from synthetic_cases import write_case
 from clay_workflow.runner import processor_grids
-from clay_workflow.report import finished_cases, findings, judge, relative_difference, seed_spread, write_report
+from clay_workflow.report import (count_of, finished_cases, findings, judge, relative_difference, seed_spread,
+                                  wall_time_lines, write_report)
 
 # mean drafts, N, and CVs: the chisel's two seeds are 10 % apart (the spread); the knife
 # is 5 % above the chisel (within it), the cultivator steps are +40 % and +60 % (beyond
@@ -85,6 +86,9 @@ for name in ("fig5_cultivator.png", "fig6_chisel_knife.png", "fig7_combined.png"
     check(os.path.getsize(os.path.join(out, name)) > 10000 and name in text, f"{name} is drawn and shown")
 check("Total: 18.5 h of wall time for 8 pulls and 5 bins" in text,
       "the wall time: 8 pulls of 2 h and 5 bins (soil, seed) of 0.5 h, each bin once")
+one = {n: s for n, s in res.items() if n == "chisel-hard-dry"}
+check(count_of(1, "bin") == "1 bin" and "for 1 pull and 1 bin (each" in wall_time_lines(one)[-1],
+      f"a total of one pull and one bin is singular: {wall_time_lines(one)[-1]}")
 check("smaller than 10.0 % in draft, 0.0 % in specific draft or 0.05 in fluctuation is not significant" in text,
       "the spread section gives the draft's, the specific draft's and the fluctuation's spreads")
 check("10.0 % apart" in text and "McKyes 2-D N" in text and "| 40 | 6 | 1 | 2 | 3 |" in text, "the spread, the path and far-field displacements (mm) and the analytical columns are in the report")
