@@ -370,5 +370,62 @@ class DisturbedSection(unittest.TestCase):
         self.assertEqual(area, 0.0)
 
 
+class BedLift(unittest.TestCase):
+    """A bed 0.4 m long, 0.2 m wide and ten layers of 5 mm spheres high on the floor (z = 0),
+    whose front half the tool pried up as a plate hinged at x = 0.2 m: every sphere there rose
+    by 0.1 (0.2 - x) m, the rear half stayed. Per 100 mm band: 80 spheres on the floor in the
+    bin as built; none left on it in the front half (every rise > 0.5 mm), all in the rear; the
+    floor spheres and the top beside the path rose by the plate's median, 15 mm and 5 mm."""
+
+    def bed(self):
+        r = 0.005
+        pts = np.array([(0.0125 + 0.025 * i, 0.005 + 0.01 * j, r + 0.01 * k)
+                        for i in range(16) for j in range(20) for k in range(10)])
+        lifted = pts.copy()
+        front = pts[:, 0] < 0.2
+        lifted[front, 2] += 0.1 * (0.2 - pts[front, 0])
+        return r, pts, lifted
+
+    def test_a_front_half_pried_up_as_a_plate(self):
+        from clay_workflow import bed_lift
+        r, pts, lifted = self.bed()
+        ids = np.arange(1, len(pts) + 1)
+        rows = bed_lift.lift((ids, np.full(len(pts), r), pts), (ids, lifted))
+        self.assertEqual([round(x, 6) for x, *_ in rows], [0.0, 0.1, 0.2, 0.3])
+        self.assertEqual([(n0, n1) for _, n0, n1, _, _ in rows], [(80, 0), (80, 0), (80, 80), (80, 80)])
+        for (_, _, _, floor, top), rise in zip(rows, (0.015, 0.005, 0.0, 0.0)):
+            self.assertAlmostEqual(floor, rise, places=9)
+            self.assertAlmostEqual(top, rise, places=9)
+
+    def test_the_table_of_a_case_folder(self):
+        """From a case folder as the runner leaves it: bin.txt naming the bin, its packing dump,
+        the pull's last particle dump; a sphere the dump lost is left out, not counted as lifted."""
+        from clay_workflow import bed_lift
+        r, pts, lifted = self.bed()
+        with tempfile.TemporaryDirectory() as d:
+            b = os.path.join(d, "bins", "b")
+            c = os.path.join(d, "cases", "c")
+            os.makedirs(b)
+            os.makedirs(c)
+            with open(os.path.join(b, "packing.txt.dump"), "w") as f:
+                f.write(f"ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n{len(pts)}\nITEM: BOX BOUNDS ff ff ff\n"
+                        "0 1\n0 1\n0 1\nITEM: ATOMS id radius x y z \n")
+                f.write("".join(f"{i + 1} {r} {x} {y} {z}\n" for i, (x, y, z) in enumerate(pts)))
+            open(os.path.join(c, "bin.txt"), "w").write(b + "\n")
+            # the dump lost the bed's last column (x = 387.5 mm, y = 195 mm): its floor sphere too
+            write_dump(os.path.join(c, "particles_100.vtk"), lifted[:-10], r)
+            lines = bed_lift.table(c)
+            self.assertIn("| 0-100 | 80 | 0 | 15.0 | 15.0 |", lines)
+            self.assertIn("| 300-400 | 79 | 79 | 0.0 | 0.0 |", lines)
+            self.assertIn("particles_100.vtk", lines[1])
+            os.remove(os.path.join(c, "bin.txt"))
+            with self.assertRaises(FileNotFoundError) as e:
+                bed_lift.table(c)
+            self.assertIn("bin.txt", str(e.exception))
+        with self.assertRaises(ValueError) as e:
+            bed_lift.lift((np.array([1]), np.array([r]), pts[:1]), (np.array([1]), pts[:1]), band=0.0)
+        self.assertIn("band = 0.0 m", str(e.exception))
+
+
 if __name__ == "__main__":
     unittest.main(verbosity=2)
