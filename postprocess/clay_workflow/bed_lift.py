@@ -11,7 +11,7 @@ floor, where a bed lifted whole loses its support.
 The reference is the bin's packing dump at the pull's start (OUT/bins/<bin>/packing.txt.dump,
 named by the case's bin.txt); the dumps are the pull's particle and tool VTK files, which stay
 in the output folder (they are not published). The floor is the bin's bottom plane, z = 0
-(input/tillage/soilbin.liggghts)."""
+(input/soilbin/soilbin.liggghts, input/tillage/pull.liggghts)."""
 import argparse
 import os
 import re

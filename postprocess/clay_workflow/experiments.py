@@ -46,6 +46,13 @@ def brittle_lines(soil, path):
     return property_line("clayBrittleBond", [[1] * n] * n, fix_prefix(path), "brittle")
 
 
+def floor_anchored_lines(soil, path):
+    """The pull deck's anchorFloor set to 1: the bed's bottom layer held in place, so that the
+    bed above, bonded to it by its own law, cannot leave the floor as a plate
+    (input/tillage/pull.liggghts)."""
+    return "variable anchorFloor delete\nvariable anchorFloor equal 1\n"
+
+
 def pan_top_lines(top):
     def lines(soil, path):
         return f"variable clayPanTop delete\nvariable clayPanTop equal {top:g}\n" if soil == "hardpan" else ""
@@ -78,6 +85,13 @@ VARIANTS = {
     "brittle": Variant("brittle bonds (clayBrittleBond 1 for every pair: a bond breaks for good when its "
                        "contact slides) in the pull, through the baseline's bins", extra=brittle_lines,
                        pull_only=True),
+    # in the pull only: the bin is built as every bin is; from the pull's start its bottom layer
+    # is held in place (docs/tillage.md, targeted experiments). Not a soil-typed floor: a wall of
+    # the soil's modulus halves the contact's plastic stiffness, and the calibrated cohesion's
+    # stiffness then exceeds it (the law refuses the pair; docs/contact-model.md)
+    "floor-anchored": Variant("the bed's bottom layer held in place (the spheres resting on the floor fixed, "
+                              "the bed bonded to them as to subsoil, so that it cannot leave the floor) in the "
+                              "pull, through the baseline's bins", extra=floor_anchored_lines, pull_only=True),
 }
 for _top in PAN_TOPS:
     VARIANTS[f"pan-top-{_top:.2f}"] = Variant(
@@ -97,9 +111,10 @@ class Experiment:
     cases: tuple      # (tool, soil): the cases the finding compares
 
 
-WALLS = ("the rear wall: the calibrated hard-dry packing's passive wedge is longer than the bin ahead of the "
-         "tool, so the tool moves the whole bed (pushed toward the wall, lifted and tilted as a plate) and "
-         "the draft is set by the bin as much as by the tool (docs/results/full-scale/README.md)")
+WALLS = ("the bin's walls and floor: the calibrated hard-dry packing's passive wedge is longer than the bin "
+         "ahead of the tool, so the tool moves the whole bed (pushed toward the rear wall, and behind the tool "
+         "lifted off the steel floor and tilted as a plate) and the draft is set by the bin as much as by the "
+         "tool (docs/results/full-scale/README.md)")
 EXPERIMENTS = (
     Experiment("soil-parameters", 1,
                "the calibration's fitted parameters order the three states' strengths otherwise than Table 2's "
@@ -110,8 +125,10 @@ EXPERIMENTS = (
                "ductile bonds: the paper's larger fluctuation in hard-dry soil comes from clods breaking off, "
                "which the law's bonds (plastic, never broken) do not do", ("brittle",),
                (("cultivator", "soft-wet"), ("cultivator", "hard-dry"))),
-    Experiment("bin-walls-chisel-knife", 3, WALLS, ("long-bin",), (("chisel", "hard-dry"), ("knife", "hard-dry"))),
-    Experiment("bin-walls-combined", 4, WALLS, ("long-bin",), (("chisel", "hard-dry"), ("combined", "hard-dry"))),
+    Experiment("bin-walls-chisel-knife", 3, WALLS, ("long-bin", "floor-anchored"),
+               (("chisel", "hard-dry"), ("knife", "hard-dry"))),
+    Experiment("bin-walls-combined", 4, WALLS, ("long-bin", "floor-anchored"),
+               (("chisel", "hard-dry"), ("combined", "hard-dry"))),
     Experiment("pan-depth", 5,
                "the pan's depth against the tool's: with its top at 0.15 m the pan meets only the lowest 30 mm "
                "of the 180 mm tine, and the paper finds that the draft falls when the tool works above the pan",

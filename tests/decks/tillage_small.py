@@ -59,14 +59,14 @@ def timing_lines(log):
     return {"tc": float(tc[-1][0]), "dt": float(tc[-1][1]), "weight": float(w[-1])} if tc and w else {}
 
 
-def mass_scaled_pull(exe, bin_dir, out, factor):
+def mass_scaled_pull(exe, bin_dir, out, factor, extra=()):
     """A pull with densities x factor in two segments (a checkpoint at 18 mm
     and a resume from it); the parts merged to out/forces.csv. Returns the
     timing lines of both segments."""
     os.makedirs(out, exist_ok=True)
     cmd = [exe, "-in", "input/tillage/pull.liggghts", "-echo", "none", "-var", "bin", bin_dir,
            "-var", "tool", "chisel", "-var", "out", out, "-var", "travel", "0.036", "-var", "speed", "0.1",
-           "-var", "dxDump", "0", "-var", "dxCheckpoint", "0.018", "-var", "dxOut", "0.0006"]
+           "-var", "dxDump", "0", "-var", "dxCheckpoint", "0.018", "-var", "dxOut", "0.0006"] + list(extra)
     subprocess.run(cmd + ["-log", os.path.join(out, "log1.lammps"), "-var", "massScale", str(factor)],
                    cwd=ROOT, env=ENV, check=True, stdout=subprocess.DEVNULL)
     (ck,) = [f for f in os.listdir(out) if f.startswith("checkpoint.")]
@@ -171,6 +171,31 @@ def main():
           "calibrated state's compaction stress")
     check(deep > 1.5 * shallow, f"draft rises with depth: {shallow:.3g} N at a quarter of the depth, {deep:.3g} N at full depth")
     check(deep > loose, f"draft rises with cohesion: {loose:.3g} N without, {deep:.3g} N with cohesion")
+
+    # the bed's bottom layer held in place (anchorFloor 1, the floor-anchored experiment): the
+    # pull is deterministic (the same draft to the newton on the same bin), so a draft unchanged
+    # would be a deck that did not anchor; an anchorFloor of 2 stops the deck with its name
+    anchored = pull(exe, bin_dir, os.path.join(work, "anchored"), ["-var", "anchorFloor", "1"])
+    log = open(os.path.join(work, "anchored", "log.lammps")).read()
+    held = re.findall(r"(\d+) atoms in group anchored", log)
+    check(held and 0 < int(held[-1]) < 0.5 * read_bin_info(bin_dir)["binParticles"]
+          and abs(anchored / deep - 1) > 1e-6,
+          f"anchored: {held[-1] if held else 'no'} spheres of the bottom layer held, the draft "
+          f"{anchored:.6g} N against {deep:.6g} N on the free bed")
+    # resumed from its checkpoint, the pull holds the same spheres (the checkpoint keeps the group)
+    two = os.path.join(work, "anchored2")
+    mass_scaled_pull(exe, bin_dir, two, 1, ["-var", "anchorFloor", "1"])
+    again = drafts(os.path.join(two, "forces.csv"), 0.018)
+    check(abs(sum(again) / len(again) / anchored - 1) < 0.05,
+          f"an anchored pull resumed from its checkpoint: {sum(again) / len(again):.6g} N against "
+          f"{anchored:.6g} N in one segment")
+    bad = os.path.join(work, "anchor2")
+    os.makedirs(bad)
+    p = subprocess.run([exe, "-in", "input/tillage/pull.liggghts", "-echo", "none", "-log", "none",
+                        "-var", "bin", bin_dir, "-var", "out", bad, "-var", "anchorFloor", "2"],
+                       cwd=ROOT, env=ENV, capture_output=True, text=True)
+    check(p.returncode != 0 and "anchorFloor = 2 (-) must be 0" in p.stdout,
+          f"anchorFloor 2 is refused by name (exit {p.returncode}): {p.stdout.strip()[-160:]}")
 
     # density scaling (input/common/mass_scale.liggghts): densities x 4,
     # gravity / 4: the weight is the same, t_c and dt double, dt stays t_c/15

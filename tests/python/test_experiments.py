@@ -47,6 +47,16 @@ check(read_fragment(os.path.join(pan, "hardpan.liggghts"))[0]["clayPanTop"] == 0
       and open(os.path.join(pan, "hard-dry.liggghts")).read() ==
       open(os.path.join(ex.CALIBRATED, "hard-dry.liggghts")).read(),
       "the pan variant moves the hardpan fragment's pan top to 0.10 m and leaves hard-dry as it is")
+# the floor-anchored variant: the pull deck's anchorFloor set to 1 in every soil's copy,
+# nothing else of the fragment changed; the three hard-dry subsoilers
+floor = ex.write_soils("floor-anchored", os.path.join(work, "floor"), ["hard-dry"])
+floor_vars, floor_props = read_fragment(os.path.join(floor, "hard-dry.liggghts"))
+base_vars, base_props = read_fragment(os.path.join(ex.CALIBRATED, "hard-dry.liggghts"))
+check(floor_vars.get("anchorFloor") == 1 and "anchorFloor" not in base_vars and floor_props == base_props
+      and {k: v for k, v in floor_vars.items() if k != "anchorFloor"} == base_vars
+      and runs["floor-anchored"] == runs["long-bin"],
+      f"the floor-anchored copy sets anchorFloor {floor_vars.get('anchorFloor')} and changes nothing else; "
+      f"it runs the long bin's cases ({runs['floor-anchored']})")
 check(ex.write_soils("uncalibrated", os.path.join(work, "u"), ["hard-dry"]) == ex.UNCALIBRATED
       and not os.path.exists(os.path.join(work, "u")), "a variant without extra lines uses its fragments in place")
 class Args:  # the runner's options that variant_args reads or keeps
@@ -165,7 +175,7 @@ check(p.returncode == 0 and len(listed) == 2 and all(
       f"--list: the brittle variant's runs pull through the baseline's bins ({listed})")
 
 # 5b. one pool over every variant: every bin folder built once (11: the baseline 5, uncalibrated 3,
-# the long bin 1, the pans 2; the brittle variant's are the
+# the long bin 1, the pans 2; the brittle and floor-anchored variants' are the
 # baseline's), all of them before the first pull, then every planned pull, the baseline's first
 from clay_workflow import runner
 events = []
@@ -179,9 +189,9 @@ bins = [e[1] for e in events if e[0] == "bin"]
 pulls = [e[1:] for e in events if e[0] == "pull"]
 planned = [(v, *c) for v, cases in ex.plan(ex.EXPERIMENTS, 0).items() for c in cases]
 check(rc == 0 and len(bins) == len(set(bins)) == 11 and events.index(("bin", bins[-1])) < events.index(("pull", *pulls[0]))
-      and not any("brittle" in b for b in bins) and sorted(pulls) == sorted(planned)
+      and not any("brittle" in b or "floor-anchored" in b for b in bins) and sorted(pulls) == sorted(planned)
       and pulls[0][0] == "baseline",
-      f"one pool: {len(bins)} bins, each once and none the brittle variant's own, before {len(pulls)} pulls "
+      f"one pool: {len(bins)} bins, each once and none the brittle or floor-anchored variant's own, before {len(pulls)} pulls "
       f"(planned {len(planned)}), the baseline's first")
 
 # 6. the runner's errors
