@@ -193,9 +193,12 @@ def main():
     os.makedirs(bad)
     p = subprocess.run([exe, "-in", "input/tillage/pull.liggghts", "-echo", "none", "-log", "none",
                         "-var", "bin", bin_dir, "-var", "out", bad, "-var", "anchorFloor", "2"],
-                       cwd=ROOT, env=ENV, capture_output=True, text=True)
-    check(p.returncode != 0 and "anchorFloor = 2 (-) must be 0" in p.stdout,
-          f"anchorFloor 2 is refused by name (exit {p.returncode}): {p.stdout.strip()[-160:]}")
+                       cwd=ROOT, env=ENV, capture_output=True)
+    # bytes, decoded leniently: after its ERROR line LIGGGHTS prints a "special message" that
+    # can hold bytes that are not UTF-8
+    said = p.stdout.decode("utf-8", errors="replace")
+    check(p.returncode != 0 and "anchorFloor = 2 (-) must be 0" in said,
+          f"anchorFloor 2 is refused by name (exit {p.returncode}): {said.strip()[-160:]}")
 
     # density scaling (input/common/mass_scale.liggghts): densities x 4,
     # gravity / 4: the weight is the same, t_c and dt double, dt stays t_c/15

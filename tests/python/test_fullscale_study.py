@@ -1,7 +1,8 @@
 """Workflow: scripts/fullscale-study.sh on a machine that starts anew, with every case already
 published. The published folder is a copy of the committed targeted experiments
 (docs/results/full-scale/experiments: their bins' fragment stamps are checked against the
-fragments the runner writes now) and made-up finished study cases (tests/support/
+fragments the runner writes now; a pull-only variant not published yet gets the baseline's
+cases) and made-up finished study cases (tests/support/
 synthetic_cases.py) with their bins' info. The script must restore all of them, pull nothing
 (its executable is /bin/false), publish the report of the nine cases, and stop early where
 OUT/STOP says so."""
@@ -15,6 +16,7 @@ import subprocess
 import numpy as np
 
 from clay_checks import check, finish, work_dir
+from clay_workflow import experiments as ex
 from clay_workflow.paths import ROOT
 from clay_workflow.runner import bin_dir, case_name, parse_cases
 from synthetic_cases import write_case
@@ -23,6 +25,15 @@ work = work_dir("fullscale-study")
 published = os.path.join(work, "published")
 shutil.copytree(os.path.join(ROOT, "docs", "results", "full-scale", "experiments"),
                 os.path.join(published, "experiments"))
+# a variant added since the experiments were last published has no cases there yet: the
+# baseline's same cases stand in for them (a pull-only variant pulls through the baseline's
+# bins), so that every planned case is published and the script has nothing to build
+for variant, planned in ex.plan(ex.EXPERIMENTS, 0).items():
+    for tool, soil, seed in planned:
+        name = case_name(argparse.Namespace(seed=0), tool, soil, seed)
+        have = os.path.join(published, "experiments", variant, "cases", name)
+        if not os.path.exists(have) and ex.VARIANTS[variant].pull_only:
+            shutil.copytree(os.path.join(published, "experiments", "baseline", "cases", name), have)
 rng = np.random.default_rng(3)
 cases = parse_cases("all")
 for tool, soil, seed in cases:
@@ -73,9 +84,11 @@ check(not any(os.path.exists(os.path.join(out, "cases", n, "screen.txt")) for n 
       "nothing is pulled and no bin is built when everything is published")
 restored_experiments = sum(len(os.listdir(os.path.join(out, "experiments", v, "cases")))
                            for v in os.listdir(os.path.join(out, "experiments")))
-check(restored_experiments == 19, f"the targeted experiments' 19 cases are restored too ({restored_experiments})")
+planned = sum(len(c) for c in ex.plan(ex.EXPERIMENTS, 0).values())
+check(restored_experiments == planned == 22,
+      f"the targeted experiments' {planned} cases are restored too ({restored_experiments})")
 report = open(os.path.join(published, "report.md")).read()
-check(all(f"| {n} |" in report for n in names) and "and 19 of the targeted experiments' cases" in report,
+check(all(f"| {n} |" in report for n in names) and f"and {planned} of the targeted experiments' cases" in report,
       "the published report has every case and names the restored ones")
 check(r.stdout.index("=== cultivator:hard-dry:0") < r.stdout.index("=== knife:hard-dry:1")
       < r.stdout.index("=== combined:hardpan:0"), "the cases run bin by bin, the fullest bin first")
