@@ -45,10 +45,10 @@ def bin_dump(case_folder):
 
 def lift(ref, dump, band=BAND_M, floor=0.0):
     """Per band of 'band' m along x, for the reference (ids, radii, positions) and one dump
-    (ids, positions): the band's start (m, at whole multiples of 'band'), the spheres on the floor in the reference and
-    in the dump, the median rise of the reference's floor spheres (m), and the median rise
-    of the reference's top spheres (the highest tenth) in the outer half of each side (m).
-    Spheres of the dump missing from the reference are left out."""
+    (ids, positions): the band's start (m, at whole multiples of 'band'), the spheres on the
+    floor in the reference and, of those, in the dump, the median rise of the reference's floor
+    spheres (m), and the median rise of the reference's top spheres (the highest tenth) in the
+    outer half of each side (m). Spheres of the reference that the dump lost are left out."""
     ids, radius, pos = ref
     did, dpos = dump
     if band <= 0:
