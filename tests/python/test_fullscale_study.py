@@ -1,8 +1,7 @@
 """Workflow: scripts/fullscale-study.sh on a machine that starts anew, with every case already
 published. The published folder is a copy of the committed targeted experiments
 (docs/results/full-scale/experiments: their bins' fragment stamps are checked against the
-fragments the runner writes now; a pull-only variant not published yet gets the baseline's
-cases) and made-up finished study cases (tests/support/
+fragments the runner writes now) and made-up finished study cases (tests/support/
 synthetic_cases.py) with their bins' info. The script must restore all of them, pull nothing
 (its executable is /bin/false), publish the report of the nine cases, and stop early where
 OUT/STOP says so."""
@@ -25,15 +24,6 @@ work = work_dir("fullscale-study")
 published = os.path.join(work, "published")
 shutil.copytree(os.path.join(ROOT, "docs", "results", "full-scale", "experiments"),
                 os.path.join(published, "experiments"))
-# a variant added since the experiments were last published has no cases there yet: the
-# baseline's same cases stand in for them (a pull-only variant pulls through the baseline's
-# bins), so that every planned case is published and the script has nothing to build
-for variant, planned in ex.plan(ex.EXPERIMENTS, 0).items():
-    for tool, soil, seed in planned:
-        name = case_name(argparse.Namespace(seed=0), tool, soil, seed)
-        have = os.path.join(published, "experiments", variant, "cases", name)
-        if not os.path.exists(have) and ex.VARIANTS[variant].pull_only:
-            shutil.copytree(os.path.join(published, "experiments", "baseline", "cases", name), have)
 rng = np.random.default_rng(3)
 cases = parse_cases("all")
 for tool, soil, seed in cases:
