@@ -4,6 +4,7 @@ what ran and what it gave (summaries, forces CSV, plots, wall times, the bins' i
 packing, the variants' soil fragments). Never the restart files, the VTK dumps or the logs:
 the first two are hundreds of megabytes and rebuilt by rerunning, the logs are kept in OUT.
 The report's links are relative to its folder, so the copy keeps OUT's layout."""
+import filecmp
 import glob
 import os
 import re
@@ -30,6 +31,21 @@ def copy_matching(src_dir, dest_dir, patterns):
     return n
 
 
+def publish_bin(src_dir, dest_dir):
+    """Copies a bin's BIN_FILES from SRC_DIR to DEST_DIR; the number copied. A bin is published
+    once built (its build_wall_s.txt is written after LIGGGHTS returns): a bin still building
+    holds only its fragment.sha256 and is left out. A bin built again into the same packing
+    (packing.txt the same to the byte: a new machine's study rebuilds its bins) keeps the
+    build time already published, the first build's: a rebuild's, often beside other work,
+    measures the machine's load more than the bin, and stays in SRC_DIR's record."""
+    if not os.path.exists(os.path.join(src_dir, "build_wall_s.txt")):
+        return 0
+    same = [os.path.join(d, "packing.txt") for d in (src_dir, dest_dir)]
+    keep = (os.path.exists(os.path.join(dest_dir, "build_wall_s.txt")) and all(map(os.path.exists, same))
+            and filecmp.cmp(*same, shallow=False))
+    return copy_matching(src_dir, dest_dir, [p for p in BIN_FILES if not (keep and p == "build_wall_s.txt")])
+
+
 def publish(out, dest):
     """Copies OUT's report, plots, cases and bins (and OUT/experiments/<variant>/'s) to DEST;
     returns the number of files. A link of the report that does not resolve in DEST is an
@@ -45,7 +61,7 @@ def publish(out, dest):
                 n += copy_matching(case, os.path.join(dest, rel, "cases", os.path.basename(case)),
                            EXPERIMENT_CASE_FILES if rel else CASE_FILES)
         for b in sorted(glob.glob(os.path.join(root, "bins", "*"))):
-            n += copy_matching(b, os.path.join(dest, rel, "bins", os.path.basename(b)), BIN_FILES)
+            n += publish_bin(b, os.path.join(dest, rel, "bins", os.path.basename(b)))
         n += copy_matching(os.path.join(root, "soils"), os.path.join(dest, rel, "soils"), ("*.liggghts",))
         if rel:  # a variant's own figures (the baseline's in the paper's form)
             n += copy_matching(root, os.path.join(dest, rel), ("*.png",))

@@ -144,14 +144,19 @@ for case in (os.path.join(out, "cases", "chisel-hard-dry"), os.path.join(ex.vari
                                                                           "knife-hard-dry")):
     open(os.path.join(case, "paraview.png"), "w").close()
 os.makedirs(os.path.join(out, "bins", "hard-dry-s1"))
-for name in ("soilbin.restart", "soilbin_info.liggghts", "packing.txt"):
+for name in ("soilbin.restart", "soilbin_info.liggghts", "packing.txt", "fragment.sha256"):
     open(os.path.join(out, "bins", "hard-dry-s1", name), "w").close()
+with open(os.path.join(out, "bins", "hard-dry-s1", "build_wall_s.txt"), "w") as f:
+    f.write("900.0 2 0.10 0.10 0.10\n")
+os.makedirs(os.path.join(out, "bins", "hard-dry-s1-seed1"))  # under way: only its fragment stamp yet
+open(os.path.join(out, "bins", "hard-dry-s1-seed1", "fragment.sha256"), "w").close()
 dest = os.path.join(work, "published")
 p = subprocess.run([sys.executable, RUNNER, "--out", out, "--publish", dest], capture_output=True, text=True)
 copied = sorted(os.path.relpath(os.path.join(d, f), dest) for d, _, fs in os.walk(dest) for f in fs)
 check(p.returncode == 0 and "report.md" in copied and "cases/chisel-hard-dry/forces.csv" in copied
       and "experiments/long-bin/cases/knife-hard-dry/summary.json" in copied
-      and "bins/hard-dry-s1/soilbin_info.liggghts" in copied
+      and "bins/hard-dry-s1/soilbin_info.liggghts" in copied and "bins/hard-dry-s1/build_wall_s.txt" in copied
+      and not any(f.startswith("bins/hard-dry-s1-seed1/") for f in copied)
       and "cases/chisel-hard-dry/paraview.png" in copied
       and "experiments/long-bin/cases/knife-hard-dry/loosening.png" in copied
       and "experiments/baseline/fig6_chisel_knife.png" in copied
@@ -159,6 +164,20 @@ check(p.returncode == 0 and "report.md" in copied and "cases/chisel-hard-dry/for
       and not any(f.endswith((".restart", ".vtk")) or f.endswith("screen.txt") for f in copied),
       f"--publish copies {len(copied)} files, no restart, VTK dump or log, and no experiment's ParaView "
       f"picture (exit {p.returncode}; {p.stderr[-200:]})")
+
+# the same bin built again (a new machine's study, beside other work): the first build's
+# record stays published; a bin of another packing replaces it
+with open(os.path.join(out, "bins", "hard-dry-s1", "build_wall_s.txt"), "w") as f:
+    f.write("2400.0 2 3.90 3.90 3.90\n")
+subprocess.run([sys.executable, RUNNER, "--out", out, "--publish", dest], capture_output=True, text=True)
+kept = open(os.path.join(dest, "bins", "hard-dry-s1", "build_wall_s.txt")).read()
+with open(os.path.join(out, "bins", "hard-dry-s1", "packing.txt"), "w") as f:
+    f.write("# another packing\n")
+subprocess.run([sys.executable, RUNNER, "--out", out, "--publish", dest], capture_output=True, text=True)
+replaced = open(os.path.join(dest, "bins", "hard-dry-s1", "build_wall_s.txt")).read()
+check(kept.startswith("900.0 ") and replaced.startswith("2400.0 "),
+      f"a rebuild of the same packing keeps the published build time, another packing replaces it "
+      f"({kept.strip()!r}, then {replaced.strip()!r})")
 
 os.remove(os.path.join(out, "cases", "knife-hard-dry", "loosening.png"))
 p = subprocess.run([sys.executable, RUNNER, "--out", out, "--publish", os.path.join(work, "again")],
