@@ -298,7 +298,7 @@ def change_text(changes):
     units = {"draft_cv_detrended": "", "draft_mean_N": " N", "specific_draft_kPa": " kPa"}
     def diff(d, spread, relative):
         if relative:
-            return f"{fmt(100 * d, '{:+.0f}')} % against a seed spread of {fmt(100 * spread, '{:.0f}') if spread is not None else 'n/a'} %"
+            return f"{fmt(100 * d, '{:+.0f}')} % of their mean against a seed spread of {fmt(100 * spread, '{:.0f}') if spread is not None else 'n/a'} %"
         return f"{fmt(d, '{:+.3f}')} against a seed spread of {fmt(spread) if spread is not None else 'n/a'}"
     return "; ".join(f"{n} {names[k]} {fmt(a)} → {fmt(b)}{units[k]} ({diff(d, spread, rel)})"
                      for n, k, a, b, d, spread, rel in changes)

@@ -52,6 +52,12 @@ def relative_difference(a, b):
     return (b - a) / (0.5 * (a + b))
 
 
+def difference_text(a, b):
+    """relative_difference(a, b) as the report writes it, with the ratio beside it: a difference
+    over the mean reads as the plain one only while it is small (+95 % of the mean is 2.8 times)."""
+    return f"{fmt(100 * relative_difference(a, b), '{:+.0f}')} % of their mean, ×{fmt(b / a, '{:.2f}')}"
+
+
 def seed_spread(res, key="draft_mean_N", relative=True):
     """The largest difference of `key` between a case and the same case in a bin of another
     seed (TOOL-SOIL and TOOL-SOIL-seedN), relative (for drafts) or absolute (for CVs), and
@@ -121,8 +127,8 @@ def findings(res, scale, spreads=None):
         steps = [relative_difference(d[0], d[1]), relative_difference(d[1], d[2])]
         v = combined([judge(x, spread, lambda x: x > 0) for x in steps])
         kn = [(d[1] - d[0]) / scale ** 2 / 1000, (d[2] - d[1]) / scale ** 2 / 1000]
-        out.append((f1, v, f"drafts {fmt(d[0])}, {fmt(d[1])}, {fmt(d[2])} N; steps {fmt(100 * steps[0], '{:+.0f}')} "
-                    f"and {fmt(100 * steps[1], '{:+.0f}')} % ({sp}); scaled to the paper's bin by 1/s^2: "
+        out.append((f1, v, f"drafts {fmt(d[0])}, {fmt(d[1])}, {fmt(d[2])} N; steps {difference_text(d[0], d[1])}, "
+                    f"and {difference_text(d[1], d[2])} ({sp}); scaled to the paper's bin by 1/s^2: "
                     f"{fmt(kn[0])} and {fmt(kn[1])} kN"
                     + soil_note(*(f"cultivator-{s}" for s in ("soft-wet", "friable", "hard-dry")))))
     else:
@@ -151,7 +157,7 @@ def findings(res, scale, spreads=None):
     if have(c, k):
         x = relative_difference(c, k)
         out.append((f3, judge(x, spread, lambda x: 0 < x <= 0.25),
-                    f"chisel {fmt(c)} N, knife {fmt(k)} N ({fmt(100 * x, '{:+.0f}')} %; {sp})"))
+                    f"chisel {fmt(c)} N, knife {fmt(k)} N ({difference_text(c, k)}; {sp})"))
     else:
         out.append((f3, "not run", ""))
     # 4. combined: higher draft, lower specific draft
@@ -161,8 +167,8 @@ def findings(res, scale, spreads=None):
     if have(cb, c, cbs, cs):
         x, y = relative_difference(c, cb), relative_difference(cs, cbs)
         v = combined([judge(x, spread, lambda x: x > 0), judge(y, specific_spread, lambda y: y < 0)])
-        out.append((f4, v, f"draft {fmt(cb)} vs {fmt(c)} N ({fmt(100 * x, '{:+.0f}')} %; {sp}); specific draft "
-                    f"{fmt(cbs)} vs {fmt(cs)} kPa ({fmt(100 * y, '{:+.0f}')} %; {ssp})"))
+        out.append((f4, v, f"draft {fmt(cb)} vs {fmt(c)} N ({difference_text(c, cb)}; {sp}); specific draft "
+                    f"{fmt(cbs)} vs {fmt(cs)} kPa ({difference_text(cs, cbs)}; {ssp})"))
     else:
         out.append((f4, "not run", ""))
     # 5. hardpan about the same as fully hard soil: a finding of no difference
@@ -172,7 +178,7 @@ def findings(res, scale, spreads=None):
         x = relative_difference(hd, hp)
         limit = spread if spread is not None else 0.2
         v = "**reproduced**" if abs(x) <= limit else "**not reproduced**"
-        out.append((f5, v, f"hardpan {fmt(hp)} N, hard-dry {fmt(hd)} N ({fmt(100 * x, '{:+.0f}')} %; about the "
+        out.append((f5, v, f"hardpan {fmt(hp)} N, hard-dry {fmt(hd)} N ({difference_text(hd, hp)}; about the "
                     f"same: within {'the ' + sp if spread is not None else '20 % (no seed spread measured)'})"))
     else:
         out.append((f5, "not run", ""))
@@ -340,14 +346,16 @@ def write_report(out_dir, res, scale):
     lines += ["", "## Run-to-run spread", ""]
     if pairs:
         lines += [f"- {b} against {n}: mean drafts {fmt(res[b]['draft_mean_N'])} and {fmt(res[n]['draft_mean_N'])} N, "
-                  f"{fmt(100 * x, '{:.1f}')} % apart (CV {fmt(res[b]['draft_cv'])} and {fmt(res[n]['draft_cv'])}; "
+                  f"{fmt(100 * x, '{:.1f}')} % of their mean apart (CV {fmt(res[b]['draft_cv'])} and {fmt(res[n]['draft_cv'])}; "
                   f"fluctuation {fmt(res[b].get('draft_cv_detrended'))} and {fmt(res[n].get('draft_cv_detrended'))}; "
                   f"specific draft {fmt(res[b]['specific_draft_kPa'])} and {fmt(res[n]['specific_draft_kPa'])} kPa)"
                   for b, n, x in pairs]
         sp = spreads_of(res)
         lines += ["", f"A difference between cases smaller than {fmt(100 * spread, '{:.1f}')} % in draft, "
                   f"{fmt(100 * sp.specific, '{:.1f}') if sp.specific is not None else 'n/a'} % in specific draft "
-                  f"or {fmt(sp.fluctuation) if sp.fluctuation is not None else 'n/a'} in fluctuation is not significant."]
+                  f"or {fmt(sp.fluctuation) if sp.fluctuation is not None else 'n/a'} in fluctuation is not significant "
+                  "(every difference here is over the two values' mean, so that a difference and a spread compare "
+                  "alike; the findings give the ratio beside it)."]
     else:
         lines += ["No case was run in a bin of a second seed: the findings are judged without a spread."]
     lines += ["", "## The paper's findings", "", "| finding | this model | numbers |", "|---|---|---|"]

@@ -128,7 +128,7 @@ text = open(write_report(out, finished_cases(out), 1.0)).read()
 section = text[text.index("## Targeted experiments"):]
 check("### pan-depth: finding 5" in section and "In the study: **not reproduced**" in section
       and "the reason is supported" in section
-      and "what the change did: combined-hardpan draft 5e+03 → 3.87e+03 N (-25 % against a seed spread of 10 %)" in section
+      and "what the change did: combined-hardpan draft 5e+03 → 3.87e+03 N (-25 % of their mean against a seed spread of 10 %)" in section
       and "### The experiments' cases" in section and "| long-bin | chisel-hard-dry | 40000 | 2e+03 | 0.3 | 0.3 | +0 |" in section
       and "(experiments/baseline/fig6_chisel_knife.png)" in section
       and section.count("**the finding is not reproduced and this variant has not run**") == 1

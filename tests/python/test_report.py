@@ -59,6 +59,12 @@ want = {"Cultivator draft rises from soft-wet to friable to hard-dry, by about 0
         "About the same draft in the hardpan profile as in fully hard soil": "**not reproduced**"}
 for f, verdict in want.items():
     check(v.get(f) == verdict, f"{f}: {v.get(f)} (expected {verdict})")
+# a difference is written over the two values' mean with the plain ratio beside it: the
+# combined's 15 kN against the chisel's 10 kN is +40 % of their mean, 1.5 times
+numbers = {f: text for f, _, text in findings(res, 1.0)}
+f4_text = numbers["The combined subsoiler needs more draft but less specific draft than the chisel"]
+check("(+40 % of their mean, ×1.50; seed spread 10 %)" in f4_text,
+      f"finding 4's draft difference over the mean and as a ratio: {f4_text}")
 # the specific draft is judged against its own seed spread: with the chisel's second bin at
 # 1,300 kPa (26 % from 1,000) the combined subsoiler's 800 kPa (-22 %) is within it
 noisy = dict(res, **{"chisel-hard-dry-seed1": dict(res["chisel-hard-dry-seed1"], specific_draft_kPa=1300.0)})
@@ -91,7 +97,7 @@ check(count_of(1, "bin") == "1 bin" and "for 1 pull and 1 bin (each" in wall_tim
       f"a total of one pull and one bin is singular: {wall_time_lines(one)[-1]}")
 check("smaller than 10.0 % in draft, 0.0 % in specific draft or 0.05 in fluctuation is not significant" in text,
       "the spread section gives the draft's, the specific draft's and the fluctuation's spreads")
-check("10.0 % apart" in text and "McKyes 2-D N" in text and "| 40 | 6 | 1 | 2 | 3 |" in text, "the spread, the path and far-field displacements (mm) and the analytical columns are in the report")
+check("10.0 % of their mean apart" in text and "McKyes 2-D N" in text and "| 40 | 6 | 1 | 2 | 3 |" in text, "the spread, the path and far-field displacements (mm) and the analytical columns are in the report")
 check("| cultivator-soft-wet | stand-in |" in text and "| chisel-hard-dry | calibrated |" in text
       and "`input/soils/calibrated/soft-wet.liggghts`: stand-in" in text
       and "**1 of the 4 fragments are not calibrated**" in text
