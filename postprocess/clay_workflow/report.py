@@ -14,7 +14,6 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-from .paths import ROOT
 from .report_plots import study_figures
 from .restore import RECORD as RESTORED, is_restored, source_of
 
@@ -30,9 +29,16 @@ def fmt(v, f="{:.3g}"):
 
 
 def repo_relative(path):
-    """A path inside this checkout relative to it (a committed report names no machine's folders)."""
-    inside = os.path.commonpath([os.path.abspath(path), ROOT]) == ROOT
-    return os.path.relpath(path, ROOT) if inside else path
+    """A path inside a git checkout relative to the checkout's root, the nearest folder above it
+    that holds a .git (a committed report names no machine's folders; a study run from a
+    snapshot clone publishes into another checkout than its own); as given outside any."""
+    here = os.path.abspath(path)
+    while True:
+        if os.path.exists(os.path.join(here, ".git")):
+            return os.path.relpath(os.path.abspath(path), here)
+        if os.path.dirname(here) == here:
+            return path
+        here = os.path.dirname(here)
 
 
 def finished_cases(out_dir):

@@ -10,8 +10,9 @@ import numpy as np
 from clay_checks import check, finish, work_dir
 from synthetic_cases import write_case
 from clay_workflow.runner import processor_grids
-from clay_workflow.report import (count_of, finished_cases, findings, judge, relative_difference, seed_spread,
-                                  wall_time_lines, write_report)
+from clay_workflow.paths import ROOT
+from clay_workflow.report import (count_of, finished_cases, findings, judge, relative_difference, repo_relative,
+                                  seed_spread, wall_time_lines, write_report)
 
 # mean drafts, N, and CVs: the chisel's two seeds are 10 % apart (the spread); the knife
 # is 5 % above the chisel (within it), the cultivator steps are +40 % and +60 % (beyond
@@ -59,6 +60,15 @@ want = {"Cultivator draft rises from soft-wet to friable to hard-dry, by about 0
         "About the same draft in the hardpan profile as in fully hard soil": "**not reproduced**"}
 for f, verdict in want.items():
     check(v.get(f) == verdict, f"{f}: {v.get(f)} (expected {verdict})")
+# a path the report names: relative to the checkout it lies in (this one, or another: a study
+# run from a snapshot clone publishes into the main checkout), as given outside any
+other = work_dir("checkout")
+os.makedirs(os.path.join(other, ".git"))
+published = os.path.join(other, "docs", "results", "full-scale", "cases", "chisel-hard-dry")
+check(repo_relative(published) == os.path.join("docs", "results", "full-scale", "cases", "chisel-hard-dry")
+      and repo_relative(os.path.join(ROOT, "docs", "results")) == os.path.join("docs", "results")
+      and repo_relative("/") == "/",
+      f"paths relative to their own checkout's root ({repo_relative(published)}), as given outside one")
 # a difference is written over the two values' mean with the plain ratio beside it: the
 # combined's 15 kN against the chisel's 10 kN is +40 % of their mean, 1.5 times
 numbers = {f: text for f, _, text in findings(res, 1.0)}
