@@ -80,6 +80,12 @@ def seed_spread(res, key="draft_mean_N", relative=True):
     return (max(p[2] for p in pairs), pairs) if pairs else (None, [])
 
 
+def seed_suffixes(res):
+    """The spread seeds' case-name suffixes in res ('-seed1', ...), in order."""
+    return sorted({"-seed" + n.split("-seed")[1] for n in res if "-seed" in n},
+                  key=lambda x: (len(x), x))
+
+
 # the seed spreads the findings are judged against (None where no case ran twice): of the mean
 # draft (relative), of the specific draft (relative: the disturbed area has its own noise
 # beside the draft's) and of the fluctuation about the trend (absolute)
@@ -157,13 +163,18 @@ def findings(res, scale, spreads=None):
                     "2026-12-17): recompute them (tillage_runner.py on OUT again)"))
     else:
         out.append((f2, "not run", ""))
-    # 3. chisel and knife close, knife slightly higher
-    c, k = g("chisel-hard-dry", "draft_mean_N"), g("knife-hard-dry", "draft_mean_N")
+    # 3. chisel and knife close, knife slightly higher: in every bin both tools were pulled
+    # through (the first seed's and each spread seed's), one verdict over the pairs (combined)
+    c = g("chisel-hard-dry", "draft_mean_N")
     f3 = "Chisel and knife subsoilers need close drafts, the knife slightly more"
-    if have(c, k):
-        x = relative_difference(c, k)
-        out.append((f3, judge(x, spread, lambda x: 0 < x <= 0.25),
-                    f"chisel {fmt(c)} N, knife {fmt(k)} N ({difference_text(c, k)}; {sp})"))
+    pairs3 = [(sfx, g(f"chisel-hard-dry{sfx}", "draft_mean_N"), g(f"knife-hard-dry{sfx}", "draft_mean_N"))
+              for sfx in [""] + seed_suffixes(res)]
+    pairs3 = [(sfx, a, b) for sfx, a, b in pairs3 if have(a, b)]
+    if pairs3 and pairs3[0][0] == "":
+        v = combined([judge(relative_difference(a, b), spread, lambda x: 0 < x <= 0.25) for _, a, b in pairs3])
+        parts = [(f"in the bin of seed {sfx[len('-seed'):]}: " if sfx else "")
+                 + f"chisel {fmt(a)} N, knife {fmt(b)} N ({difference_text(a, b)})" for sfx, a, b in pairs3]
+        out.append((f3, v, "; ".join(parts) + f"; {sp}"))
     else:
         out.append((f3, "not run", ""))
     # 4. combined: higher draft, lower specific draft

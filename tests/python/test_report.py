@@ -75,6 +75,15 @@ numbers = {f: text for f, _, text in findings(res, 1.0)}
 f4_text = numbers["The combined subsoiler needs more draft but less specific draft than the chisel"]
 check("(+40 % of their mean, ×1.50; seed spread 10 %)" in f4_text,
       f"finding 4's draft difference over the mean and as a ratio: {f4_text}")
+# finding 3 is judged in every bin both tools were pulled through: a knife 8 kN in the second
+# seed's bin (-32 % of the mean from that bin's chisel, beyond the spread its own pair makes,
+# 27 %) is not reproduced, though the first seed's pair is within the spread
+both = dict(res, **{"knife-hard-dry-seed1": dict(res["knife-hard-dry"], case="knife-hard-dry-seed1",
+                                                 draft_mean_N=8000.0)})
+f3 = [x for x in findings(both, 1.0) if x[0].startswith("Chisel and knife")][0]
+check(f3[1] == "**not reproduced**" and "in the bin of seed 1: chisel 1.11e+04 N, knife 8e+03 N (-32 % of their mean" in f3[2]
+      and f3[2].startswith("chisel 1e+04 N, knife 1.05e+04 N (+5 % of their mean") and "seed spread 27 %" in f3[2],
+      f"finding 3 over both seeds' pairs: {f3[1]}, {f3[2]}")
 # the specific draft is judged against its own seed spread: with the chisel's second bin at
 # 1,300 kPa (26 % from 1,000) the combined subsoiler's 800 kPa (-22 %) is within it
 noisy = dict(res, **{"chisel-hard-dry-seed1": dict(res["chisel-hard-dry-seed1"], specific_draft_kPa=1300.0)})
