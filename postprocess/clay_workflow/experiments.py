@@ -67,6 +67,9 @@ class Variant:
     extra: object = None       # extra(soil, fragment path) -> lines appended to that soil's copy
     changes: tuple = None      # the soils it changes (None: all): a case of another soil is the baseline's
     pull_only: bool = False    # its extra lines are the pulls' only: it pulls through the baseline's bins
+    # ((tool, mesh), ...): the tools it pulls with another mesh (meshes/tools.json), through the
+    # baseline's bins; it runs those tools' cases only, the others are the baseline's
+    tool_meshes: tuple = ()
     # the verdict the likely reason predicts under this change: reproduced, for a change that
     # removes the reason; not reproduced, for a control that moves the other way
     predicts: str = REPRODUCED
@@ -89,6 +92,11 @@ VARIANTS = {
     # is held in place (docs/tillage.md, targeted experiments). Not a soil-typed floor: a wall of
     # the soil's modulus halves the contact's plastic stiffness, and the calibrated cohesion's
     # stiffness then exceeds it (the law refuses the pair; docs/contact-model.md)
+    # the knife subsoiler at the chisel's widths (meshes/make_tools.py, knife-wide), its 45 deg
+    # rake and 60 mm edge kept: the two tools then differ in the point's angle and length only
+    "knife-wide": Variant("the knife as wide as the chisel (its point 20 mm and shank 10 mm across, against "
+                          "8 and 8 mm; its 45° rake and 60 mm edge kept: meshes/make_tools.py, knife-wide), "
+                          "through the baseline's bins", tool_meshes=(("knife", "knife-wide"),), pull_only=True),
     "floor-anchored": Variant("the bed's bottom layer held in place (the spheres resting on the floor fixed, "
                               "the bed bonded to them as to subsoil, so that it cannot leave the floor) in the "
                               "pull, through the baseline's bins", extra=floor_anchored_lines, pull_only=True),
@@ -127,6 +135,11 @@ EXPERIMENTS = (
                (("cultivator", "soft-wet"), ("cultivator", "hard-dry"))),
     Experiment("bin-walls-chisel-knife", 3, WALLS, ("long-bin", "floor-anchored"),
                (("chisel", "hard-dry"), ("knife", "hard-dry"))),
+    Experiment("knife-width", 3,
+               "the tools' widths: the paper puts its knife's slightly larger draft down to the cutting angle, and "
+               "gives neither tool's width; the model's knife blade is 8 mm across against the chisel's 20 mm "
+               "point (docs/tools.md), and its narrowness may outweigh its steeper rake (45° against 25°)",
+               ("knife-wide",), (("chisel", "hard-dry"), ("knife", "hard-dry"))),
     Experiment("bin-walls-combined", 4, WALLS, ("long-bin", "floor-anchored"),
                (("chisel", "hard-dry"), ("combined", "hard-dry"))),
     Experiment("pan-depth", 5,
@@ -156,6 +169,8 @@ def variant_dir(out, variant):
 def variant_cases(variant, cases):
     """The cases a variant runs itself (the others are the baseline's)."""
     v = VARIANTS[variant]
+    if v.tool_meshes:
+        return [c for c in cases if c[0] in dict(v.tool_meshes)]
     return [c for c in cases if v.changes is None or c[1] in v.changes]
 
 
@@ -210,6 +225,7 @@ def variant_args(args, variant, cases, write=True):
     v = VARIANTS[variant]
     vargs.bin_length = v.bin_length
     vargs.soils = write_soils(variant, os.path.join(vargs.out, "soils"), sorted({s for _, s, _ in cases}), write)
+    vargs.tool_meshes = dict(v.tool_meshes)
     if v.pull_only:
         # the baseline's bins, built (or checked) from the baseline's fragments
         vargs.bins_out = variant_dir(args.out, "baseline")

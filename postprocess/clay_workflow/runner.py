@@ -47,6 +47,12 @@ def tool_info():
         return json.load(f)
 
 
+def tool_mesh(args, tool):
+    """The mesh (meshes/<mesh>.stl, tools.json) the case of `tool` is pulled with: the tool's
+    own, or the one a targeted experiment's variant puts in its place (args.tool_meshes)."""
+    return (getattr(args, "tool_meshes", None) or {}).get(tool, tool)
+
+
 def mpirun(exe, np_, args, cwd, log):
     return run_logged(mpirun_command(exe, np_, args), cwd, log)
 
@@ -228,12 +234,13 @@ def run_case(args, tool, soil, seed):
         print(f"[case] {name}: finished earlier, skipped", flush=True)
     else:
         bfolder = args_bin_dir(args, soil, seed)
-        depth = tool_info()[tool]["working_depth_m"]
-        width = tool_info()[tool]["working_width_m"]
+        mesh = tool_mesh(args, tool)
+        depth = tool_info()[mesh]["working_depth_m"]
+        width = tool_info()[mesh]["working_width_m"]
         common = ["-in", "input/tillage/pull.liggghts", "-echo", "none",
                   "-log", os.path.join(folder, "log.lammps"),
                   "-var", "bin", bfolder, "-var", "soil", fragment(args, soil),
-                  "-var", "tool", tool, "-var", "out", folder, "-var", "toolDepth", str(depth),
+                  "-var", "tool", mesh, "-var", "out", folder, "-var", "toolDepth", str(depth),
                   "-var", "toolWidth", str(width),
                   "-var", "travel", str(args.travel * args.scale), "-var", "speed", str(args.speed),
                   "-var", "dxDump", str(args.dx_dump * args.scale),
@@ -280,7 +287,8 @@ def run_case(args, tool, soil, seed):
                 os.remove(old)
         merge_parts(folder)
     from .tillage import case_metrics
-    summary = case_metrics(folder, tool, soil, args.scale, args.travel, fragment(args, soil))
+    summary = case_metrics(folder, tool, soil, args.scale, args.travel, fragment(args, soil),
+                           mesh=tool_mesh(args, tool))
     segments = [line.split() for line in open(os.path.join(folder, "wall_s.txt"))] \
         if os.path.exists(os.path.join(folder, "wall_s.txt")) else []
     summary["wall_s"] = round(sum(float(w[0]) for w in segments), 1) if segments else None
@@ -477,7 +485,8 @@ def main():
         for label, vargs, t, s, seed in runs:
             print(f"{t}:{s}:{seed}" if not args.experiments else
                   f"{label} {t}:{s}:{seed} scale {vargs.scale:g} bin-length {vargs.bin_length:g} "
-                  f"soils {vargs.soils} out {vargs.out} bin {args_bin_dir(vargs, s, seed)}")
+                  f"soils {vargs.soils} out {vargs.out} bin {args_bin_dir(vargs, s, seed)}"
+                  + (f" mesh {tool_mesh(vargs, t)}" if tool_mesh(vargs, t) != t else ""))
         return 0
     if not (0 < args.scale <= 1.0):
         raise SystemExit("tillage_runner: --scale must be in (0, 1]")

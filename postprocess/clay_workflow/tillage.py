@@ -243,9 +243,10 @@ def plot_loosening(folder, section, name, ycentre):
     plt.close(fig)
 
 
-def case_metrics(folder, tool, soil, scale, travel, fragment=None):
+def case_metrics(folder, tool, soil, scale, travel, fragment=None, mesh=None):
     """The summary of one pull; fragment: the soil fragment it ran with (default
-    input/soils/<soil>.liggghts), for the analytical drafts."""
+    input/soils/<soil>.liggghts), for the analytical drafts; mesh: the tool mesh it was pulled
+    with when not the tool's own (meshes/tools.json: its geometry, the tool's name and class)."""
     fragment = fragment or os.path.join(ROOT, "input", "soils", f"{soil}.liggghts")
     d = read_forces(folder)
     info = read_bin_info(open(os.path.join(folder, "bin.txt")).read().strip())  # bin.txt: from pull.liggghts
@@ -257,7 +258,7 @@ def case_metrics(folder, tool, soil, scale, travel, fragment=None):
     inside = x >= 0
     work = float(np.trapz(draft[inside], x[inside])) if inside.sum() > 1 else float("nan")
     tools = json.load(open(os.path.join(ROOT, "meshes", "tools.json")))
-    t = tools[tool]
+    t = tools[mesh or tool]
     depth = t["working_depth_m"] * scale
     width = t["working_width_m"] * scale
     surface = info["soilSurface"]
@@ -278,7 +279,7 @@ def case_metrics(folder, tool, soil, scale, travel, fragment=None):
     drift, fluctuation = draft_trend(x[w], draft[w])
     analytic = analytical_drafts(tool, t, fragment, scale, speed)
     summary = {
-        "case": f"{tool}-{soil}", "tool": tool, "soil": soil, "scale": scale,
+        "case": f"{tool}-{soil}", "tool": tool, "tool_mesh": mesh or tool, "soil": soil, "scale": scale,
         "travel_m": travel_s, "steady_window_m": list(window), "rows": int(len(x)),
         "dt_s": pull["pullDt"],
         "mass_scale": pull["pullMassScale"],  # density scaling of the pull

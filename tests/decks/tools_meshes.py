@@ -22,7 +22,9 @@ work = tempfile.mkdtemp()
 subprocess.run([sys.executable, os.path.join(ROOT, "meshes", "make_tools.py"), "--out", work],
                check=True, capture_output=True)
 info = json.load(open(os.path.join(ROOT, "meshes", "tools.json")))
-for tool in ("cultivator", "chisel", "knife", "combined"):
+check(sorted(info) == sorted(f[:-len(".stl")] for f in os.listdir(work) if f.endswith(".stl"))
+      and len(info) >= 5, f"tools.json lists every tool the generator writes: {sorted(info)}")
+for tool in info:
     committed = open(os.path.join(ROOT, "meshes", f"{tool}.stl")).read()
     check(committed == open(os.path.join(work, f"{tool}.stl")).read(), f"{tool}.stl is what the generator writes")
     tris = read_stl(os.path.join(ROOT, "meshes", f"{tool}.stl"))

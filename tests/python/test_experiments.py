@@ -18,7 +18,7 @@ from clay_workflow import experiments as ex
 from clay_workflow.deck_io import read_fragment
 from clay_workflow.paths import ROOT
 from clay_workflow.report import Spreads, finished_cases, write_report
-from clay_workflow.runner import COMPACTION_FACTOR, args_bin_dir, bin_dir, bin_fragment, fragment
+from clay_workflow.runner import COMPACTION_FACTOR, args_bin_dir, bin_dir, bin_fragment, fragment, tool_info, tool_mesh
 
 RUNNER = os.path.join(ROOT, "postprocess", "tillage_runner.py")
 rng = np.random.default_rng(2)
@@ -32,6 +32,8 @@ check(("chisel", "hard-dry", 1) in runs["baseline"] and ("knife", "hard-dry", 1)
 check(runs["pan-top-0.10"] == [("combined", "hardpan", 0)] and runs["long-bin"] ==
       [("chisel", "hard-dry", 0), ("knife", "hard-dry", 0), ("combined", "hard-dry", 0)],
       f"a pan variant runs the hardpan case only; the long bin the three hard-dry subsoilers: {runs['long-bin']}")
+check(runs["knife-wide"] == [("knife", "hard-dry", 0)],
+      f"the wide knife's variant runs the knife's case only (the chisel is the baseline's): {runs['knife-wide']}")
 
 # 2. the variants' fragments: brittle bonds for every pair, the pan's top moved in hardpan only
 work = work_dir("experiments")
@@ -74,6 +76,18 @@ check(args_bin_dir(vb, "soft-wet", 0) == bin_dir(ex.variant_dir(work, "baseline"
       and bin_fragment(va, "hard-dry") == fragment(va, "hard-dry"),
       "the brittle variant pulls with its fragment through the baseline's bins, built from the baseline's; "
       "another variant builds its own bins from its own fragments")
+vk = ex.variant_args(Args(), "knife-wide", [("knife", "hard-dry", 0)], write=False)
+check(tool_mesh(vk, "knife") == "knife-wide" and tool_mesh(vk, "chisel") == "chisel"
+      and tool_mesh(Args(), "knife") == "knife" and tool_mesh(va, "knife") == "knife"
+      and args_bin_dir(vk, "hard-dry", 0) == bin_dir(ex.variant_dir(work, "baseline"), "hard-dry", 0.5)
+      and fragment(vk, "hard-dry") == os.path.join(ex.CALIBRATED, "hard-dry.liggghts"),
+      "the wide knife's variant pulls the knife with the knife-wide mesh, the calibrated fragment, through the "
+      "baseline's bins; every other run pulls each tool with its own mesh")
+wide, knife = tool_info()["knife-wide"], tool_info()["knife"]
+check(wide["working_width_m"] == tool_info()["chisel"]["working_width_m"] == 0.020 and knife["working_width_m"] == 0.008
+      and {k: v for k, v in wide["parameters"].items() if not k.endswith("_width")}
+      == {k: v for k, v in knife["parameters"].items() if not k.endswith("_width")},
+      "the wide knife is the knife at the chisel's working width, its rake, edge and depth as the knife's")
 check(os.path.basename(bin_dir(work, "hard-dry", 0.5, length=2.5)) == "hard-dry-s0.5-len2.5"
       and os.path.basename(bin_dir(work, "hard-dry", 0.5)) == "hard-dry-s0.5",
       "a long bin's folder name carries its length factor, the paper's length does not")
@@ -91,10 +105,19 @@ for name, (d, cv) in study.items():
 for name, d in (("chisel-hard-dry", 2000), ("knife-hard-dry", 2300), ("combined-hard-dry", 3600)):
     write_case(ex.variant_dir(out, "long-bin"), name, d, 0.3, rng)
 write_case(ex.variant_dir(out, "pan-top-0.10"), "combined-hardpan", 3870, 0.3, rng)
+# the wide knife 3,000 N against the baseline's chisel, 2,500 N (+18 %, beyond the 10 % spread, within
+# the "slightly more" of 25 %): reproduced, where the baseline's knife (2,625 N, +5 %) is not significant
+write_case(ex.variant_dir(out, "knife-wide"), "knife-hard-dry", 3000, 0.3, rng)
 rows = {r["experiment"].name: r for r in ex.results(out)}
 cw = rows["bin-walls-chisel-knife"]["variants"][0]
 check(cw["baseline"][1] == "**not significant**" and cw["result"][1] == "**reproduced**"
       and "supported" in cw["outcome"], f"the long bin: {cw['baseline'][1]} -> {cw['result'][1]}: {cw['outcome']}")
+kw = rows["knife-width"]["variants"][0]
+check(kw["baseline"][1] == "**not significant**" and kw["result"][1] == "**reproduced**"
+      and kw["result"][2].startswith("chisel 2.5e+03 N, knife 3e+03 N (+18 % of their mean")
+      and [c[0] for c in kw["changes"]] == ["knife-hard-dry"] and "supported" in kw["outcome"],
+      f"the wide knife against the baseline's chisel: {kw['baseline'][1]} -> {kw['result'][1]} "
+      f"({kw['result'][2]}): {kw['outcome']}")
 pd = {v["variant"]: v for v in rows["pan-depth"]["variants"]}
 check(pd["pan-top-0.10"]["baseline"][1] == "**not reproduced**" and pd["pan-top-0.10"]["result"][1] == "**reproduced**"
       and "hardpan 3.87e+03 N, hard-dry 3.75e+03 N" in pd["pan-top-0.10"]["result"][2],
@@ -195,7 +218,8 @@ check(p.returncode == 0 and len(listed) == 2 and all(
 
 # 5b. one pool over every variant: every bin folder built once (11: the baseline 5, uncalibrated 3,
 # the long bin 1, the pans 2; the brittle and floor-anchored variants' are the
-# baseline's), all of them before the first pull, then every planned pull, the baseline's first
+# baseline's, and so are the wide knife's), all of them before the first pull, then every planned pull, the
+# baseline's first
 from clay_workflow import runner
 events = []
 runner.build_bin = lambda a, s, seed: events.append(("bin", args_bin_dir(a, s, seed)))
@@ -208,9 +232,10 @@ bins = [e[1] for e in events if e[0] == "bin"]
 pulls = [e[1:] for e in events if e[0] == "pull"]
 planned = [(v, *c) for v, cases in ex.plan(ex.EXPERIMENTS, 0).items() for c in cases]
 check(rc == 0 and len(bins) == len(set(bins)) == 11 and events.index(("bin", bins[-1])) < events.index(("pull", *pulls[0]))
-      and not any("brittle" in b or "floor-anchored" in b for b in bins) and sorted(pulls) == sorted(planned)
+      and not any(v in b for b in bins for v in ("brittle", "floor-anchored", "knife-wide"))
+      and sorted(pulls) == sorted(planned)
       and pulls[0][0] == "baseline",
-      f"one pool: {len(bins)} bins, each once and none the brittle or floor-anchored variant's own, before {len(pulls)} pulls "
+      f"one pool: {len(bins)} bins, each once and none a variant pulling through the baseline's, before {len(pulls)} pulls "
       f"(planned {len(planned)}), the baseline's first")
 
 # 6. the runner's errors

@@ -75,7 +75,7 @@ check(not any(os.path.exists(os.path.join(out, "cases", n, "screen.txt")) for n 
 restored_experiments = sum(len(os.listdir(os.path.join(out, "experiments", v, "cases")))
                            for v in os.listdir(os.path.join(out, "experiments")))
 planned = sum(len(c) for c in ex.plan(ex.EXPERIMENTS, 0).values())
-check(restored_experiments == planned == 22,
+check(restored_experiments == planned == 23,
       f"the targeted experiments' {planned} cases are restored too ({restored_experiments})")
 report = open(os.path.join(published, "report.md")).read()
 check(all(f"| {n} |" in report for n in names) and f"and {planned} of the targeted experiments' cases" in report,
