@@ -36,8 +36,8 @@ TOOLS = {
         "point_thickness": 0.008, "shank_width": 0.008, "shank_chord": 0.030, "height_above": 0.08,
     },
     # the knife as wide as the chisel (its point and shank widths), its rake and edge kept: a
-    # targeted experiment's tool, so that knife and chisel differ in their cutting angle only
-    # as far as the paper's comparison implies (docs/tillage.md, targeted experiments)
+    # targeted experiment's tool, so that knife and chisel differ in their points only (rake and
+    # length), as the paper's comparison of their cutting angles implies (docs/tillage.md)
     "knife-wide": {
         "depth": 0.18, "rake_angle": 45.0, "point_length": 0.060, "point_width": 0.020,
         "point_thickness": 0.008, "shank_width": 0.010, "shank_chord": 0.030, "height_above": 0.08,

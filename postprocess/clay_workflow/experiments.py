@@ -92,14 +92,14 @@ VARIANTS = {
     # is held in place (docs/tillage.md, targeted experiments). Not a soil-typed floor: a wall of
     # the soil's modulus halves the contact's plastic stiffness, and the calibrated cohesion's
     # stiffness then exceeds it (the law refuses the pair; docs/contact-model.md)
+    "floor-anchored": Variant("the bed's bottom layer held in place (the spheres resting on the floor fixed, "
+                              "the bed bonded to them as to subsoil, so that it cannot leave the floor) in the "
+                              "pull, through the baseline's bins", extra=floor_anchored_lines, pull_only=True),
     # the knife subsoiler at the chisel's widths (meshes/make_tools.py, knife-wide), its 45 deg
     # rake and 60 mm edge kept: the two tools then differ in the point's angle and length only
     "knife-wide": Variant("the knife as wide as the chisel (its point 20 mm and shank 10 mm across, against "
                           "8 and 8 mm; its 45° rake and 60 mm edge kept: meshes/make_tools.py, knife-wide), "
                           "through the baseline's bins", tool_meshes=(("knife", "knife-wide"),), pull_only=True),
-    "floor-anchored": Variant("the bed's bottom layer held in place (the spheres resting on the floor fixed, "
-                              "the bed bonded to them as to subsoil, so that it cannot leave the floor) in the "
-                              "pull, through the baseline's bins", extra=floor_anchored_lines, pull_only=True),
 }
 for _top in PAN_TOPS:
     VARIANTS[f"pan-top-{_top:.2f}"] = Variant(
