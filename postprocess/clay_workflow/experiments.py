@@ -390,7 +390,7 @@ def report_lines(out, full_scale, flags=""):
     experiment is said to be so. flags: the study's runner options an experiment shares
     (its density scaling)."""
     lines = ["## Targeted experiments", "",
-             f"Each at bin scale {EXPERIMENT_SCALE:g} (the bin's radii, tools and bin at half size), in the "
+             f"Each at bin scale {EXPERIMENT_SCALE:g} (the bin's own radii, 4-10 mm, in a bin and with tools at half size), in the "
              "study's preparation (baseline) and in a variant that changes one thing; both judged against "
              "the baseline's own seed spread (docs/tillage.md, targeted experiments). "
              f"Run them with `postprocess/tillage_runner.py --experiments all{flags} --np-per-case 1 --out OUT`.", ""]
