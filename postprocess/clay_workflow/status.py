@@ -5,7 +5,8 @@ far, and an estimate of what is left; per bin whether it is built. Nothing runs.
 The estimate: a case under way goes on at the mean rate of its segments so far (the cost of a
 segment grew over the travel in the full-scale pulls, so this is a lower bound); a case not
 started costs the mean wall time of the finished cases (or, with none finished, is not
-estimated); a bin not built, the mean build time of the built ones. Both per unit of the bin's
+estimated); a bin not built that a case still to pull needs, the mean build time of the
+built ones. Both per unit of the bin's
 length factor (the -lenF of its folder's name: the spheres, and so the cost of a step, grow with
 the bin's length), so that a long bin's case is not estimated at a short one's cost.
 
@@ -86,7 +87,9 @@ def status_lines(runs, travel_m):
             left += rest
         lines.append(f"| {label} | {st} | {1000 * x:.0f} of {1000 * travel_m:.0f} | {w / 3600:.2f} | "
                      f"{'n/a' if rest is None else f'{rest / 3600:.2f}'} |")
-    missing_bins = sorted({b for _, _, b in runs if b not in built})
+    # a bin is to build only for a case still to pull: the bin of cases all done (pulled here, or
+    # restored from a published folder on a machine that lost the bin) is not built again
+    missing_bins = sorted({b for _, (st, _, _), b in states if st != "done" and b not in built})
     if missing_bins:
         if per_bin is None:
             unknown += len(missing_bins)
