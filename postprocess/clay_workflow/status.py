@@ -5,10 +5,10 @@ far, and an estimate of what is left; per bin whether it is built. Nothing runs.
 The estimate: a case under way goes on at the mean rate of its segments so far (the cost of a
 segment grew over the travel in the full-scale pulls, so this is a lower bound); a case not
 started costs the mean wall time of the finished cases (or, with none finished, is not
-estimated); a bin not built that a case still to pull needs, the mean build time of the
-built ones. Both per unit of the bin's
-length factor (the -lenF of its folder's name: the spheres, and so the cost of a step, grow with
-the bin's length), so that a long bin's case is not estimated at a short one's cost.
+estimated); a bin not built that a case still to pull needs, the mean build time of the built
+ones. Both per unit of the bin's length factor (the -lenF of its folder's name: the spheres, and
+so the cost of a step, grow with the bin's length), so that a long bin's case is not estimated
+at a short one's cost.
 
 The machine's speed varies between the sessions a study spans (bench/README.md: the same first
 segment of the same bin took 399 s in one session and 935 s in another), and the finished cases

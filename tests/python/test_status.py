@@ -1,8 +1,8 @@
 """Tier 1 (unit): the progress and ETA of a study (postprocess/clay_workflow/status.py,
 tillage_runner.py --status) on synthetic case folders: a finished case, one under way (its
 travel from its CSV parts, its rate so far), one not started (the mean of the finished), a
-bin to build (the mean of the built; a bin whose cases are all done is not), a case and a bin 2.5 times as long (those means times 2.5),
-and the first segments of the cases under way against the finished ones' (the machine's speed)."""
+bin to build (the mean of the built; a bin whose cases are all done is not), a case and a bin
+2.5 times as long (those means times 2.5), and the first segments of the cases under way against the finished ones' (the machine's speed)."""
 import os
 
 from clay_checks import check, finish, work_dir
@@ -65,11 +65,11 @@ text = "\n".join(status_lines([("chisel-hard-dry", done, b1), ("knife-hard-dry",
                                ("combined-hardpan", fresh, b2), ("long-chisel", long_case, b3)], 0.5))
 check("| long-chisel | not started | 0 of 500 | 0.00 | 5.00 |" in text and "Left: about 11.3 h" in text,
       "a long bin's case and bin are estimated at the finished and built means times its length factor") or print(text)
-# a machine that started anew: the finished case restored, its bin not built again; only the
-# bins of cases still to pull are to build (the hard-dry bin of the finished chisel is not)
+# a machine that started anew: the finished chisel restored, its bin (b2) not built again; only
+# the bin of the case still to pull (b4) is to build, and only it goes without an estimate
 b4 = bin_folder("friable-s1")
 text = "\n".join(status_lines([("chisel-hard-dry", done, b2), ("cultivator-friable", fresh, b4)], 0.5))
-check("0 built, 1 to build." in text,
+check("0 built, 1 to build." in text and "; 1 cases or bins without an estimate" in text,
       "a bin whose cases are all done is not counted to build (nor estimated)") or print(text)
 check("Left: no estimate yet" in "\n".join(status_lines([("x", fresh, b2)], 0.5)),
       "with nothing finished there is no estimate, and the status says so")
