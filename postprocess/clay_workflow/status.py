@@ -4,8 +4,13 @@ far, and an estimate of what is left; per bin whether it is built. Nothing runs.
 
 The estimate: a case under way goes on at the mean rate of its segments so far (the cost of a
 segment grew over the travel in the full-scale pulls, so this is a lower bound); a case not
-started costs the mean wall time of the finished cases (or, with none finished, is not
-estimated); a bin not built that a case still to pull needs, the mean build time of the built
+started whose bin is built costs the finished cases' mean wall time per time step times its own
+steps: the steps of a travel go as 1/dt, and dt differs fourfold between the soils (the pull's
+dt is the bin's binDt times sqrt(F), input/tillage/pull.liggghts; the full-scale soft-wet pull,
+dt 54 µs, took 0.41 h where the hard-dry ones at 13.4 µs took 1.7-2.1 h), so the mean wall time
+of the finished cases would put a stiff soil's case at a soft one's cost. A case not started
+whose bin is not built (its dt not known yet) costs the mean wall time of the finished cases;
+with none finished, it is not estimated. A bin not built that a case still to pull needs, the mean build time of the built
 ones. Both per unit of the bin's length factor (the -lenF of its folder's name: the spheres, and
 so the cost of a step, grow with the bin's length), so that a long bin's case is not estimated
 at a short one's cost.
@@ -19,7 +24,10 @@ import glob
 import os
 import statistics
 
-from .deck_io import read_csv
+import json
+import math
+
+from .deck_io import read_bin_info, read_csv
 from .runner import bin_length_of
 
 
@@ -53,6 +61,27 @@ def travelled(folder):
     return best
 
 
+def pull_dt(folder):
+    """A finished case's time step, s, and density scaling F (its summary.json's dt_s and
+    mass_scale); None for what it does not record."""
+    path = os.path.join(folder, "summary.json")
+    s = json.load(open(path)) if os.path.exists(path) else {}
+    dt, f = s.get("dt_s"), s.get("mass_scale")
+    ok = lambda v: isinstance(v, (int, float)) and v > 0  # noqa: E731
+    return (dt if ok(dt) else None), (f if ok(f) else None)
+
+
+def built_bin_dt(bin_folder, mass_scale):
+    """The time step a pull through a built bin will take, s: the bin's binDt times sqrt(F)
+    (input/tillage/pull.liggghts), or None when the bin is not built or F is not known."""
+    if mass_scale is None or not os.path.exists(os.path.join(bin_folder, "soilbin.restart")):
+        return None
+    try:
+        return read_bin_info(bin_folder)["binDt"] * math.sqrt(mass_scale)
+    except (OSError, ValueError, KeyError):  # an info file of an older deck: no dt to go by
+        return None
+
+
 def case_state(folder, travel_m):
     """('done' | 'under way' | 'not started', travel reached m, wall s so far)."""
     wall = wall_seconds(os.path.join(folder, "wall_s.txt"))
@@ -66,9 +95,16 @@ def status_lines(runs, travel_m):
     """runs: [(label, case folder, bin folder)]. The table of the cases and bins, and the total
     estimate of what is left (h)."""
     states = [(label, case_state(folder, travel_m), b) for label, folder, b in runs]
-    # wall times per unit length factor
-    finished = [w / bin_length_of(b) for _, (st, _, w), b in states if st == "done" and w > 0]
-    per_case = sum(finished) / len(finished) if finished else None
+    # wall times per unit length factor, and wall time times dt (per step, up to the travel's
+    # length over the speed, the same for every case of a study)
+    done = [(w / bin_length_of(b), *pull_dt(folder)) for (_, folder, b), (_, (st, _, w), _) in zip(runs, states)
+            if st == "done" and w > 0]
+    per_case = sum(w for w, _, _ in done) / len(done) if done else None
+    timed = [w * dt for w, dt, _ in done if dt]
+    per_case_dt = sum(timed) / len(timed) if timed else None
+    # the study's F, as its finished cases ran it (one F for all, or none to go by)
+    factors = {f for _, dt, f in done if dt}
+    mass_scale = factors.pop() if len(factors) == 1 and None not in factors else None
     built = {b: wall_seconds(os.path.join(b, "build_wall_s.txt")) for _, _, b in runs
              if os.path.exists(os.path.join(b, "soilbin.restart"))}
     per_bin = sum(w / bin_length_of(b) for b, w in built.items()) / len(built) if built else None
@@ -80,7 +116,11 @@ def status_lines(runs, travel_m):
         elif st == "under way" and w > 0:
             rest = w / x * (travel_m - x)
         else:
-            rest = per_case * bin_length_of(b) if per_case is not None else None
+            dt = built_bin_dt(b, mass_scale)
+            if dt and per_case_dt is not None:
+                rest = per_case_dt / dt * bin_length_of(b)
+            else:
+                rest = per_case * bin_length_of(b) if per_case is not None else None
         if rest is None:
             unknown += 1
         else:
@@ -111,5 +151,7 @@ def status_lines(runs, travel_m):
               (f"Left: about {left / 3600:.1f} h of wall time, one run after another (--jobs N side by side "
                "divides it)" if left > 0 or not unknown else "Left: no estimate yet")
               + (f"; {unknown} cases or bins without an estimate (nothing of their kind finished yet)" if unknown else "")
-              + ". A case under way is estimated at its rate so far: a lower bound where the cost grows with travel."]
+              + ". A case under way is estimated at its rate so far: a lower bound where the cost grows with travel"
+              + ("; a case not started whose bin is built, at the finished cases' wall time per time step" if timed else "")
+              + "."]
     return lines + speed

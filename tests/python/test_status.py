@@ -2,11 +2,13 @@
 tillage_runner.py --status) on synthetic case folders: a finished case, one under way (its
 travel from its CSV parts, its rate so far), one not started (the mean of the finished), a
 bin to build (the mean of the built; a bin whose cases are all done is not), a case and a bin
-2.5 times as long (those means times 2.5), and the first segments of the cases under way against the finished ones' (the machine's speed)."""
+2.5 times as long (those means times 2.5), a case not started in a built bin (the finished
+cases' wall time per time step times its own steps), and the first segments of the cases under way against the finished ones' (the machine's speed)."""
+import json
 import os
 
 from clay_checks import check, finish, work_dir
-from clay_workflow.interface import CSV_COLUMNS
+from clay_workflow.interface import BIN_INFO, CSV_COLUMNS
 from clay_workflow.runner import bin_dir
 from clay_workflow.status import case_state, status_lines
 
@@ -73,4 +75,29 @@ check("0 built, 1 to build." in text and "; 1 cases or bins without an estimate"
       "a bin whose cases are all done is not counted to build (nor estimated)") or print(text)
 check("Left: no estimate yet" in "\n".join(status_lines([("x", fresh, b2)], 0.5)),
       "with nothing finished there is no estimate, and the status says so")
+# the time step: a finished soft case (2 h at dt 40 us) and a stiff one (2 h at 10 us), both at
+# F = 9; a case not started in a built bin of binDt 5 us pulls at 5 * sqrt(9) = 15 us: the mean
+# wall time per step, (2 * 40 + 2 * 10) / 2 = 50 h us, over 15 us is 3.33 h (the mean wall time,
+# 2 h, would be wrong by 40 %); in a bin not built yet (its dt unknown) the mean wall time, 2 h
+soft = folder("cultivator-soft-wet", [0.0, 0.5], [7200], done=True)
+stiff = folder("cultivator-hard-dry", [0.0, 0.5], [7200], done=True)
+for f, dt in ((soft, 40e-6), (stiff, 10e-6)):
+    json.dump({"dt_s": dt, "mass_scale": 9.0}, open(os.path.join(f, "summary.json"), "w"))
+b5 = bin_folder("hardpan-s1-built", 1200)
+with open(os.path.join(b5, "soilbin_info.liggghts"), "w") as fh:
+    fh.writelines(f"variable {k} equal {5e-6 if k == 'binDt' else 1}\n" for k in BIN_INFO if k != "binSoil")
+    fh.write("variable binSoil string soil.liggghts\n")
+new_case, other = os.path.join(work, "cases", "combined-hardpan"), os.path.join(work, "cases", "chisel-friable")
+text = "\n".join(status_lines([("soft", soft, b1), ("stiff", stiff, b1), ("combined-hardpan", new_case, b5),
+                               ("chisel-friable", other, b2)], 0.5))
+check("| combined-hardpan | not started | 0 of 500 | 0.00 | 3.33 |" in text
+      and "| chisel-friable | not started | 0 of 500 | 0.00 | 2.00 |" in text
+      and "at the finished cases' wall time per time step" in text,
+      "a case not started in a built bin is estimated at the finished cases' wall time per step times "
+      "its own steps (dt = binDt sqrt(F)); one whose bin is not built at their mean wall time") or print(text)
+# finished cases of two different F: no F to go by, so the mean wall time again
+json.dump({"dt_s": 10e-6, "mass_scale": 1.0}, open(os.path.join(stiff, "summary.json"), "w"))
+text = "\n".join(status_lines([("soft", soft, b1), ("stiff", stiff, b1), ("combined-hardpan", new_case, b5)], 0.5))
+check("| combined-hardpan | not started | 0 of 500 | 0.00 | 2.00 |" in text,
+      "finished cases of different density scalings give no pull dt: the mean wall time") or print(text)
 finish()
