@@ -6,12 +6,12 @@ The estimate: a case under way goes on at the mean rate of its segments so far (
 segment grew over the travel in the full-scale pulls, so this is a lower bound); a case not
 started whose bin is built costs the finished cases' mean wall time per time step times its own
 steps: the steps of a travel go as 1/dt, and dt differs fourfold between the soils (the pull's
-dt is the bin's binDt times sqrt(F), input/tillage/pull.liggghts; the full-scale soft-wet pull,
-dt 54 µs, took 0.41 h where the hard-dry ones at 13.4 µs took 1.7-2.1 h), so the mean wall time
-of the finished cases would put a stiff soil's case at a soft one's cost. A case not started
-whose bin is not built (its dt not known yet) costs the mean wall time of the finished cases;
-with none finished, it is not estimated. A bin not built that a case still to pull needs, the mean build time of the built
-ones. Both per unit of the bin's length factor (the -lenF of its folder's name: the spheres, and
+dt by default is the bin's binDt times sqrt(F), input/tillage/pull.liggghts; the full-scale
+soft-wet pull, dt 54 µs, took 0.41 h where the hard-dry ones at 13.4 µs took 1.7-2.1 h), so the
+mean wall time of the finished cases would put a stiff soil's case at a soft one's cost. A case
+not started whose bin is not built (its dt not known yet) costs the mean wall time of the
+finished cases; with none finished, it is not estimated. A bin not built that a case still to
+pull needs costs the mean build time of the built ones. All per unit of the bin's length factor (the -lenF of its folder's name: the spheres, and
 so the cost of a step, grow with the bin's length), so that a long bin's case is not estimated
 at a short one's cost.
 
@@ -21,11 +21,10 @@ carry the speed of the sessions they ran in; the status compares the first segme
 tool's approach: the bed's cost) of the cases under way with the finished cases' and says by how
 much the estimates of the cases not started may be off."""
 import glob
-import os
-import statistics
-
 import json
 import math
+import os
+import statistics
 
 from .deck_io import read_bin_info, read_csv
 from .runner import bin_length_of
