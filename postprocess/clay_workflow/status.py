@@ -11,9 +11,9 @@ soft-wet pull, dt 54 µs, took 0.41 h where the hard-dry ones at 13.4 µs took 1
 mean wall time of the finished cases would put a stiff soil's case at a soft one's cost. A case
 not started whose bin is not built (its dt not known yet) costs the mean wall time of the
 finished cases; with none finished, it is not estimated. A bin not built that a case still to
-pull needs costs the mean build time of the built ones. All per unit of the bin's length factor (the -lenF of its folder's name: the spheres, and
-so the cost of a step, grow with the bin's length), so that a long bin's case is not estimated
-at a short one's cost.
+pull needs costs the mean build time of the built ones. All per unit of the bin's length factor
+(the -lenF of its folder's name: the spheres, and so the cost of a step, grow with the bin's
+length), so that a long bin's case is not estimated at a short one's cost.
 
 The machine's speed varies between the sessions a study spans (bench/README.md: the same first
 segment of the same bin took 399 s in one session and 935 s in another), and the finished cases
