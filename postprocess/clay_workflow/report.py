@@ -312,7 +312,8 @@ def soil_lines(res):
     lines += [f"- `{frag}`: {status}" for frag, status in used]
     off = [f for f, st in used if st != "calibrated"]
     if off:
-        lines += ["", f"**{len(off)} of the {len(used)} fragments are not calibrated**: a finding that "
+        verb = "is" if len(off) == 1 else "are"
+        lines += ["", f"**{len(off)} of the {len(used)} fragments {verb} not calibrated**: a finding that "
                   "involves their cases compares uncalibrated soil."]
     return lines
 

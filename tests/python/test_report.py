@@ -12,7 +12,7 @@ from synthetic_cases import write_case
 from clay_workflow.runner import processor_grids
 from clay_workflow.paths import ROOT
 from clay_workflow.report import (count_of, finished_cases, findings, judge, relative_difference, repo_relative,
-                                  seed_spread, wall_time_lines, write_report)
+                                  seed_spread, soil_lines, wall_time_lines, write_report)
 
 # mean drafts, N, and CVs: the chisel's two seeds are 10 % apart (the spread); the knife
 # is 5 % above the chisel (within it), the cultivator steps are +40 % and +60 % (beyond
@@ -119,9 +119,13 @@ check("smaller than 10.0 % in draft, 0.0 % in specific draft or 0.05 in fluctuat
 check("10.0 % of their mean apart" in text and "McKyes 2-D N" in text and "| 40 | 6 | 1 | 2 | 3 |" in text, "the spread, the path and far-field displacements (mm) and the analytical columns are in the report")
 check("| cultivator-soft-wet | stand-in |" in text and "| chisel-hard-dry | calibrated |" in text
       and "`input/soils/calibrated/soft-wet.liggghts`: stand-in" in text
-      and "**1 of the 4 fragments are not calibrated**" in text
+      and "**1 of the 4 fragments is not calibrated**" in text
       and text.count("not calibrated: cultivator-soft-wet (stand-in)") == 2,
       "each case's soil fragment and its calibration are in the table, a stand-in is flagged")
+two_off = {"a": {"soil_fragment": "a.liggghts", "soil_calibration": "stand-in"},
+           "b": {"soil_fragment": "b.liggghts", "soil_calibration": "uncalibrated"}}
+check("**2 of the 2 fragments are not calibrated**" in "\n".join(soil_lines(two_off)),
+      "two fragments not calibrated take the plural")
 check("--scale 1 --travel 0.5 --mass-scale 9 --np-per-case 2 --jobs 1 --dx-checkpoint 0.025 --pull-var px=1 "
       "--pull-var py=2 --out OUT --cases chisel:hard-dry" in text
       and "ran on another one: chisel-hard-dry (2x1x1)." in text and "| chisel-hard-dry | 2.00 | 2 (2x1x1) |" in text and "--slurm" in text and "--experiments all --mass-scale 9" in text
