@@ -11,7 +11,9 @@ soft-wet pull, dt 54 µs, took 0.41 h where the hard-dry ones at 13.4 µs took 1
 mean wall time of the finished cases would put a stiff soil's case at a soft one's cost. A case
 not started whose bin is not built (its dt not known yet) costs the mean wall time of the
 finished cases; with none finished, it is not estimated. A bin not built that a case still to
-pull needs costs the mean build time of the built ones. All per unit of the bin's length factor
+pull needs costs the mean build time of the built ones and of the bins the finished cases
+record (summary.json's bin_wall_s: a machine that started anew restores the cases, not their
+bins). All per unit of the bin's length factor
 (the -lenF of its folder's name: the spheres, and so the cost of a step, grow with the bin's
 length), so that a long bin's case is not estimated at a short one's cost.
 
@@ -70,6 +72,15 @@ def pull_dt(folder):
     return (dt if ok(dt) else None), (f if ok(f) else None)
 
 
+def recorded_bin_wall(folder):
+    """The build time of the bin a finished case was pulled through, s (its summary.json's
+    bin_wall_s), or None: a case restored from a published folder on a machine that started
+    anew brings its bin's build time, though not the bin."""
+    path = os.path.join(folder, "summary.json")
+    w = (json.load(open(path)) if os.path.exists(path) else {}).get("bin_wall_s")
+    return w if isinstance(w, (int, float)) and w > 0 else None
+
+
 def built_bin_dt(bin_folder, mass_scale):
     """The time step a pull through a built bin will take, s: the bin's binDt times sqrt(F)
     (input/tillage/pull.liggghts), or None when the bin is not built or F is not known."""
@@ -106,7 +117,12 @@ def status_lines(runs, travel_m):
     mass_scale = factors.pop() if len(factors) == 1 and None not in factors else None
     built = {b: wall_seconds(os.path.join(b, "build_wall_s.txt")) for _, _, b in runs
              if os.path.exists(os.path.join(b, "soilbin.restart"))}
-    per_bin = sum(w / bin_length_of(b) for b, w in built.items()) / len(built) if built else None
+    # build times per bin: those built here, and those the finished cases record for theirs
+    builds = dict(built)
+    for (_, folder, b), (_, (st, _, _), _) in zip(runs, states):
+        if st == "done" and b not in builds and recorded_bin_wall(folder):
+            builds[b] = recorded_bin_wall(folder)
+    per_bin = sum(w / bin_length_of(b) for b, w in builds.items()) / len(builds) if builds else None
     lines = ["| case | state | travel mm | wall h | left h (estimate) |", "|---|---|---|---|---|"]
     left, unknown = 0.0, 0
     for label, (st, x, w), b in states:
@@ -149,7 +165,8 @@ def status_lines(runs, travel_m):
               + (f" (about {per_bin / 60:.0f} min each at the paper's length, times a bin's length factor)" if missing_bins and per_bin else "") + ".",
               (f"Left: about {left / 3600:.1f} h of wall time, one run after another (--jobs N side by side "
                "divides it)" if left > 0 or not unknown else "Left: no estimate yet")
-              + (f"; {unknown} cases or bins without an estimate (nothing of their kind finished yet)" if unknown else "")
+              + (f"; {unknown} {'case or bin' if unknown == 1 else 'cases or bins'} without an estimate "
+                 "(nothing of their kind finished yet)" if unknown else "")
               + ". A case under way is estimated at its rate so far: a lower bound where the cost grows with travel"
               + ("; a case not started whose bin is built, at the finished cases' wall time per time step" if timed else "")
               + "."]

@@ -1,9 +1,10 @@
 """Tier 1 (unit): the progress and ETA of a study (postprocess/clay_workflow/status.py,
-tillage_runner.py --status) on synthetic case folders: a finished case, one under way (its
-travel from its CSV parts, its rate so far), one not started (the mean of the finished), a
-bin to build (the mean of the built; a bin whose cases are all done is not), a case and a bin
-2.5 times as long (those means times 2.5), a case not started in a built bin (the finished
-cases' wall time per time step times its own steps), and the first segments of the cases under way against the finished ones' (the machine's speed)."""
+tillage_runner.py --status) on synthetic case folders: a finished case, one under way (its travel
+from its CSV parts, its rate so far), one not started (the mean of the finished), a bin to build
+(the mean of the built, or of the build times the restored cases record; a bin whose cases are all
+done is not), a case and a bin 2.5 times as long (those means times 2.5), a case not started in a
+built bin (the finished cases' wall time per time step times its own steps), and the first segments
+of the cases under way against the finished ones' (the machine's speed)."""
 import json
 import os
 
@@ -71,8 +72,16 @@ check("| long-chisel | not started | 0 of 500 | 0.00 | 5.00 |" in text and "Left
 # the bin of the case still to pull (b4) is to build, and only it goes without an estimate
 b4 = bin_folder("friable-s1")
 text = "\n".join(status_lines([("chisel-hard-dry", done, b2), ("cultivator-friable", fresh, b4)], 0.5))
-check("0 built, 1 to build." in text and "; 1 cases or bins without an estimate" in text,
+check("0 built, 1 to build." in text and "; 1 case or bin without an estimate" in text,
       "a bin whose cases are all done is not counted to build (nor estimated)") or print(text)
+# the same with the restored chisel's summary recording its bin's build time (50 min): the bin
+# to build is estimated at it (the case still to pull at the finished mean, 2 h)
+restored = folder("chisel-restored", [0.0, 0.5], [7200], done=True)
+json.dump({"bin_wall_s": 3000.0}, open(os.path.join(restored, "summary.json"), "w"))
+text = "\n".join(status_lines([("chisel-hard-dry", restored, b2), ("cultivator-friable", fresh, b4)], 0.5))
+check("0 built, 1 to build (about 50 min each" in text and "Left: about 2.8 h" in text
+      and "without an estimate" not in text,
+      "a bin to build is estimated at the build times the restored cases record") or print(text)
 check("Left: no estimate yet" in "\n".join(status_lines([("x", fresh, b2)], 0.5)),
       "with nothing finished there is no estimate, and the status says so")
 # the time step: a finished soft case (2 h at dt 40 us) and a stiff one (2 h at 10 us), both at
