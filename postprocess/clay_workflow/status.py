@@ -13,9 +13,9 @@ not started whose bin is not built (its dt not known yet) costs the mean wall ti
 finished cases; with none finished, it is not estimated. A bin not built that a case still to
 pull needs costs the mean build time of the built ones and of the bins the finished cases
 record (summary.json's bin_wall_s: a machine that started anew restores the cases, not their
-bins). All per unit of the bin's length factor
-(the -lenF of its folder's name: the spheres, and so the cost of a step, grow with the bin's
-length), so that a long bin's case is not estimated at a short one's cost.
+bins). All per unit of the bin's length factor (the -lenF of its folder's name: the spheres,
+and so the cost of a step, grow with the bin's length), so that a long bin's case is not
+estimated at a short one's cost.
 
 The machine's speed varies between the sessions a study spans (bench/README.md: the same first
 segment of the same bin took 399 s in one session and 935 s in another), and the finished cases
