@@ -62,23 +62,18 @@ def travelled(folder):
     return best
 
 
+def summary_number(folder, key):
+    """A positive number a finished case's summary.json records under key, or None: its dt_s
+    and mass_scale, and the bin_wall_s of its bin (which a case restored from a published folder
+    on a machine that started anew brings, though not the bin)."""
+    path = os.path.join(folder, "summary.json")
+    v = (json.load(open(path)) if os.path.exists(path) else {}).get(key)
+    return v if isinstance(v, (int, float)) and v > 0 else None
+
+
 def pull_dt(folder):
-    """A finished case's time step, s, and density scaling F (its summary.json's dt_s and
-    mass_scale); None for what it does not record."""
-    path = os.path.join(folder, "summary.json")
-    s = json.load(open(path)) if os.path.exists(path) else {}
-    dt, f = s.get("dt_s"), s.get("mass_scale")
-    ok = lambda v: isinstance(v, (int, float)) and v > 0  # noqa: E731
-    return (dt if ok(dt) else None), (f if ok(f) else None)
-
-
-def recorded_bin_wall(folder):
-    """The build time of the bin a finished case was pulled through, s (its summary.json's
-    bin_wall_s), or None: a case restored from a published folder on a machine that started
-    anew brings its bin's build time, though not the bin."""
-    path = os.path.join(folder, "summary.json")
-    w = (json.load(open(path)) if os.path.exists(path) else {}).get("bin_wall_s")
-    return w if isinstance(w, (int, float)) and w > 0 else None
+    """A finished case's time step, s, and density scaling F; None for what it does not record."""
+    return summary_number(folder, "dt_s"), summary_number(folder, "mass_scale")
 
 
 def built_bin_dt(bin_folder, mass_scale):
@@ -120,8 +115,8 @@ def status_lines(runs, travel_m):
     # build times per bin: those built here, and those the finished cases record for theirs
     builds = dict(built)
     for (_, folder, b), (_, (st, _, _), _) in zip(runs, states):
-        if st == "done" and b not in builds and recorded_bin_wall(folder):
-            builds[b] = recorded_bin_wall(folder)
+        if st == "done" and b not in builds and (w := summary_number(folder, "bin_wall_s")):
+            builds[b] = w
     per_bin = sum(w / bin_length_of(b) for b, w in builds.items()) / len(builds) if builds else None
     lines = ["| case | state | travel mm | wall h | left h (estimate) |", "|---|---|---|---|---|"]
     left, unknown = 0.0, 0
