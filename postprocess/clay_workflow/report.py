@@ -195,8 +195,10 @@ def findings(res, scale, spreads=None):
         x = relative_difference(hd, hp)
         limit = spread if spread is not None else 0.2
         v = "**reproduced**" if abs(x) <= limit else "**not reproduced**"
-        out.append((f5, v, f"hardpan {fmt(hp)} N, hard-dry {fmt(hd)} N ({difference_text(hd, hp)}; about the "
-                    f"same: within {'the ' + sp if spread is not None else '20 % (no seed spread measured)'})"))
+        # the criterion, said as one: 'about the same' is a difference within the seed spread
+        within = "the " + sp if spread is not None else "20 % (no seed spread measured)"
+        out.append((f5, v, f"hardpan {fmt(hp)} N, hard-dry {fmt(hd)} N ({difference_text(hd, hp)}); "
+                    f"'about the same' read as a difference within {within}"))
     else:
         out.append((f5, "not run", ""))
     return out

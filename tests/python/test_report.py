@@ -75,6 +75,11 @@ numbers = {f: text for f, _, text in findings(res, 1.0)}
 f4_text = numbers["The combined subsoiler needs more draft but less specific draft than the chisel"]
 check("(+40 % of their mean, ×1.50; seed spread 10 %)" in f4_text,
       f"finding 4's draft difference over the mean and as a ratio: {f4_text}")
+# finding 5's line gives its criterion as a criterion, apart from the difference: the hardpan
+# 20 kN against 15 kN is +29 % of their mean, beyond the 10 % spread
+f5_text = numbers["About the same draft in the hardpan profile as in fully hard soil"]
+check(f5_text.endswith("(+29 % of their mean, ×1.33); 'about the same' read as a difference within the seed "
+                       "spread 10 %"), f"finding 5's numbers and its criterion: {f5_text}")
 # finding 3 is judged in every bin both tools were pulled through: a knife 8 kN in the second
 # seed's bin (-32 % of the mean from that bin's chisel, beyond the spread its own pair makes,
 # 27 %) is not reproduced, though the first seed's pair is within the spread
