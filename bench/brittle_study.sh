@@ -23,7 +23,7 @@ cp "$published" "$out/soils-ductile/hard-dry.liggghts"
 # soil-tool), the way the calibration overrides a parameter (deck_io.property_line)
 PYTHONPATH="$here/postprocess" /usr/bin/python3 - "$published" "$out/soils-brittle/hard-dry.liggghts" <<'PY'
 import sys
-from clay_workflow.deck_io import fix_prefix, property_line, read_fragment
+from clay_workflow.io.deck_io import fix_prefix, property_line, read_fragment
 src, dest = sys.argv[1:]
 n = len(read_fragment(src)[1]["clayBrittleBond"])
 with open(dest, "w") as f:

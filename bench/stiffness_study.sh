@@ -25,7 +25,7 @@ for f in $fs; do
     --liggghts "$out/soils-F$f/clay-soil.liggghts" >/dev/null
   PYTHONPATH="$here/postprocess" $py - "$out/soils-F$f" "$k3" "$f" <<'EOF'
 import os, sys
-from clay_workflow.deck_io import fix_prefix, property_line, read_fragment
+from clay_workflow.io.deck_io import fix_prefix, property_line, read_fragment
 folder, k3, f = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
 base = os.path.join(folder, "clay-soil.liggghts")
 m = read_fragment(base)[1]["clayCohesionK3"]
@@ -49,7 +49,7 @@ printf '%s\n' $jobs | xargs -P "${P:-2}" -n 1 sh -c '
     > "$out/F$f-seed$s.txt" 2>&1 || echo "F $f seed $s failed: $out/F$f-seed$s.txt"' sh
 PYTHONPATH="$here/postprocess" $py - "$out" "$fs" "$seeds" <<'EOF'
 import csv, os, sys
-from clay_workflow.tillage import read_case_summary
+from clay_workflow.tillage.metrics import read_case_summary
 out, fs, seeds = sys.argv[1], sys.argv[2].split(), sys.argv[3].split()
 rows = []
 for f in fs:

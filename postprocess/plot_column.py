@@ -1,9 +1,9 @@
 #!/usr/bin/python3
 """Plots the cohesive-column demo: centre-of-mass height and particles lost.
 
-The command-line entry point of clay_workflow.column_plot; --help for its options."""
+The command-line entry point of clay_workflow.lab.column_plot; --help for its options."""
 import sys
 
-from clay_workflow.column_plot import main
+from clay_workflow.lab.column_plot import main
 
 sys.exit(main())

@@ -1,9 +1,9 @@
 #!/usr/bin/python3
 """Metrics of one tool pull: draft statistics, disturbed area, specific draft, plots.
 
-The command-line entry point of clay_workflow.tillage; --help for its options."""
+The command-line entry point of clay_workflow.tillage.metrics; --help for its options."""
 import sys
 
-from clay_workflow.tillage import main
+from clay_workflow.tillage.metrics import main
 
 sys.exit(main())

@@ -34,7 +34,7 @@ $runner --experiments all --mass-scale 9 --np-per-case 1 --restore "$published" 
 # the study's cases (the runner's own matrix and spread cases): one under way first, then by bin
 cases=$(PYTHONPATH=$here/postprocess /usr/bin/python3 - "$out" <<'PY'
 import argparse, sys
-from clay_workflow.runner import parse_cases, study_order
+from clay_workflow.study.runner import parse_cases, study_order
 print(" ".join(f"{t}:{s}:{n}" for t, s, n in study_order(argparse.Namespace(out=sys.argv[1], seed=0), parse_cases("all"))))
 PY
 )

@@ -55,6 +55,7 @@ add_test(NAME tillage.targeted_experiments
 add_test(NAME tillage.study_status COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_status.py)
 add_test(NAME tillage.restore_published_cases COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_restore.py)
 add_test(NAME tillage.fullscale_study_script COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_fullscale_study.py)
+add_test(NAME postprocess.package_layout COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_package_layout.py)
 add_test(NAME calibration.slurm_dry_run COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/calibration_slurm_dry_run.py)
 
 # --- tillage: tool meshes; a tiny bin and short pulls (physical sense, resume)
@@ -90,7 +91,7 @@ set_tests_properties(soil.cli soil.committed_states_are_current calibration.stat
                      postprocess.pure_functions postprocess.interfaces_agree_with_the_decks
                      calibration.slurm_dry_run tillage.slurm_dry_run tillage.report_judges_against_the_seed_spread
                      tillage.targeted_experiments tillage.study_status tillage.restore_published_cases
-                     docs.links_resolve
+                     docs.links_resolve postprocess.package_layout
                      PROPERTIES LABELS unit)
 foreach(case restitution rolling pull_apart shear wall wall_check_types restart bad_input timestep_limit defaults_only
              unequal_spheres)

@@ -18,9 +18,9 @@ import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from clay_workflow import calibration as calibrate
-from clay_workflow.deck_io import read_fragment
-from clay_workflow.ucs import read_curve
+from clay_workflow.lab import calibration as calibrate
+from clay_workflow.io.deck_io import read_fragment
+from clay_workflow.lab.ucs import read_curve
 
 # clayCohesionK3 sets the bond strength and so the curve; the elastic limit
 # hardly shows in a 1.5 % curve of so coarse a specimen (a two-parameter run

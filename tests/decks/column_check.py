@@ -13,7 +13,7 @@ import re
 import subprocess
 import sys
 from clay_checks import check, finish, work_dir
-from clay_workflow.liggghts import ENV
+from clay_workflow.io.liggghts import ENV
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 EXE = os.path.abspath(sys.argv[1])

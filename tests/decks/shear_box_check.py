@@ -17,9 +17,9 @@ import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from clay_workflow.shear import read_curve, summarize
+from clay_workflow.lab.shear import read_curve, summarize
 from clay_checks import check, finish, work_dir
-from clay_workflow.liggghts import ENV
+from clay_workflow.io.liggghts import ENV
 
 exe = os.path.abspath(sys.argv[1])
 

@@ -24,11 +24,11 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 RUNNER = os.path.join(ROOT, "postprocess", "tillage_runner.py")
-from clay_workflow.deck_io import fix_prefix, property_line, read_bin_info, read_fragment
-from clay_workflow.runner import merge_parts
+from clay_workflow.io.deck_io import fix_prefix, property_line, read_bin_info, read_fragment
+from clay_workflow.study.runner import merge_parts
 import clay_checks
 from clay_checks import check
-from clay_workflow.liggghts import ENV
+from clay_workflow.io.liggghts import ENV
 COMMON = ["--cases", "chisel:hard-dry", "--scale", "0.3", "--travel", "0.12", "--speed", "0.1",
           "--dx-checkpoint", "0.04", "--dx-dump", "0.04", "--jobs", "1", "--no-report"]
 

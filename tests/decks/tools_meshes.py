@@ -13,7 +13,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 from check_mesh import edge_report
 from stl import read_stl
 from clay_checks import check, finish
-from clay_workflow.liggghts import ENV
+from clay_workflow.io.liggghts import ENV
 
 exe = os.path.abspath(sys.argv[1])
 

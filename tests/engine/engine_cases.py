@@ -12,7 +12,7 @@ import subprocess
 import sys
 import tempfile
 
-from clay_workflow import liggghts
+from clay_workflow.io import liggghts
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DECKS = os.path.join(HERE, "decks")

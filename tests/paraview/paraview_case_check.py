@@ -6,7 +6,7 @@ usage: paraview_case_check.py LIGGGHTS_CLAY
 The tiny case (tests/paraview/tiny_case.liggghts) is dumped by LIGGGHTS itself,
 in the formats the pull deck writes. Debian's ParaView renders through X: the
 test starts its own Xvfb server for the run and stops it afterwards
-(clay_workflow.paraview_render, which the runner's --pictures uses too).
+(clay_workflow.tillage.paraview_render, which the runner's --pictures uses too).
 """
 import glob
 import os
@@ -18,7 +18,7 @@ import tempfile
 import numpy as np
 import matplotlib.image
 
-from clay_workflow.paraview_render import RenderError, case_picture
+from clay_workflow.tillage.paraview_render import RenderError, case_picture
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 

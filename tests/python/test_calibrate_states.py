@@ -11,10 +11,10 @@ import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from clay_workflow.calibration_states import (calibrated_fragment, prepared_fragment, profile_fragment,
+from clay_workflow.lab.calibration_states import (calibrated_fragment, prepared_fragment, profile_fragment,
                                               publish_standins, state_targets, ucs_strength_measured)
-from clay_workflow.interface import CALIBRATED_VARIABLES
-from clay_workflow.deck_io import calibration_status, fix_prefix, property_line, read_fragment
+from clay_workflow.io.interface import CALIBRATED_VARIABLES
+from clay_workflow.io.deck_io import calibration_status, fix_prefix, property_line, read_fragment
 from clay_checks import check, finish, work_dir
 
 

@@ -1,4 +1,4 @@
-"""Tier 1 (unit): the targeted experiments (postprocess/clay_workflow/experiments.py) on
+"""Tier 1 (unit): the targeted experiments (postprocess/clay_workflow/study/experiments.py) on
 synthetic finished cases: what they run (each case once, the baseline with the spread
 cases, a pan variant only the hardpan case), the variants' soil fragments as LIGGGHTS and
 postprocess/ read them, the verdicts of a variant against its baseline's seed spread, the
@@ -14,11 +14,12 @@ import numpy as np
 
 from clay_checks import check, finish, work_dir
 from synthetic_cases import write_case
-from clay_workflow import experiments as ex
-from clay_workflow.deck_io import read_fragment
-from clay_workflow.paths import ROOT
-from clay_workflow.report import Spreads, finished_cases, write_report
-from clay_workflow.runner import COMPACTION_FACTOR, args_bin_dir, bin_dir, bin_fragment, fragment, tool_info, tool_mesh
+from clay_workflow.study import experiments as ex
+from clay_workflow.io.deck_io import read_fragment
+from clay_workflow.io.paths import ROOT
+from clay_workflow.study.findings import Spreads, finished_cases
+from clay_workflow.study.report import write_report
+from clay_workflow.study.matrix import COMPACTION_FACTOR, args_bin_dir, bin_dir, bin_fragment, fragment, tool_info, tool_mesh
 
 RUNNER = os.path.join(ROOT, "postprocess", "tillage_runner.py")
 rng = np.random.default_rng(2)
@@ -220,7 +221,7 @@ check(p.returncode == 0 and len(listed) == 2 and all(
 # the long bin 1, the pans 2; the brittle and floor-anchored variants' are the
 # baseline's, and so are the wide knife's), all of them before the first pull, then every planned pull, the
 # baseline's first
-from clay_workflow import runner
+from clay_workflow.study import runner
 events = []
 runner.build_bin = lambda a, s, seed: events.append(("bin", args_bin_dir(a, s, seed)))
 runner.run_case = lambda a, t, s, seed: (events.append(("pull", os.path.basename(a.out), t, s, seed)),

@@ -15,9 +15,9 @@ import subprocess
 import numpy as np
 
 from clay_checks import check, finish, work_dir
-from clay_workflow import experiments as ex
-from clay_workflow.paths import ROOT
-from clay_workflow.runner import bin_dir, case_name, parse_cases
+from clay_workflow.study import experiments as ex
+from clay_workflow.io.paths import ROOT
+from clay_workflow.study.matrix import bin_dir, case_name, parse_cases
 from synthetic_cases import write_case
 
 work = work_dir("fullscale-study")

@@ -1,5 +1,5 @@
 """Unit tier: the decks and postprocess/ agree on the names they share. postprocess/'s side is
-clay_workflow/interface.py; this reads the decks and the committed soil fragments and fails
+clay_workflow/io/interface.py; this reads the decks and the committed soil fragments and fails
 when a CSV column, an info-file variable, a fragment variable or the fix-ID prefix differs.
 
 usage: PYTHONPATH=postprocess:tests/support python3 tests/python/test_interfaces.py
@@ -9,9 +9,9 @@ import os
 import re
 
 from clay_checks import check, finish
-from clay_workflow import interface
-from clay_workflow.deck_io import read_fragment
-from clay_workflow.paths import ROOT
+from clay_workflow.io import interface
+from clay_workflow.io.deck_io import read_fragment
+from clay_workflow.io.paths import ROOT
 
 
 def text(path):
@@ -60,7 +60,7 @@ for path in calibrated:
     missing = [v for v in interface.FRAGMENT_VARIABLES + interface.CALIBRATED_VARIABLES if v not in variables]
     check(not missing, f"{os.path.relpath(path, ROOT)} has every variable of a calibrated fragment "
                        f"(missing: {missing})")
-from clay_workflow.runner import SOILS
+from clay_workflow.study.matrix import SOILS
 have = {os.path.basename(p)[:-len(".liggghts")] for p in calibrated}
 check(set(SOILS) <= have, f"input/soils/calibrated/ has a fragment for every soil of the runner's matrix "
                           f"(missing: {sorted(set(SOILS) - have)})")

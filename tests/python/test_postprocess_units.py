@@ -18,7 +18,12 @@ import unittest
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-from clay_workflow import analytical, calibration, runner, shear, tillage, ucs
+from clay_workflow.tillage import analytical
+from clay_workflow.lab import calibration
+from clay_workflow.study import runner
+from clay_workflow.lab import shear
+from clay_workflow.tillage import metrics as tillage
+from clay_workflow.lab import ucs
 
 
 class McKyesAgainstRankine(unittest.TestCase):
@@ -159,7 +164,7 @@ class FailedCandidates(unittest.TestCase):
 
 class ErrorLine(unittest.TestCase):
     def test_the_error_not_the_garbage_line_after_it(self):
-        from clay_workflow.liggghts import error_line
+        from clay_workflow.io.liggghts import error_line
         log = ("Setting up run\nERROR: model clay: cohesion too strong for types 1-1 (x.h:51)\n"
                " \t\ufffd\ufffdU (x.h:51)\n")
         self.assertEqual(error_line(log), "ERROR: model clay: cohesion too strong for types 1-1 (x.h:51)")
@@ -167,7 +172,7 @@ class ErrorLine(unittest.TestCase):
         self.assertEqual(error_line(""), "")
 
     def test_a_decks_own_error_before_the_unknown_command_that_stops_it(self):
-        from clay_workflow.liggghts import error_line
+        from clay_workflow.io.liggghts import error_line
         log = ("if \"${pressGain} <= 0\" then \"print 'ERROR: press: pressGain = ${pressGain}'\"\n"
                "ERROR: press: pressGain = 0.3 (the servo gain, -) must be in (0, 0.05]\n"
                "ERROR: Unknown command: press_gain_out_of_range (input.cpp:252)\n \t\ufffd (input.cpp:252)\n")
@@ -250,7 +255,7 @@ class ReadDumpsFromThreads(unittest.TestCase):
             path = os.path.join(d, "particles_0.vtk")
             write_dump(path, [(0.01 * i, 0.0, 0.0) for i in range(5)], 0.004)
             code = ("import concurrent.futures, sys\n"
-                    "from clay_workflow.vtk_io import read_particles\n"
+                    "from clay_workflow.io.vtk_io import read_particles\n"
                     "with concurrent.futures.ThreadPoolExecutor(8) as pool:\n"
                     "    print(sorted({len(p) for p, _ in pool.map(read_particles, [sys.argv[1]] * 8)}))\n")
             p = subprocess.run([sys.executable, "-c", code, path], capture_output=True, text=True)
@@ -387,7 +392,7 @@ class BedLift(unittest.TestCase):
         return r, pts, lifted
 
     def test_a_front_half_pried_up_as_a_plate(self):
-        from clay_workflow import bed_lift
+        from clay_workflow.tillage import bed_lift
         r, pts, lifted = self.bed()
         ids = np.arange(1, len(pts) + 1)
         rows = bed_lift.lift((ids, np.full(len(pts), r), pts), (ids, lifted))
@@ -400,7 +405,7 @@ class BedLift(unittest.TestCase):
     def test_the_table_of_a_case_folder(self):
         """From a case folder as the runner leaves it: bin.txt naming the bin, its packing dump,
         the pull's last particle dump; a sphere the dump lost is left out, not counted as lifted."""
-        from clay_workflow import bed_lift
+        from clay_workflow.tillage import bed_lift
         r, pts, lifted = self.bed()
         with tempfile.TemporaryDirectory() as d:
             b = os.path.join(d, "bins", "b")

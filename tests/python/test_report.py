@@ -1,4 +1,4 @@
-"""Tier 1 (unit): the study report (postprocess/clay_workflow/report.py) on synthetic
+"""Tier 1 (unit): the study report (postprocess/clay_workflow/study/report.py) on synthetic
 finished cases whose numbers are chosen to land on each side of the seed spread:
 the findings' verdicts, the run-to-run spread, the paper's figures, the wall times,
 and that unfinished cases are left out."""
@@ -9,10 +9,10 @@ import numpy as np
 
 from clay_checks import check, finish, work_dir
 from synthetic_cases import write_case
-from clay_workflow.runner import processor_grids
-from clay_workflow.paths import ROOT
-from clay_workflow.report import (count_of, finished_cases, findings, judge, relative_difference, repo_relative,
-                                  seed_spread, soil_lines, wall_time_lines, write_report)
+from clay_workflow.study.runner import processor_grids
+from clay_workflow.io.paths import ROOT
+from clay_workflow.study.findings import finished_cases, findings, judge, relative_difference, repo_relative, seed_spread
+from clay_workflow.study.report import count_of, soil_lines, wall_time_lines, write_report
 
 # mean drafts, N, and CVs: the chisel's two seeds are 10 % apart (the spread); the knife
 # is 5 % above the chisel (within it), the cultivator steps are +40 % and +60 % (beyond

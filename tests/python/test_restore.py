@@ -1,5 +1,5 @@
 """Tier 1 (unit): a study's finished cases taken back from its published folder into an output
-folder that lost them (postprocess/clay_workflow/restore.py, tillage_runner.py --restore), on
+folder that lost them (postprocess/clay_workflow/study/restore.py, tillage_runner.py --restore), on
 synthetic folders: what is copied and marked, the refusals (another bin, another fragment,
 another density scaling, a pull under way in OUT), the check of a rebuilt bin against the
 published one, no bin built for restored cases alone, a targeted experiment's variant that
@@ -13,9 +13,10 @@ import shutil
 import numpy as np
 
 from clay_checks import check, finish, work_dir
-from clay_workflow import runner
-from clay_workflow.report import finished_cases, write_report
-from clay_workflow.restore import BIN_INFO, RECORD, check_restored, restore_case
+from clay_workflow.study import runner
+from clay_workflow.study.findings import finished_cases
+from clay_workflow.study.report import write_report
+from clay_workflow.study.restore import BIN_INFO, RECORD, check_restored, restore_case
 from synthetic_cases import write_case
 
 work = work_dir("restore")

@@ -1,4 +1,4 @@
-"""Tier 1 (unit): the progress and ETA of a study (postprocess/clay_workflow/status.py,
+"""Tier 1 (unit): the progress and ETA of a study (postprocess/clay_workflow/study/status.py,
 tillage_runner.py --status) on synthetic case folders: a finished case, one under way (its travel
 from its CSV parts, its rate so far), one not started (the mean of the finished), a bin to build
 (the mean of the built, or of the build times the restored cases record; a bin whose cases are all
@@ -9,9 +9,9 @@ import json
 import os
 
 from clay_checks import check, finish, work_dir
-from clay_workflow.interface import BIN_INFO, CSV_COLUMNS
-from clay_workflow.runner import bin_dir
-from clay_workflow.status import case_state, status_lines
+from clay_workflow.io.interface import BIN_INFO, CSV_COLUMNS
+from clay_workflow.study.matrix import bin_dir
+from clay_workflow.study.status import case_state, status_lines
 
 work = work_dir("status")
 

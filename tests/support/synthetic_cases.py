@@ -1,12 +1,12 @@
 """Finished tillage cases made up for the report's tests: OUT/cases/<name>/ with a forces.csv
 of the chosen mean draft and coefficient of variation, a summary.json as
-clay_workflow.tillage.case_metrics writes it, and the 'done' marker."""
+clay_workflow.tillage.metrics.case_metrics writes it, and the 'done' marker."""
 import json
 import os
 
 import numpy as np
 
-from clay_workflow.interface import CSV_COLUMNS
+from clay_workflow.io.interface import CSV_COLUMNS
 
 
 def write_case(out, name, draft, cv, rng, specific_kPa=None):

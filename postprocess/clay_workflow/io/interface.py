@@ -38,7 +38,7 @@ FRAGMENT_VARIABLES = ("clayDensityUpper", "clayDensityLower", "clayPackingPorosi
 # what a calibrated fragment (input/soils/calibrated/) adds: the state's compaction stress
 # per layer, Pa, which input/common/compaction.liggghts presses every deck's soil to
 CALIBRATED_VARIABLES = ("clayCompactionStressUpper", "clayCompactionStressLower")
-CALIBRATED_WRITER = "postprocess/clay_workflow/calibration_states.py"
+CALIBRATED_WRITER = "postprocess/clay_workflow/lab/calibration_states.py"
 # the first line of a stand-in in input/soils/calibrated/: a state that could not be calibrated
 # (docs/calibration.md), its uncalibrated fragment under this header with the reason, so that
 # the paper's matrix runs with every state; it carries no compaction stress (its bins are

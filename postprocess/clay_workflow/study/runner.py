@@ -25,83 +25,17 @@ import re
 import subprocess
 import time
 
-from .deck_io import calibration_status
-from .interface import CSV_COLUMNS
-from .liggghts import mpirun_command, run_logged
-from .paths import DEFAULT_EXE, ROOT
+from ..io.deck_io import calibration_status
+from ..io.interface import CSV_COLUMNS
+from ..io.liggghts import mpirun_command, run_logged
+from ..io.paths import DEFAULT_EXE, ROOT
+from .matrix import (COMPACTION_FACTOR, args_bin_dir, bin_fragment, by_bin, case_name, fragment,
+                     parse_cases, tool_info, tool_mesh)
 from .restore import check_restored, check_restored_in, is_restored, restore_case, source_of
-
-SOILS = ("soft-wet", "friable", "hard-dry", "hardpan")
-TOOLS = ("cultivator", "chisel", "knife", "combined")
-# the paper's matrix: (tool, soil)
-MATRIX = [("cultivator", "soft-wet"), ("cultivator", "friable"), ("cultivator", "hard-dry"),
-          ("chisel", "hard-dry"), ("knife", "hard-dry"),
-          ("combined", "hard-dry"), ("combined", "hardpan")]
-# and two of them again in a bin of the next seed (insertion and radius assignment): the
-# run-to-run spread against which the report judges the findings' differences
-SPREAD = [("chisel", "hard-dry"), ("knife", "hard-dry")]
-
-
-def tool_info():
-    with open(os.path.join(ROOT, "meshes", "tools.json")) as f:
-        return json.load(f)
-
-
-def tool_mesh(args, tool):
-    """The mesh (meshes/<mesh>.stl, tools.json) the case of `tool` is pulled with: the tool's
-    own, or the one a targeted experiment's variant puts in its place (args.tool_meshes)."""
-    return (getattr(args, "tool_meshes", None) or {}).get(tool, tool)
 
 
 def mpirun(exe, np_, args, cwd, log):
     return run_logged(mpirun_command(exe, np_, args), cwd, log)
-
-
-def deck_default(path, name):
-    """The default of an 'index' variable of a deck: the decks own their defaults."""
-    for line in open(os.path.join(ROOT, path)):
-        m = re.match(rf"variable\s+{name}\s+index\s+(\S+)", line)
-        if m:
-            return float(m.group(1))
-    raise RuntimeError(f"tillage_runner: no 'variable {name} index' in {path}")
-
-
-# the bound on the bins' compaction stress / q_u: the shared preparation's (docs/calibration.md)
-COMPACTION_FACTOR = deck_default("input/common/compaction.liggghts", "compactionFactor")
-
-
-def bin_dir(out, soil, scale, compaction=COMPACTION_FACTOR, seed=0, length=1.0):
-    """A bin per soil state, scale, compaction, seed and length factor (defaults are not in
-    the name)."""
-    tag = "" if compaction == COMPACTION_FACTOR else f"-c{compaction:g}"
-    tag += "" if seed == 0 else f"-seed{seed}"
-    tag += "" if length == 1.0 else f"-len{length:g}"
-    return os.path.join(out, "bins", f"{soil}-s{scale:g}{tag}")
-
-
-def bin_length_of(folder):
-    """The length factor a bin folder's name carries (bin_dir's '-lenF'; 1 without it)."""
-    m = re.search(r"-len([0-9.]+)$", os.path.normpath(folder))
-    return float(m.group(1)) if m else 1.0
-
-
-def args_bin_dir(args, soil, seed):
-    """The bin of a case of this run: bin_dir with the run's scale, compaction and length, in
-    its OUT or in args.bins_out (a targeted experiment's variant that pulls through the
-    baseline's bins)."""
-    return bin_dir(getattr(args, "bins_out", None) or args.out, soil, args.scale, args.compaction, seed,
-                   args.bin_length)
-
-
-def fragment(args, soil):
-    """The soil fragment of a soil state's pulls: <soil>.liggghts in --soils."""
-    return os.path.join(args.soils, f"{soil}.liggghts")
-
-
-def bin_fragment(args, soil):
-    """The soil fragment a bin is built from: the pull's, or <soil>.liggghts in args.bin_soils
-    (a variant that changes the pull only)."""
-    return os.path.join(getattr(args, "bin_soils", None) or args.soils, f"{soil}.liggghts")
 
 
 def fragment_hash(path):
@@ -124,11 +58,6 @@ def processor_grids(folder):
         return None
     grids = re.findall(r"^\s*(\d+) by (\d+) by (\d+) MPI processor grid", open(path).read(), re.M)
     return sorted({"x".join(g) for g in grids}) or None
-
-
-def case_name(args, tool, soil, seed):
-    """OUT/cases/<name>: TOOL-SOIL, and -seedN for a bin of another seed than the run's."""
-    return f"{tool}-{soil}" + ("" if seed == args.seed else f"-seed{seed}")
 
 
 def build_bin(args, soil, seed):
@@ -286,7 +215,7 @@ def run_case(args, tool, soil, seed):
             for old in now[:-1]:  # only the newest is needed to go on
                 os.remove(old)
         merge_parts(folder)
-    from .tillage import case_metrics
+    from ..tillage.metrics import case_metrics
     summary = case_metrics(folder, tool, soil, args.scale, args.travel, fragment(args, soil),
                            mesh=tool_mesh(args, tool))
     segments = [line.split() for line in open(os.path.join(folder, "wall_s.txt"))] \
@@ -303,7 +232,7 @@ def run_case(args, tool, soil, seed):
     picture = os.path.join(folder, "paraview.png")
     if args.pictures and not os.path.exists(picture):
         # the report shows it; a render that fails is an error, not a missing picture
-        from .paraview_render import case_picture
+        from ..tillage.paraview_render import case_picture
         case_picture(folder, picture)
         print(f"[case] {name}: {picture}", flush=True)
     return name, summary
@@ -364,38 +293,6 @@ def restore_tasks(tasks, source, out):
     return restored
 
 
-def parse_cases(spec, seed=0):
-    """(tool, soil, bin seed) of every case: 'all' (default) is the paper's matrix in a bin of
-    the run's seed and the spread cases in a bin of the next one; TOOL:SOIL[:SEED]."""
-    if spec in (None, "all"):
-        return [(t, s, seed) for t, s in MATRIX] + [(t, s, seed + 1) for t, s in SPREAD]
-    cases = []
-    for item in spec.split(","):
-        parts = item.split(":")
-        if len(parts) not in (2, 3):
-            raise SystemExit(f"tillage_runner: case '{item}' is not TOOL:SOIL or TOOL:SOIL:SEED")
-        tool, soil = parts[:2]
-        if tool not in TOOLS:
-            raise SystemExit(f"tillage_runner: unknown tool '{tool}' (known: {', '.join(TOOLS)})")
-        if soil not in SOILS:
-            raise SystemExit(f"tillage_runner: unknown soil '{soil}' (known: {', '.join(SOILS)})")
-        if len(parts) == 3 and not re.fullmatch(r"\d+", parts[2]):
-            raise SystemExit(f"tillage_runner: case '{item}': the bin seed must be a whole number >= 0")
-        cases.append((tool, soil, int(parts[2]) if len(parts) == 3 else seed))
-    return cases
-
-
-def by_bin(cases):
-    """The cases grouped by their bin (soil and seed), the bin with the most cases first (ties in
-    the order the bins first appear), each group in the given order: a study run one case
-    after another builds each bin once and pulls its cases after it."""
-    groups = {}
-    for c in cases:
-        groups.setdefault((c[1], c[2]), []).append(c)
-    ordered = sorted(groups.values(), key=len, reverse=True)  # sorted() is stable
-    return [c for g in ordered for c in g]
-
-
 def study_order(args, cases):
     """The order a study runs its cases one after another: a case under way in OUT (a
     checkpoint of it there) first, to finish what has cost the most, then by_bin."""
@@ -449,7 +346,7 @@ def main():
                     help="render each finished case with ParaView offscreen (pvpython, Xvfb) to "
                          "OUT/cases/<case>/paraview.png, which the report shows")
     ap.add_argument("--experiments", metavar="NAME[,NAME...]|all",
-                    help="run the targeted experiments (clay_workflow/experiments.py, docs/tillage.md) into "
+                    help="run the targeted experiments (clay_workflow/study/experiments.py, docs/tillage.md) into "
                          "OUT/experiments/ instead of the matrix: each experiment's cases at bin scale 0.5 in "
                          "the study's preparation and in its variant; the report of OUT shows them. With "
                          "--list: what they run")
@@ -498,7 +395,8 @@ def main():
         return 0
     if args.publish:
         from .publish import publish
-        from .report import finished_cases, write_report
+        from .findings import finished_cases
+        from .report import write_report
         write_report(args.out, finished_cases(args.out), args.scale)
         print(f"published {publish(args.out, os.path.abspath(args.publish))} files to {args.publish}")
         return 0
@@ -540,7 +438,8 @@ def main():
     if rc or args.bins_only:
         return rc
     if not args.no_report:
-        from .report import finished_cases, write_report
+        from .findings import finished_cases
+        from .report import write_report
         # every case finished in OUT so far (a study runs its cases over several sessions)
         path = write_report(args.out, finished_cases(args.out), args.scale)
         print(f"report: {path}")

@@ -4,7 +4,7 @@ the peak, particle count, time step, run time."""
 import os
 import re
 
-from .deck_io import read_csv
+from ..io.deck_io import read_csv
 
 
 def read_curve(folder):

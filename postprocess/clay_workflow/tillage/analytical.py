@@ -14,7 +14,7 @@ assumptions):
 """
 import math
 
-from .deck_io import read_fragment
+from ..io.deck_io import read_fragment
 
 
 # ASABE D497 implement parameters (A N/cm per tool, B N/(cm km/h), C N/(cm (km/h)^2)),

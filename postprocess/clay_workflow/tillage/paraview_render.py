@@ -5,7 +5,7 @@ import os
 import shutil
 import subprocess
 
-from .paths import POSTPROCESS
+from ..io.paths import POSTPROCESS
 
 
 class RenderError(RuntimeError):

@@ -22,10 +22,10 @@ import sys
 
 import numpy as np
 
-from .paths import ROOT
+from ..io.paths import ROOT
 from .analytical import analytical_drafts
-from .deck_io import calibration_status, read_bin_info, read_csv, read_pull_start
-from .vtk_io import dump_files, read_particles
+from ..io.deck_io import calibration_status, read_bin_info, read_csv, read_pull_start
+from ..io.vtk_io import dump_files, read_particles
 
 STEADY = (0.4, 1.0)
 DISTURBED_FRACTION = 0.5

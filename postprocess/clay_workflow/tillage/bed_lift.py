@@ -19,8 +19,8 @@ import sys
 
 import numpy as np
 
-from .packing import read_dump
-from .vtk_io import dump_files, read_particles
+from ..lab.packing import read_dump
+from ..io.vtk_io import dump_files, read_particles
 
 ON_FLOOR_M = 0.5e-3  # a sphere rests on the floor when its lowest point is within 0.5 mm of it (m)
 BAND_M = 0.1  # the bands along the travel (m)

@@ -10,7 +10,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-from .tillage import read_forces
+from ..tillage.metrics import read_forces
 
 # figure file, title, the cases it shows (a seed variant TOOL-SOIL-seedN joins its case, dashed)
 FIGURES = (("fig5_cultivator.png", "Cultivator in the three soil states (paper Fig. 5)",

@@ -13,8 +13,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-from .tillage import read_case_summary, read_forces
-from .ucs import read_curve, read_log, summarize
+from ..tillage.metrics import read_case_summary, read_forces
+from ..lab.ucs import read_curve, read_log, summarize
 
 
 def plot(out, factors):

@@ -8,8 +8,8 @@ the draft from a second bin (another seed) at N = 15.
 import argparse
 import os
 
-from .tillage import read_case_summary
-from .ucs import read_curve, read_log, summarize
+from ..tillage.metrics import read_case_summary
+from ..lab.ucs import read_curve, read_log, summarize
 
 
 def main():

@@ -14,8 +14,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-from .liggghts import ENV
-from .paths import ROOT
+from ..io.liggghts import ENV
+from ..io.paths import ROOT
 
 BUILD = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "build"))
 DECKS = os.path.join(ROOT, "tests", "engine", "decks")

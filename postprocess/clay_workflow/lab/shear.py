@@ -4,7 +4,7 @@ stresses. Pure functions, no plotting."""
 import math
 import os
 
-from .deck_io import read_csv
+from ..io.deck_io import read_csv
 
 
 def read_curve(folder):

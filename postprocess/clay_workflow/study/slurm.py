@@ -12,7 +12,7 @@ import os
 import shlex
 import sys
 
-from .paths import POSTPROCESS
+from ..io.paths import POSTPROCESS
 
 
 def _forwarded(args):

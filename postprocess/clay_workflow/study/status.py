@@ -28,8 +28,8 @@ import math
 import os
 import statistics
 
-from .deck_io import read_bin_info, read_csv
-from .runner import bin_length_of
+from ..io.deck_io import read_bin_info, read_csv
+from .matrix import bin_length_of
 
 
 def wall_seconds(path):

@@ -42,11 +42,11 @@ import subprocess
 import sys
 
 from .calibration_states import prepared_fragment
-from .deck_io import fix_prefix, property_line, read_fragment
+from ..io.deck_io import fix_prefix, property_line, read_fragment
 from .ucs import read_curve, summarize
 
-from .paths import DEFAULT_EXE, ROOT
-from .liggghts import ENV, error_line
+from ..io.paths import DEFAULT_EXE, ROOT
+from ..io.liggghts import ENV, error_line
 
 
 # ------------------------------------------------------------ parameters

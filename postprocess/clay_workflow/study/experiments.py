@@ -19,9 +19,11 @@ import math
 import os
 from dataclasses import dataclass
 
-from .deck_io import fix_prefix, property_line, read_fragment
-from .paths import ROOT
-from .report import finished_cases, findings, fmt, relative_difference, spreads_of
+from ..io.deck_io import fix_prefix, property_line, read_fragment
+from ..io.paths import ROOT
+from .findings import finished_cases, findings, fmt, mm, relative_difference, spreads_of
+from .matrix import SPREAD
+from .report_plots import study_figures
 
 REPRODUCED, NOT_REPRODUCED, NOT_SIGNIFICANT = "**reproduced**", "**not reproduced**", "**not significant**"
 
@@ -177,7 +179,6 @@ def variant_cases(variant, cases):
 def plan(experiments, seed):
     """{variant: [(tool, soil, bin seed)]}: what the experiments run, the baseline first, each
     case once; the baseline also runs the study's spread cases in a bin of seed + 1."""
-    from .runner import SPREAD
     runs = {"baseline": []}
     for e in experiments:
         for c in e.cases:
@@ -355,8 +356,6 @@ def command(e, flags):
 def cases_lines(out):
     """The report's table of every variant's finished cases, and the baseline's figures in the
     paper's form (report_plots, drawn into OUT/experiments/baseline/)."""
-    from .report_plots import study_figures
-    from .report import mm
     rows = []
     for v in VARIANTS:
         for n, s in sorted(finished_cases(variant_dir(out, v)).items()):

@@ -12,10 +12,10 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-from .deck_io import read_fragment
+from ..io.deck_io import read_fragment
 from .ucs import read_curve, read_log, summarize
 
-from .paths import ROOT
+from ..io.paths import ROOT
 
 
 def main():

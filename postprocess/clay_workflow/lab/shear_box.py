@@ -23,10 +23,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 from .shear import fit_mohr_coulomb, read_curve, summarize
-from .deck_io import read_fragment
+from ..io.deck_io import read_fragment
 
-from .paths import DEFAULT_EXE, ROOT
-from .liggghts import ENV, mpirun_command
+from ..io.paths import DEFAULT_EXE, ROOT
+from ..io.liggghts import ENV, mpirun_command
 
 
 def finished(folder, marker):

@@ -9,8 +9,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-from .deck_io import read_csv
-from .vtk_io import dump_files, read_particles
+from ..io.deck_io import read_csv
+from ..io.vtk_io import dump_files, read_particles
 
 
 def main():

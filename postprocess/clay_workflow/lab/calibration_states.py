@@ -29,11 +29,11 @@ import shutil
 import subprocess
 import sys
 
-from .deck_io import fix_prefix, property_line, read_fragment
-from .interface import CALIBRATED_VARIABLES, CALIBRATED_WRITER, STANDIN_HEADER
-from .liggghts import error_line
+from ..io.deck_io import fix_prefix, property_line, read_fragment
+from ..io.interface import CALIBRATED_VARIABLES, CALIBRATED_WRITER, STANDIN_HEADER
+from ..io.liggghts import error_line
 from .packing import coordination, read_dump
-from .paths import ROOT
+from ..io.paths import ROOT
 from .shear import read_curve as shear_curve, summarize as shear_summarize
 from .ucs import read_curve, summarize
 
