@@ -34,6 +34,11 @@ struct ClayParameters {
   double plasticStiffnessRatio = 0.5; // k_p/k_n, -        (clayPlasticStiffnessRatio)
   double breakageLimit = 0.0;         // eps_b = delta/D_eq (clayBreakageLimit)
   double brittleBond = 0.0;           // 1: a bond breaks when its contact slides (clayBrittleBond)
+  // options for a soil weak in tension and not too strong in shear (docs/contact-model.md,
+  // shear options); their defaults give the paper's law
+  double frictionOnNetForce = 0.0;  // 1: Coulomb friction on max(0, F_rep - F_coh) (clayFrictionOnNetForce)
+  double bondShearRatio = 0.0;      // r_s > 0: bond shear strength r_s F_coh, then it breaks (clayBondShearRatio)
+  double cohesionStrainLimit = 1.0; // eps_c: F_coh = kc min(delta_max, eps_c D_eq) (clayCohesionStrainLimit)
 };
 
 // Radius-independent coefficients of a type pair, computed once per run.
@@ -49,6 +54,10 @@ struct PairCoefficients {
   double plasticStiffnessRatio = 0.0;
   double breakageLimit = 0.0; // eps_b
   bool brittleBond = false;   // a sliding contact loses its bond for good
+  bool frictionOnNetForce = false;  // mu acts on max(0, F_rep - F_coh), not on F_rep
+  double bondShearRatio = 1.0;      // r of S = mu F_fric + r F_coh (1: the paper's, and brittle)
+  bool breaksInShear = false;       // S exceeded breaks the bond (brittle, or clayBondShearRatio)
+  double cohesionStrainLimit = 1.0; // eps_c
 };
 
 // Constants of one contact, from the pair coefficients and the geometry.
@@ -62,6 +71,9 @@ struct ContactConstants {
   double friction = 0.0;        // mu
   double elasticOverlap = 0.0;  // delta_e = eps_e D_eq, m
   double breakageOverlap = 0.0; // delta_b = eps_b D_eq, m
+  double cohesionOverlap = 0.0; // delta_c = eps_c D_eq: F_coh = kc min(delta_max, delta_c), m
+  bool frictionOnNetForce = false;
+  double bondShearRatio = 1.0; // r of S = mu F_fric + r F_coh while bonded, -
 };
 
 // Bond state of a contact. Stored as a double in the engine's history.
@@ -148,6 +160,11 @@ inline PairCoefficients pairCoefficients(const ClayParameters &p) {
   c.plasticStiffnessRatio = p.plasticStiffnessRatio;
   c.breakageLimit = p.breakageLimit;
   c.brittleBond = p.brittleBond != 0.0;
+  c.frictionOnNetForce = p.frictionOnNetForce != 0.0;
+  // a bond shear strength of its own (r_s > 0) or the brittle bond (r = 1): S exceeded breaks
+  c.breaksInShear = c.brittleBond || p.bondShearRatio > 0.0;
+  c.bondShearRatio = p.bondShearRatio > 0.0 ? p.bondShearRatio : 1.0;
+  c.cohesionStrainLimit = p.cohesionStrainLimit;
   return c;
 }
 
@@ -192,6 +209,9 @@ inline ContactConstants contactConstants(const PairCoefficients &c, double ra, d
   k.friction = c.friction;
   k.elasticOverlap = c.elasticLimit * dEq;
   k.breakageOverlap = c.breakageLimit * dEq;
+  k.cohesionOverlap = c.cohesionStrainLimit * dEq;
+  k.frictionOnNetForce = c.frictionOnNetForce;
+  k.bondShearRatio = c.bondShearRatio;
   return k;
 }
 
@@ -214,6 +234,12 @@ inline double repulsiveForce(const ContactConstants &k, double delta, double pla
   return elastic > 0.0 ? elastic : 0.0;
 }
 
+// The overlap eq. 6 takes for a bond whose contact reached deltaMax, m: deltaMax,
+// capped at delta_c = eps_c D_eq (clayCohesionStrainLimit).
+inline double bondOverlap(const ContactConstants &k, double deltaMax) {
+  return deltaMax < k.cohesionOverlap ? deltaMax : k.cohesionOverlap;
+}
+
 // Normal force for overlap delta (m) and approach rate deltaDot (m/s, > 0 when
 // the bodies approach). Updates the history when updateHistory is true.
 //
@@ -221,7 +247,9 @@ inline double repulsiveForce(const ContactConstants &k, double delta, double pla
 //     loading past delta_e follows the yield line F_y = kn delta_e + kp (delta - delta_e)
 //     and leaves the permanent (plastic) overlap delta_p = delta - F_y/kn.
 //   Cohesion (eq. 6): the attraction grows with the overlap during compression,
-//     F_coh = kc delta_max, and is kept when the contact unloads: repulsion and
+//     F_coh = kc min(delta_max, delta_c), and is kept when the contact unloads
+//     (delta_c = eps_c D_eq, clayCohesionStrainLimit, caps what confinement beyond
+//     the preparation adds to a bond; eps_c = 1, the default, is never reached): repulsion and
 //     attraction then balance at delta_eq = delta_p + kc delta_max / kn and the
 //     contact carries tension below it (a bilateral bond). The bond forms when
 //     the overlap first exceeds delta_b and breaks, for good, when it falls
@@ -245,7 +273,7 @@ inline NormalForce normalForce(const ContactConstants &k, double delta, double d
 
   NormalForce f;
   f.repulsive = repulsiveForce(k, delta, deltaP);
-  f.cohesive = state == kBonded ? k.kc * deltaMax : 0.0;
+  f.cohesive = state == kBonded ? k.kc * bondOverlap(k, deltaMax) : 0.0;
   f.damping = k.etaN * deltaDot;
   f.total = f.repulsive - f.cohesive + f.damping;
   if (updateHistory) {
@@ -256,10 +284,24 @@ inline NormalForce normalForce(const ContactConstants &k, double delta, double d
   return f;
 }
 
-// Mohr-Coulomb strength of the contact in shear, N: friction on the repulsive
-// force plus the cohesive term (c A_c(delta_max) (tan phi)^k4/k3 = F_coh) while bonded.
+// The normal force Coulomb friction acts on, N: the repulsion F_rep (the paper's
+// law), or with clayFrictionOnNetForce 1 the net compression max(0, F_rep - F_coh):
+// a bonded contact at rest (F_rep = F_coh) then has no friction, and its shear
+// strength is its cohesive term alone (as yade's CohFrictPhys on the net force).
+inline double frictionNormalForce(const ContactConstants &k, const NormalForce &f) {
+  if (!k.frictionOnNetForce)
+    return f.repulsive;
+  const double net = f.repulsive - f.cohesive;
+  return net > 0.0 ? net : 0.0;
+}
+
+// Mohr-Coulomb strength of the contact in shear, N: S = mu F_fric + r F_coh, friction on
+// the force above plus r times the cohesive term (c A_c(delta_max) (tan phi)^k4/k3 =
+// F_coh) while bonded; r = 1 in the paper's law, r = r_s (clayBondShearRatio) for a bond
+// with a shear strength of its own: the bond's envelope has the intercept r_s F_coh,
+// proportional to the bond's tensile strength F_coh, as a parallel bond's.
 inline double shearStrength(const ContactConstants &k, const NormalForce &f) {
-  return k.friction * f.repulsive + f.cohesive;
+  return k.friction * frictionNormalForce(k, f) + k.bondShearRatio * f.cohesive;
 }
 
 // Incremental shear spring with damping and sliding (eq. 3 and Coulomb).
@@ -307,7 +349,7 @@ inline bool shearForce(const ContactConstants &k, double strength, const double 
   return sliding;
 }
 
-// Shear of one step with the bond rule of the pair (brittle: a bonded contact
+// Shear of one step with the bond rule of the pair (breaks: a bonded contact
 // that slides breaks for good). Without brittle bonds this is shearForce with
 // the Mohr-Coulomb strength S = mu F_rep + F_coh, the paper's law: the bond's
 // cohesion stays in S while the contact slides (ductile in shear). With
@@ -315,16 +357,20 @@ inline bool shearForce(const ContactConstants &k, double strength, const double 
 // contacts), a bonded contact whose spring would exceed S breaks in that step:
 // h.bondState becomes kBroken, the spring is cut back to the friction alone,
 // S = mu F_rep, and the normal attraction is gone from the next step on (the
-// normal force of this step was evaluated before the shear). Returns true
-// when sliding; h changes only when updateHistory is true.
-inline bool bondedShearForce(const ContactConstants &k, const NormalForce &f, bool brittle,
+// normal force of this step was evaluated before the shear). A bond shear
+// strength of its own (clayBondShearRatio r_s > 0) follows the same rule with
+// S = mu F_fric + r_s F_coh, the bond's Mohr-Coulomb envelope; the brittle bond
+// is r_s = 1. After the break F_coh = 0, so F_fric = F_rep under either friction
+// rule. Returns true when sliding; h changes only when updateHistory is true.
+inline bool bondedShearForce(const ContactConstants &k, const NormalForce &f, bool breaks,
                              NormalHistory &h, const double en[3], const double vt[3], double dt,
                              bool updateHistory, double spring[3], double force[3]) {
   const double strength = shearStrength(k, f);
   const bool sliding = shearForce(k, strength, en, vt, dt, updateHistory, spring, force);
-  if (!sliding || !brittle || h.bondState != kBonded || !(f.cohesive > 0.0))
+  if (!sliding || !breaks || h.bondState != kBonded || !(f.cohesive > 0.0))
     return sliding;
   // sliding force is -ks * spring cut to S/ks: cut it further to mu F_rep
+  // (strength > 0: it holds the cohesive term r F_coh > 0)
   const double ratio = k.friction * f.repulsive / strength;
   for (int d = 0; d < 3; ++d)
     force[d] *= ratio;
@@ -350,7 +396,7 @@ inline double cohesionToPlasticStiffness(const PairCoefficients &c, bool wall) {
 
 // Overlap at which repulsion and attraction of a bonded contact balance, m.
 inline double equilibriumOverlap(const ContactConstants &k, const NormalHistory &h) {
-  return h.plasticOverlap + k.kc * h.maxOverlap / k.kn;
+  return h.plasticOverlap + k.kc * bondOverlap(k, h.maxOverlap) / k.kn;
 }
 
 // Coefficient of restitution of the linear spring-dashpot with damping ratio beta.

@@ -27,6 +27,9 @@ struct ParameterSpec {
   // where the value goes; per type: fieldA for type a, fieldB for type b of the pair
   double ClayParameters::*fieldA;
   double ClayParameters::*fieldB;
+  // the default in words where it is no value of the valid range: an option that is
+  // off unless given (its fallback then stands for "off" and is never checked)
+  const char *fallbackText = nullptr;
 };
 
 // clang-format off
@@ -42,6 +45,9 @@ inline const ParameterSpec kParameterSpecs[] = {
   {"clayPlasticStiffnessRatio", "k_p/k_n",               "-",  Layout::PerTypePair, false, 0.5, 0.0, 1.0,      true,  false, &ClayParameters::plasticStiffnessRatio, nullptr},
   {"clayBreakageLimit",         "eps_b = delta/D_eq",    "-",  Layout::PerTypePair, false, 0.0, 0.0, 1.0,      false, true, &ClayParameters::breakageLimit, nullptr},
   {"clayBrittleBond",           "brittle-bond switch, 0 or 1", "-", Layout::PerTypePair, false, 0.0, 0.0, 1.0, false, false, &ClayParameters::brittleBond, nullptr},
+  {"clayFrictionOnNetForce",    "friction on max(0, F_rep - F_coh), 0 or 1", "-", Layout::PerTypePair, false, 0.0, 0.0, 1.0, false, false, &ClayParameters::frictionOnNetForce, nullptr},
+  {"clayBondShearRatio",        "r_s: bond shear strength r_s F_coh", "-", Layout::PerTypePair, false, 0.0, 0.0, HUGE_VAL, true, true, &ClayParameters::bondShearRatio, nullptr, "off"},
+  {"clayCohesionStrainLimit",   "eps_c = delta_c/D_eq (eq. 6 cap)", "-", Layout::PerTypePair, false, 1.0, 0.0, 1.0, true, false, &ClayParameters::cohesionStrainLimit, nullptr},
   {"clayStiffnessAlpha",        "alpha_k (eqs. 2, 4)",   "-",  Layout::Scalar,      false, 1.0, 0.0, HUGE_VAL, false, true, &ClayParameters::alphaK, nullptr},
   {"clayStiffnessBeta",         "beta_k (eq. 2)",        "-",  Layout::Scalar,      false, 1.0, 0.0, HUGE_VAL, true,  true, &ClayParameters::betaK, nullptr},
   {"clayStiffnessGamma",        "gamma_k (eq. 2)",       "-",  Layout::Scalar,      false, 1.0, 0.0, HUGE_VAL, false, true, &ClayParameters::gammaK, nullptr},
@@ -63,10 +69,17 @@ inline std::string formatNumber(double v) {
   return buf;
 }
 
+// The default as the docs and the run's message give it: its value, or its words.
+inline std::string fallbackString(const ParameterSpec &s);
+
 // "[0, 0.5)" style text of the valid range.
 inline std::string rangeText(const ParameterSpec &s) {
   return std::string(s.loOpen ? "(" : "[") + formatNumber(s.lo) + ", " + formatNumber(s.hi) +
          (s.hiOpen || std::isinf(s.hi) ? ")" : "]");
+}
+
+inline std::string fallbackString(const ParameterSpec &s) {
+  return s.fallbackText ? s.fallbackText : formatNumber(s.fallback);
 }
 
 inline bool inRange(const ParameterSpec &s, double v) {
@@ -111,6 +124,16 @@ inline std::string checkPair(const ClayParameters &p, const std::string &where, 
     return "model clay: clayBrittleBond (brittle bond switch, unit -) = " +
            formatNumber(p.brittleBond) + " for " + where +
            " must be 0 (the bond survives sliding, the paper's law) or 1 (sliding breaks it)";
+  if (p.frictionOnNetForce != 0.0 && p.frictionOnNetForce != 1.0)
+    return "model clay: clayFrictionOnNetForce (friction switch, unit -) = " +
+           formatNumber(p.frictionOnNetForce) + " for " + where +
+           " must be 0 (friction on the repulsion F_rep, the paper's law) or 1 (on the net "
+           "compression max(0, F_rep - F_coh))";
+  if (p.brittleBond != 0.0 && p.bondShearRatio > 0.0)
+    return "model clay: clayBondShearRatio = " + formatNumber(p.bondShearRatio) +
+           " with clayBrittleBond 1 for " + where +
+           " is not defined: a brittle bond is the bond shear ratio 1 (it breaks when its "
+           "shear force exceeds mu F_rep + F_coh); set one of them, not both";
   if (!(p.breakageLimit < p.elasticLimit))
     return "model clay: clayBreakageLimit (eps_b, unit -) = " + formatNumber(p.breakageLimit) +
            " for " + where +

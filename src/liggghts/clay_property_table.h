@@ -92,7 +92,7 @@ private:
         lmp->error->all(FLERR, missingMessage(spec).c_str());
       if (i == 1 && (j <= 1))
         defaultsUsed_ += (defaultsUsed_.empty() ? "" : ", ") + std::string(spec.name) + " = " +
-                         formatNumber(spec.fallback);
+                         fallbackString(spec);
       return spec.fallback;
     }
     double v = 0.0;

@@ -48,7 +48,7 @@ public:
     hsetup->add_history_value("clayMaxOverlap", "0");
     hsetup->add_history_value("clayTouchStepAndBond", "0");
     c->add_history_offset("clay_normal", historyOffset_);
-    // tangential clay reads the brittle-bond switch and mu from this table
+    // tangential clay reads the bond-breaking rules and mu from this table
     clay::registerTable(c, &table_);
     owner_ = c;
   }

@@ -1,7 +1,8 @@
 /* LIGGGHTS-Clay: 'tangential clay', the shear part of the clay law (eqs. 3-5)
    with a Mohr-Coulomb limit at the contact: friction on the repulsive force
    plus the cohesive term of eq. 6 while the bond holds; with the brittle-bond
-   option (clayBrittleBond 1) a bonded contact that slides breaks for good. LIGGGHTS' own
+   option (clayBrittleBond 1) or a bond shear strength of its own
+   (clayBondShearRatio) a bonded contact that slides breaks for good. LIGGGHTS' own
    'tangential history' limits by coeffFrict*|Fn| of the net normal force,
    which is near zero for a bonded contact at equilibrium; hence this model.
    Translation only: the law is clay::shearForce in src/law/clay_law.h. */
@@ -44,14 +45,14 @@ public:
       error->all(FLERR, "tangential clay needs 'model clay' as its normal model");
   }
 
-  // coefficientFriction and clayBrittleBond are read and checked by model
-  // clay (whose connectToProperties runs before this one), which hands over
-  // the strength they enter and shares its table. Without brittle pairs the
-  // contact loop never looks the pair up.
+  // coefficientFriction, clayBrittleBond and clayBondShearRatio are read and
+  // checked by model clay (whose connectToProperties runs before this one),
+  // which hands over the strength they enter and shares its table. Without
+  // pairs whose bonds break in shear the contact loop never looks the pair up.
   inline void connectToProperties(PropertyRegistry &) {
-    anyBrittle_ = false;
+    anyBreaking_ = false;
     for (const clay::PairCoefficients &pc : table_->all())
-      anyBrittle_ = anyBrittle_ || pc.brittleBond;
+      anyBreaking_ = anyBreaking_ || pc.breaksInShear;
   }
 
   inline void surfacesIntersect(const SurfacesIntersectData &sidata, ForceData &i_forces,
@@ -70,25 +71,24 @@ public:
     double ft[3];
     const bool updateHistory = sidata.computeflag && sidata.shearupdate;
     const clay::PairCoefficients *pc =
-        anyBrittle_ ? &table_->pair(sidata.itype, sidata.jtype) : nullptr;
-    if (!pc || !pc->brittleBond) {
+        anyBreaking_ ? &table_->pair(sidata.itype, sidata.jtype) : nullptr;
+    if (!pc || !pc->breaksInShear) {
       clay::shearForce(k, strength, sidata.en, vt, update->dt, updateHistory, spring, ft);
     } else {
-      // the normal history as model clay left it this step: plastic overlap,
-      // and the bond state in the low bits of the last-touch code
+      // the normal force as model clay made it this step, from the history it
+      // left (plastic and maximum overlap, the bond state in the low bits of the
+      // last-touch code): evaluating the law again at the same overlap without
+      // a history update gives the same repulsion and attraction
       double *const normal = &sidata.contact_history[normalOffset_];
+      const double rb = sidata.is_wall ? 0.0 : sidata.radj;
+      const clay::ContactConstants kc = clay::contactConstants(*pc, sidata.radi, rb, sidata.meff);
       clay::NormalHistory h;
       h.plasticOverlap = normal[0];
       h.maxOverlap = normal[1];
       h.bondState = clay::touchBondState(normal[2]);
       const double stateBefore = h.bondState;
-      k.kn = sidata.kn;
-      k.friction = pc->friction;
-      clay::NormalForce f;
-      f.repulsive = clay::repulsiveForce(k, sidata.deltan, h.plasticOverlap);
-      const double cohesive = strength - pc->friction * f.repulsive;
-      f.cohesive = cohesive > 0.0 ? cohesive : 0.0;
-      clay::bondedShearForce(k, f, true, h, sidata.en, vt, update->dt, updateHistory, spring, ft);
+      const clay::NormalForce f = clay::normalForce(kc, sidata.deltan, 0.0, h, false);
+      clay::bondedShearForce(kc, f, true, h, sidata.en, vt, update->dt, updateHistory, spring, ft);
       if (h.bondState == clay::kBroken && stateBefore == clay::kBonded)
         normal[2] = clay::encodeTouch(clay::touchStep(normal[2]), clay::kBroken);
     }
@@ -136,7 +136,7 @@ private:
   int springOffset_ = -1;
   int normalOffset_ = -1;
   const clay::PropertyTable *table_ = nullptr;
-  bool anyBrittle_ = false;
+  bool anyBreaking_ = false;
 };
 
 } // namespace ContactModels

@@ -6,10 +6,13 @@
 // With --shear-dt DT each line has a third column, the tangential relative
 // speed vt (m/s, along one fixed tangent), the shear spring is advanced by
 // vt DT per line and a fifth column gives the shear force on body a (N);
-// --brittle 1 applies the brittle-bond rule (bondedShearForce).
+// --brittle 1 applies the brittle-bond rule (bondedShearForce); --bond-shear-ratio R
+// (> 0) a bond shear strength of its own, --friction-net 1 friction on the net
+// compression, --cohesion-strain-limit EPS the cap of eq. 6 (docs/contact-model.md).
 //   clay-law-replay --youngs 5e6 [--youngs-b E_b (body b or the wall; default --youngs)] --poisson 0.3 --friction 0.5 --damping 0
 //     --cohesion 1e5 --elastic-limit 0.002 [--k3 1 --k4 1 --plastic-ratio 0.5
-//     --breakage-limit 0 --alpha 1 --beta 1 --gamma 1 --brittle 0 --shear-dt DT] --ra R
+//     --breakage-limit 0 --alpha 1 --beta 1 --gamma 1 --brittle 0 --bond-shear-ratio 0
+//     --friction-net 0 --cohesion-strain-limit 1 --shear-dt DT] --ra R
 //     [--rb R] --meff M
 #include "clay_law.h"
 #include "clay_parameters.h"
@@ -27,7 +30,8 @@ int main(int argc, char **argv) {
       {"--k3", 1.0},           {"--k4", 1.0},       {"--plastic-ratio", 0.5},
       {"--breakage-limit", 0}, {"--alpha", 1.0},    {"--beta", 1.0},
       {"--gamma", 1.0},        {"--ra", -1},        {"--rb", 0.0},
-      {"--meff", -1},          {"--brittle", 0.0},  {"--shear-dt", 0.0}};
+      {"--meff", -1},          {"--brittle", 0.0},  {"--shear-dt", 0.0},
+      {"--bond-shear-ratio", 0.0}, {"--friction-net", 0.0}, {"--cohesion-strain-limit", 1.0}};
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!v.count(argv[i])) {
       std::cerr << "clay-law-replay: unknown option " << argv[i] << "\n";
@@ -55,15 +59,18 @@ int main(int argc, char **argv) {
   p.betaK = v["--beta"];
   p.gammaK = v["--gamma"];
   p.brittleBond = v["--brittle"];
+  p.bondShearRatio = v["--bond-shear-ratio"];
+  p.frictionOnNetForce = v["--friction-net"];
+  p.cohesionStrainLimit = v["--cohesion-strain-limit"];
   const std::string bad = clay::checkPair(p, "the replay");
   if (!bad.empty()) {
     std::cerr << "clay-law-replay: " << bad << "\n";
     return 1;
   }
-  const clay::ContactConstants k =
-      clay::contactConstants(clay::pairCoefficients(p), v["--ra"], v["--rb"], v["--meff"]);
+  const clay::PairCoefficients pc = clay::pairCoefficients(p);
+  const clay::ContactConstants k = clay::contactConstants(pc, v["--ra"], v["--rb"], v["--meff"]);
   const double shearDt = v["--shear-dt"];
-  const bool brittle = p.brittleBond != 0.0;
+  const bool breaks = pc.breaksInShear;
   const double en[3] = {1.0, 0.0, 0.0};
   double spring[3] = {0.0, 0.0, 0.0};
   clay::NormalHistory h;
@@ -82,7 +89,7 @@ int main(int argc, char **argv) {
     }
     const double vt[3] = {0.0, vtSpeed, 0.0};
     double force[3];
-    clay::bondedShearForce(k, f, brittle, h, en, vt, shearDt, true, spring, force);
+    clay::bondedShearForce(k, f, breaks, h, en, vt, shearDt, true, spring, force);
     std::printf("%.12g %.12g %.12g %g %.12g\n", f.total, f.repulsive, f.cohesive, h.bondState,
                 force[1]);
   }

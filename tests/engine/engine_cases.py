@@ -131,16 +131,32 @@ def case_pull_apart(args, tmp):
     check(len(recontact) > 0, "the spheres re-contacted")
 
 
+# the shear variants of case_shear: (deck variables, clay-law-replay options, bond state after
+# sliding, the force it slides at from the law's F_rep and F_coh (mu = 0.5), what it checks)
+SHEAR_VARIANTS = {
+    "ductile (paper)": ({}, {}, 1, lambda rep, coh: 0.5 * rep + coh, "mu F_rep + F_coh"),
+    "brittle": ({"brittle": 1}, {"--brittle": 1}, 2, lambda rep, coh: 0.5 * rep, "mu F_rep, bond broken"),
+    "friction on the net force": ({"fnet": 1}, {"--friction-net": 1}, 1,
+                                  lambda rep, coh: 0.5 * max(0.0, rep - coh) + coh, "mu max(0, F_rep - F_coh) + F_coh"),
+    "bond shear ratio 0.4, friction on the net force": (
+        {"rs": 0.4, "fnet": 1}, {"--bond-shear-ratio": 0.4, "--friction-net": 1}, 2,
+        lambda rep, coh: 0.5 * rep, "mu F_rep after the bond broke"),
+    "cohesion strain limit 0.002": ({"epsc": 0.002}, {"--cohesion-strain-limit": 0.002}, 1,
+                                    lambda rep, coh: 0.5 * rep + coh, "mu F_rep + F_coh(delta_c)"),
+}
+
+
 def case_shear(args, tmp):
     """A bonded contact sheared at constant overlap until it slides, with the
-    paper's ductile bond and with brittle bonds (clayBrittleBond 1): every
-    step's normal and shear force against the law."""
+    paper's ductile bond, with brittle bonds (clayBrittleBond 1) and with each
+    shear option: every step's normal and shear force against the law, and the
+    force it slides at."""
     c, epsE, k3, delta0, r, dt = 1e4, 0.001, 0.01, 4e-5, 0.005, 1e-6
-    plateaus = {}
-    for brittle in (0, 1):
-        out = f"shear{brittle}.txt"
-        run_deck(args, tmp, "shear.liggghts", {"c": c, "epsE": epsE, "k3": k3, "brittle": brittle,
-                                               "delta0": delta0, "out": out})
+    cohesion = {}
+    for i, (label, (deck, opts, state, slides_at, what)) in enumerate(SHEAR_VARIANTS.items()):
+        out = f"shear{i}.txt"
+        variables = {"c": c, "epsE": epsE, "k3": k3, "delta0": delta0, "out": out, **deck}
+        run_deck(args, tmp, "shear.liggghts", variables)
         rows = []
         with open(os.path.join(tmp, out)) as f:
             for line in f:
@@ -148,24 +164,26 @@ def case_shear(args, tmp):
                 delta = 2 * r - dx
                 # LIGGGHTS' contact-point lever arm is r - delta/2
                 rows.append((delta, 0.0, wz * (r - delta / 2), fx1, fy1))
-        params = dict(pull_params(c, epsE, k3), **{"--brittle": brittle, "--shear-dt": dt})
+        params = dict(pull_params(c, epsE, k3), **{"--shear-dt": dt}, **opts)
         law = replay(args, params, [(d, 0.0, v) for d, _, v, _, _ in rows])
-        label = "brittle" if brittle else "ductile (paper)"
         fmax = max(abs(l[0]) for l in law) + max(abs(l[4]) for l in law)
         worst_n = max(abs(-fx - l[0]) for (*_, fx, _), l in zip(rows, law))
         worst_t = max(abs(abs(fy) - abs(l[4])) for (*_, fy), l in zip(rows, law))
         check(worst_n < 1e-6 * fmax and worst_t < 1e-6 * fmax,
               f"{label}: engine normal and shear force match the law every step "
               f"(worst {worst_n:.2g} N, {worst_t:.2g} N of {fmax:.2g} N)")
-        check(law[-1][3] == (2 if brittle else 1),
-              f"{label}: bond state after sliding is {law[-1][3]:g}")
-        plateaus[brittle] = (abs(rows[-1][4]), -rows[-1][3], law[-1][1], law[2][2])
-    (s0, _, rep, coh), (s1, n1, _, _) = plateaus[0], plateaus[1]
-    check(abs(s0 - (0.5 * rep + coh)) < 1e-6 * s0,
-          f"ductile: slides at mu F_rep + F_coh = {0.5 * rep + coh:.4g} N ({s0:.4g} N)")
-    check(abs(s1 - 0.5 * rep) < 1e-6 * s1 and abs(n1 - rep) < 1e-6 * rep,
-          f"brittle: slides at mu F_rep = {0.5 * rep:.4g} N ({s1:.4g} N), "
-          f"normal force lost its attraction ({n1:.4g} N = F_rep)")
+        check(law[-1][3] == state, f"{label}: bond state after sliding is {law[-1][3]:g} (expected {state})")
+        rep, coh = law[-1][1], law[2][2]
+        cohesion[label] = coh
+        s = abs(rows[-1][4])
+        check(abs(s - slides_at(rep, coh)) < 1e-6 * s,
+              f"{label}: slides at {what} = {slides_at(rep, coh):.4g} N ({s:.4g} N)")
+        if state == 2:
+            n = -rows[-1][3]
+            check(abs(n - rep) < 1e-6 * rep, f"{label}: the normal force lost its attraction ({n:.4g} N = F_rep)")
+    capped, paper = cohesion["cohesion strain limit 0.002"], cohesion["ductile (paper)"]
+    check(abs(capped / paper - 0.5) < 1e-6,
+          f"the strain limit 0.002 halves F_coh of a contact pressed to 0.004 ({capped:.4g} N of {paper:.4g} N)")
 
 
 def case_wall_check_types(args, tmp):
@@ -285,6 +303,23 @@ BAD = [
                                            "peratomtypepair 2 0 0 0 0\nfix m_br all property/global "
                                            "clayBrittleBond peratomtypepair 2 0.5 0.5 0.5 0.5")},
      "clayBrittleBond"),
+    ("bond shear ratio with brittle bonds", {"line": ("m_eb", "fix m_eb all property/global clayBreakageLimit "
+                                                      "peratomtypepair 2 0 0 0 0\nfix m_br all property/global "
+                                                      "clayBrittleBond peratomtypepair 2 1 1 1 1\nfix m_rs all "
+                                                      "property/global clayBondShearRatio peratomtypepair 2 "
+                                                      "0.5 0.5 0.5 0.5")},
+     "clayBondShearRatio = 0.5 with clayBrittleBond 1"),
+    ("bond shear ratio 0", {"line": ("m_eb", "fix m_eb all property/global clayBreakageLimit "
+                                     "peratomtypepair 2 0 0 0 0\nfix m_rs all property/global "
+                                     "clayBondShearRatio peratomtypepair 2 0 0 0 0")}, "clayBondShearRatio"),
+    ("friction switch 0.5", {"line": ("m_eb", "fix m_eb all property/global clayBreakageLimit "
+                                      "peratomtypepair 2 0 0 0 0\nfix m_fn all property/global "
+                                      "clayFrictionOnNetForce peratomtypepair 2 0.5 0.5 0.5 0.5")},
+     "clayFrictionOnNetForce"),
+    ("cohesion strain limit 0", {"line": ("m_eb", "fix m_eb all property/global clayBreakageLimit "
+                                          "peratomtypepair 2 0 0 0 0\nfix m_ec all property/global "
+                                          "clayCohesionStrainLimit peratomtypepair 2 0 0 0 0")},
+     "clayCohesionStrainLimit"),
     # the library's own parser rejects an unknown model keyword; its message
     # does not name the keyword (pair_gran_proxy.cpp), see docs/contact-model.md
     ("unknown model keyword", {"var": {"tangential": "clayy"}}, "Invalid model specified"),

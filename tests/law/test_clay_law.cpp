@@ -378,6 +378,134 @@ TEST_F(Brittle, StickingBondIsUntouched) {
   EXPECT_NEAR(std::fabs(fo[1]), k.friction * f.repulsive, 1e-9 * f.repulsive);
 }
 
+// The shear options (docs/contact-model.md, shear options), each off by default.
+class ShearOptions : public Brittle {
+protected:
+  ContactConstants with(const ClayParameters &q) const {
+    return contactConstants(pairCoefficients(q), 0.005, 0.005, 1e-3);
+  }
+  // a bonded contact pressed past its elastic limit, unloaded to its equilibrium
+  // overlap (zero net normal force), then sheared there at constant overlap
+  // until it slides; returns the step that slid (-1: never)
+  int shearAtZeroNetLoad(const ContactConstants &kk, bool breaks, NormalHistory &h, NormalForce &f,
+                         double force[3]) {
+    const double en[3] = {1, 0, 0};
+    const double vt[3] = {0, 1e-3, 0};
+    spring[0] = spring[1] = spring[2] = 0.0;
+    normalForce(kk, 4e-5, 0.0, h);
+    const double deq = equilibriumOverlap(kk, h);
+    for (int i = 0; i < 200000; ++i) {
+      f = normalForce(kk, deq, 0.0, h);
+      if (bondedShearForce(kk, f, breaks, h, en, vt, 1e-6, true, spring, force))
+        return i;
+    }
+    return -1;
+  }
+};
+
+TEST_F(ShearOptions, DefaultsAreThePapersLaw) {
+  const ContactConstants d = with(p);
+  EXPECT_FALSE(d.frictionOnNetForce);
+  EXPECT_EQ(d.bondShearRatio, 1.0);
+  EXPECT_FALSE(pairCoefficients(p).breaksInShear);
+  NormalHistory h;
+  const NormalForce f = at(d, h, 4e-5);
+  EXPECT_EQ(f.cohesive, d.kc * 4e-5); // the cap eps_c = 1 is never reached
+  EXPECT_EQ(shearStrength(d, f), d.friction * f.repulsive + f.cohesive);
+}
+
+TEST_F(ShearOptions, FrictionOnTheNetCompression) {
+  ClayParameters q = p;
+  q.frictionOnNetForce = 1.0;
+  const ContactConstants n = with(q);
+  NormalHistory h;
+  const NormalForce pressed = at(n, h, 4e-5); // F_rep > F_coh
+  ASSERT_GT(pressed.repulsive, pressed.cohesive);
+  EXPECT_NEAR(shearStrength(n, pressed),
+              n.friction * (pressed.repulsive - pressed.cohesive) + pressed.cohesive,
+              1e-12 * pressed.repulsive);
+  // at equilibrium (zero net load) there is no friction: S = F_coh alone, where the
+  // paper's law gives mu F_rep + F_coh = (1 + mu) F_coh
+  const NormalForce e = at(n, h, equilibriumOverlap(n, h));
+  EXPECT_NEAR(shearStrength(n, e), e.cohesive, 1e-9 * e.cohesive);
+  EXPECT_NEAR(shearStrength(k, e), k.friction * e.repulsive + e.cohesive, 1e-9 * e.cohesive);
+  // in tension F_rep < F_coh: still no friction, S = F_coh
+  const NormalForce t = at(n, h, 0.5 * equilibriumOverlap(n, h));
+  ASSERT_LT(t.total, 0.0);
+  EXPECT_EQ(shearStrength(n, t), t.cohesive);
+  // unbonded, the net compression is the repulsion: the same friction as the paper's
+  NormalHistory u;
+  u.bondState = kBroken;
+  const NormalForce r = at(n, u, 4e-5);
+  EXPECT_EQ(shearStrength(n, r), n.friction * r.repulsive);
+}
+
+TEST_F(ShearOptions, BondShearedAtZeroNetLoadBreaksAtItsShearStrength) {
+  ClayParameters q = p;
+  q.bondShearRatio = 0.3;
+  q.frictionOnNetForce = 1.0;
+  ASSERT_TRUE(pairCoefficients(q).breaksInShear);
+  const ContactConstants b = with(q);
+  NormalHistory h;
+  NormalForce f;
+  double force[3];
+  const int step = shearAtZeroNetLoad(b, true, h, f, force);
+  ASSERT_GT(step, 0);
+  // at zero net load the bond's envelope is its intercept r_s F_coh: the spring's
+  // force on the step before the break is below it, within one step's increment
+  const double strength = 0.3 * f.cohesive;
+  const double increment = b.ks * 1e-3 * 1e-6;
+  EXPECT_NEAR(step * increment, strength, 1.5 * increment);
+  EXPECT_EQ(h.bondState, kBroken);
+  // it slides on friction alone after the break: mu F_rep, the bond gone for good
+  EXPECT_NEAR(std::fabs(force[1]), b.friction * f.repulsive, 1e-9 * f.repulsive);
+  const NormalForce next = at(b, h, 8e-5);
+  EXPECT_EQ(next.cohesive, 0.0);
+  EXPECT_EQ(h.bondState, kBroken);
+  // the paper's bond at the same load slides at mu F_rep + F_coh and keeps its bond
+  NormalHistory hd;
+  NormalForce fd;
+  double fdu[3];
+  const int stepDuctile = shearAtZeroNetLoad(k, false, hd, fd, fdu);
+  EXPECT_GT(stepDuctile, step);
+  EXPECT_EQ(hd.bondState, kBonded);
+  EXPECT_NEAR(std::fabs(fdu[1]), k.friction * fd.repulsive + fd.cohesive, 1e-9 * fd.cohesive);
+}
+
+TEST_F(ShearOptions, BondShearRatioOneIsTheBrittleBond) {
+  ClayParameters q = p;
+  q.bondShearRatio = 1.0;
+  const ContactConstants b = with(q);
+  NormalHistory hb, hr;
+  NormalForce fb, fr;
+  double forceB[3], forceR[3];
+  const int brittle = shearUntilSliding(true, hb, fb, forceB);
+  k = b; // the fixture's helper shears the fixture's constants
+  const int ratio = shearUntilSliding(pairCoefficients(q).breaksInShear, hr, fr, forceR);
+  EXPECT_EQ(ratio, brittle);
+  EXPECT_EQ(hr.bondState, kBroken);
+  EXPECT_EQ(forceR[1], forceB[1]);
+}
+
+TEST_F(ShearOptions, CohesionStopsGrowingAtItsStrainLimit) {
+  ClayParameters q = p;
+  q.cohesionStrainLimit = 0.002; // delta_c = 2e-5 m on D_eq = 10 mm
+  const ContactConstants c = with(q);
+  EXPECT_NEAR(c.cohesionOverlap, 2e-5, 1e-18);
+  NormalHistory h;
+  EXPECT_EQ(at(c, h, 1e-5).cohesive, c.kc * 1e-5); // below the cap: eq. 6 as before
+  EXPECT_EQ(at(c, h, 4e-5).cohesive, c.kc * 2e-5); // beyond it: held at kc delta_c
+  EXPECT_EQ(at(c, h, 8e-5).cohesive, c.kc * 2e-5);
+  EXPECT_EQ(h.maxOverlap, 8e-5);                    // the overlap history itself is kept
+  // the repulsion is untouched, so the bonded equilibrium moves inward
+  NormalHistory u;
+  const NormalForce uncapped = at(k, u, 8e-5);
+  EXPECT_EQ(at(c, h, 8e-5).repulsive, uncapped.repulsive);
+  const double deq = equilibriumOverlap(c, h);
+  EXPECT_NEAR(deq, h.plasticOverlap + c.kc * 2e-5 / c.kn, 1e-18);
+  EXPECT_NEAR(at(c, h, deq).total, 0.0, 1e-9);
+}
+
 TEST(Shear, SpringThenCoulombSliding) {
   const ContactConstants k = contactConstants(pairCoefficients(soil()), 0.005, 0.005, 1e-3);
   const double en[3] = {1, 0, 0};

@@ -34,7 +34,7 @@ TEST(Parameters, RequiredSixAndDefaults) {
                         "clayCohesion", "clayElasticLimit"})
     EXPECT_TRUE(findSpec(n)->required) << n;
   for (const ParameterSpec &s : kParameterSpecs)
-    if (!s.required) {
+    if (!s.required && !s.fallbackText) {
       EXPECT_TRUE(inRange(s, s.fallback)) << s.name << " default outside its own range";
     }
   EXPECT_NE(missingMessage(*findSpec("clayCohesion")).find("peratomtypepair"), std::string::npos);
@@ -59,6 +59,29 @@ TEST(Parameters, PairChecks) {
   EXPECT_NE(brittle.find("types 1-2"), std::string::npos);
   p.brittleBond = 1.0;
   EXPECT_EQ(checkPair(p, "types 1-1"), "");
+  // a bond shear strength of its own is not defined beside the brittle bond (which is
+  // the bond shear ratio 1): the message names both and the pair
+  p.bondShearRatio = 0.5;
+  const std::string both = checkPair(p, "types 1-2");
+  EXPECT_NE(both.find("clayBondShearRatio"), std::string::npos);
+  EXPECT_NE(both.find("clayBrittleBond"), std::string::npos);
+  EXPECT_NE(both.find("types 1-2"), std::string::npos);
+  p.brittleBond = 0.0;
+  EXPECT_EQ(checkPair(p, "types 1-1"), "");
+  p.bondShearRatio = 0.0;
+  p.frictionOnNetForce = 0.5; // a switch
+  EXPECT_NE(checkPair(p, "types 1-1").find("clayFrictionOnNetForce"), std::string::npos);
+  p.frictionOnNetForce = 1.0;
+  EXPECT_EQ(checkPair(p, "types 1-1"), "");
+  p.frictionOnNetForce = 0.0;
+  // given values are checked against the ranges: r_s > 0 (leave it out for off), eps_c in (0, 1]
+  EXPECT_NE(checkValue(*findSpec("clayBondShearRatio"), 0.0, "types 1-1").find("(0, inf)"),
+            std::string::npos);
+  EXPECT_EQ(checkValue(*findSpec("clayBondShearRatio"), 0.2, "types 1-1"), "");
+  EXPECT_NE(checkValue(*findSpec("clayCohesionStrainLimit"), 0.0, "types 1-1"), "");
+  EXPECT_EQ(checkValue(*findSpec("clayCohesionStrainLimit"), 1.0, "types 1-1"), "");
+  EXPECT_NE(checkValue(*findSpec("clayCohesionStrainLimit"), 1.5, "types 1-1"), "");
+  EXPECT_STREQ(findSpec("clayBondShearRatio")->fallbackText, "off");
   p.brittleBond = 0.0;
   p.cohesion = 100e6; // attraction outgrowing plastic repulsion
   p.cohesionK3 = 0.01;
@@ -118,7 +141,7 @@ TEST(Parameters, DocsTableAgreesWithTheSpecs) {
     if (s.required)
       EXPECT_EQ(c[4], "required");
     else
-      EXPECT_EQ(c[4].substr(0, formatNumber(s.fallback).size()), formatNumber(s.fallback))
+      EXPECT_EQ(c[4].substr(0, fallbackString(s).size()), fallbackString(s))
           << "default in the docs: " << c[4];
     EXPECT_EQ(c[5].rfind(docRange(rangeText(s)), 0), 0u)
         << "range in the docs: " << c[5] << ", in the specs: " << docRange(rangeText(s));
