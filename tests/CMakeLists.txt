@@ -77,6 +77,11 @@ add_test(NAME decks.shear_box_1_and_2_ranks
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/shear_box_check.py $<TARGET_FILE:liggghts-clay>)
 set_tests_properties(decks.shear_box_1_and_2_ranks PROPERTIES PROCESSORS 2)
 
+# --- lab tests: the triaxial cell on a coarse specimen, serial and on 2 ranks
+add_test(NAME decks.triaxial_1_and_2_ranks
+         COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/triaxial_check.py $<TARGET_FILE:liggghts-clay>)
+set_tests_properties(decks.triaxial_1_and_2_ranks PROPERTIES PROCESSORS 2 LABELS "decks;slow" COST 200)
+
 # --- the docs: every link and path resolves, nothing points outside the repository
 add_test(NAME docs.links_resolve COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py)
 

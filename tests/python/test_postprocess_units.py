@@ -23,7 +23,8 @@ from clay_workflow.lab import calibration
 from clay_workflow.study import runner
 from clay_workflow.lab import shear
 from clay_workflow.tillage import metrics as tillage
-from clay_workflow.lab import ucs
+from clay_workflow.lab import triaxial, triaxial_cell, ucs
+from clay_workflow.io import cli
 
 
 class McKyesAgainstRankine(unittest.TestCase):
@@ -102,6 +103,81 @@ class MohrCoulomb(unittest.TestCase):
     def test_fit_refuses_one_normal_stress(self):
         with self.assertRaises(ValueError):
             shear.fit_mohr_coulomb([50.0, 50.0], [30.0, 31.0])
+
+
+class TriaxialMohrCoulomb(unittest.TestCase):
+    """The envelope of the Mohr circles recovers c and phi of an exact Mohr-Coulomb material,
+    sigma1 = sigma3 tan^2(45 + phi/2) + 2 c tan(45 + phi/2), and its unconfined strength."""
+
+    def test_exact_material(self):
+        c, phi = 163.0, 6.744
+        k = math.tan(math.radians(45 + phi / 2))
+        s3 = [0.0, 50.0, 70.0, 100.0]
+        fit = triaxial.fit_mohr_coulomb(s3, [x * k * k + 2 * c * k for x in s3])
+        self.assertAlmostEqual(fit["c_kPa"], c, places=9)
+        self.assertAlmostEqual(fit["phi_deg"], phi, places=9)
+        self.assertLess(fit["c_se_kPa"], 1e-6)
+        self.assertAlmostEqual(triaxial.mohr_coulomb_ucs(c, phi), 2 * c * k, places=9)
+
+    def test_standard_errors_from_scatter(self):
+        # scatter of +-5 kPa about a 30-degree material: errors of the order of the scatter
+        k = math.tan(math.radians(60))
+        s3 = [0.0, 50.0, 70.0, 100.0]
+        s1 = [x * k * k + 2 * 20 * k + d for x, d in zip(s3, (5, -5, -5, 5))]
+        fit = triaxial.fit_mohr_coulomb(s3, s1)
+        self.assertTrue(0 < fit["c_se_kPa"] < 10 and 0 < fit["phi_se_deg"] < 3)
+        self.assertTrue(math.isnan(triaxial.fit_mohr_coulomb([0, 50], [100, 300])["c_se_kPa"]))
+
+    def test_strength_falling_with_confinement_has_no_angle(self):
+        with self.assertRaises(ValueError):
+            triaxial.fit_mohr_coulomb([0, 50, 100], [300, 280, 260])
+
+    def test_summary_of_a_curve(self):
+        # a linear rise to 200 kPa at 2 % then softening: E50 is the slope, 10 MPa
+        eps = [i * 0.001 for i in range(41)]
+        q = [1e4 * e if e <= 0.02 else 200 - 2e3 * (e - 0.02) for e in eps]
+        d = {"axial_strain": eps, "deviator_kPa": q, "volumetric_strain": [0.001 - e / 10 for e in eps],
+             "sigma1_kPa": [50 + x for x in q], "sigma_x_kPa": [50.0] * 41, "sigma_y_kPa": [52.0] * 41,
+             "time_s": eps}
+        s = triaxial.summarize(d)
+        self.assertEqual(s["peak_deviator_kPa"], 200)
+        self.assertAlmostEqual(s["strain_at_peak"], 0.02)
+        self.assertAlmostEqual(s["sigma3_at_peak_kPa"], 51.0)
+        self.assertAlmostEqual(s["sigma1_at_peak_kPa"], 251.0)
+        self.assertTrue(s["failed"])
+        self.assertAlmostEqual(s["e50_kPa"], 1e4, places=6)
+        self.assertAlmostEqual(s["largest_compaction"], 0.001)
+        self.assertAlmostEqual(s["sigma3_deviation"], 0.0)
+
+
+class TriaxialCellWalls(unittest.TestCase):
+    """The smooth cell: the wall type's friction and cohesion are 0, the soil's as the fragments
+    in effect give them (a calibration fragment's fix replaces the soil fragment's)."""
+
+    def test_cell_fragment(self):
+        d = tempfile.mkdtemp()
+        soil = os.path.join(HERE, "..", "..", "input", "soils", "hard-dry.liggghts")
+        params = os.path.join(d, "params.liggghts")
+        with open(params, "w") as f:
+            f.write("unfix clay_coefficientFriction\nfix cal_coefficientFriction all property/global "
+                    "coefficientFriction peratomtypepair 3 0.3 0.3 0.2 0.3 0.3 0.2 0.2 0.2 0.2\n")
+        path = triaxial_cell.cell_fragment([soil, params], d)
+        from clay_workflow.io.deck_io import read_fragment
+        text = open(path).read()
+        self.assertIn("unfix cal_coefficientFriction", text)
+        self.assertIn("unfix clay_clayCohesion", text)
+        _, props = read_fragment(path)
+        self.assertEqual(props["coefficientFriction"], [[0.3, 0.3, 0], [0.3, 0.3, 0], [0, 0, 0]])
+        self.assertEqual(props["clayCohesion"][0][:2], [163000.0, 163000.0])
+        self.assertEqual(props["clayCohesion"][2], [0, 0, 0])
+        shutil.rmtree(d)
+
+
+class NegativeNumbersAreValues(unittest.TestCase):
+    def test_shielded(self):
+        self.assertEqual(cli.argv_with_negative_numbers(["--sigma3", "-25e3", "-1", "-.5", "--out", "-x"]),
+                         ["--sigma3", " -25e3", " -1", " -.5", "--out", "-x"])
+        self.assertEqual(float(" -25e3"), -25e3)
 
 
 class UcsSummary(unittest.TestCase):

@@ -14,10 +14,14 @@ CSV_COLUMNS = {
     "shear_raw": ("shear_displacement_m", "shear_stress_kPa", "normal_stress_kPa", "specimen_top_m", "time_s"),
     # input/demo/column.liggghts
     "column": ("time_s", "centre_of_mass_height_m", "fraction_outside_mould"),
+    # input/triaxial/triaxial_test.liggghts (stresses in kPa, compression positive)
+    "triaxial_raw": ("axial_strain", "deviator_kPa", "volumetric_strain", "sigma1_kPa", "sigma_x_kPa",
+                     "sigma_y_kPa", "time_s"),
 }
 # which deck writes each CSV (for the error that names it, and for the test)
 CSV_WRITERS = {"forces": "input/tillage/pull.liggghts", "ucs_raw": "input/ucs/ucs_compress.liggghts",
-               "shear_raw": "input/shearbox/shearbox_shear.liggghts", "column": "input/demo/column.liggghts"}
+               "shear_raw": "input/shearbox/shearbox_shear.liggghts", "column": "input/demo/column.liggghts",
+               "triaxial_raw": "input/triaxial/triaxial_test.liggghts"}
 
 # input/soilbin/soilbin.liggghts -> OUT/bins/<bin>/soilbin_info.liggghts (m, s, Pa, counts)
 BIN_INFO = ("binL", "binW", "binScale", "soilSurface", "binDt", "binParticles", "binSeed",

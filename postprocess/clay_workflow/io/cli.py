@@ -1,0 +1,42 @@
+"""What the command-line entry points share: a user error is one line that names the argument,
+its value and what is allowed, with exit status 2 and no traceback; a negative number is a
+value, not an option (`--sigma3 -25e3` reaches the range check)."""
+import argparse
+import re
+import sys
+
+# argparse reads '-25e3' as an option (its own pattern knows only '-25' and '-2.5')
+_NEGATIVE = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$")
+
+
+class UserError(Exception):
+    """An input the tool refuses: raised by the checks, printed by main() as one line."""
+
+
+class Parser(argparse.ArgumentParser):
+    """argparse's parser whose own errors (an unknown option, a value that is not a number)
+    are one line too, not the usage and the message."""
+
+    def error(self, message):
+        raise UserError(f"{self.prog}: {message}")
+
+
+def argv_with_negative_numbers(argv):
+    """argv with every negative number shielded by a leading space, so that argparse takes it
+    as a value; float() and int() read ' -25e3' as -25e3."""
+    return [" " + a if _NEGATIVE.match(a) else a for a in argv]
+
+
+def refuse(tool, argument, value, allowed):
+    """Raises the UserError "TOOL: ARGUMENT = VALUE: ALLOWED"."""
+    raise UserError(f"{tool}: {argument} = {value}: {allowed}")
+
+
+def run_main(tool, body, argv=None):
+    """Runs body(argv) and turns a UserError into its one line on stderr and exit status 2."""
+    argv = sys.argv[1:] if argv is None else argv
+    try:
+        return body(argv_with_negative_numbers(argv))
+    except UserError as e:
+        print(str(e), file=sys.stderr)
+        return 2

@@ -1,0 +1,94 @@
+"""Triaxial compression results (input/triaxial/): the curve of one test, its peak deviator
+stress with the confining stress the cell held there, E50 and dilatancy, and the Mohr-Coulomb
+envelope of several tests with standard errors. Pure functions, no plotting."""
+import math
+import os
+
+from ..io.deck_io import read_csv
+
+
+def read_curve(folder):
+    """{column: list} of the test in folder (interface.CSV_COLUMNS['triaxial_raw']: axial
+    strain, deviator, volumetric strain, sigma1, sigma_x, sigma_y in kPa, time);
+    FileNotFoundError names the missing CSV, too few rows are a ValueError."""
+    path = os.path.join(folder, "triaxial_raw.csv")
+    d = read_csv(path, "triaxial_raw")
+    if len(d["axial_strain"]) < 5:
+        raise ValueError(f"{path}: {len(d['axial_strain'])} rows, too few for a peak")
+    return d
+
+
+def summarize(d, tail_fraction=0.2):
+    """The test's numbers: the peak deviator q (kPa) and the axial strain at it; sigma3 as the
+    cell held it at the peak (the mean of the two lateral stresses over the rows around it,
+    kPa) and sigma1 = sigma3 + q there; failed: whether the peak lies before the last
+    tail_fraction of the test (a curve still rising at the end has not failed, its peak is a
+    lower bound); E50, the secant modulus at half the peak (kPa); the volumetric strain at the
+    peak and at the end (> 0: the specimen lost volume) and the largest compaction before
+    dilation; the lateral stresses' mean relative deviation from their own mean over the test
+    (how well the servo held sigma3)."""
+    eps, q, ev = d["axial_strain"], d["deviator_kPa"], d["volumetric_strain"]
+    sx, sy = d["sigma_x_kPa"], d["sigma_y_kPa"]
+    i = max(range(len(q)), key=lambda k: q[k])
+    lo, hi = max(0, i - 2), min(len(q), i + 3)
+    s3 = sum(0.5 * (sx[k] + sy[k]) for k in range(lo, hi)) / (hi - lo)
+    half = 0.5 * q[i]
+    j = next((k for k in range(i + 1) if q[k] >= half), i)
+    if j > 0 and q[j] != q[j - 1]:  # interpolate the strain at q_peak / 2
+        e_half = eps[j - 1] + (half - q[j - 1]) * (eps[j] - eps[j - 1]) / (q[j] - q[j - 1])
+    else:
+        e_half = eps[j]
+    lateral = [0.5 * (a + b) for a, b in zip(sx, sy)]
+    mean_lateral = sum(lateral) / len(lateral)
+    hold = (sum(abs(x - mean_lateral) for x in lateral) / len(lateral) / mean_lateral
+            if mean_lateral > 0 else float("nan"))
+    return {"peak_deviator_kPa": q[i], "strain_at_peak": eps[i], "sigma3_at_peak_kPa": s3,
+            "sigma1_at_peak_kPa": s3 + q[i], "failed": eps[i] < (1 - tail_fraction) * eps[-1],
+            "e50_kPa": half / e_half if e_half > 0 else float("nan"),
+            "volumetric_strain_at_peak": ev[i], "volumetric_strain_end": ev[-1],
+            "largest_compaction": max(ev), "sigma3_mean_kPa": mean_lateral,
+            "sigma3_deviation": hold}
+
+
+def fit_mohr_coulomb(sigma3, sigma1):
+    """c (kPa) and phi (deg) of the envelope of the Mohr circles (sigma3, sigma1) in kPa, from
+    the least-squares line sigma1 = a + b sigma3: b = tan^2(45 + phi/2), a = 2 c tan(45 + phi/2),
+    so sin(phi) = (b - 1)/(b + 1) and c = a / (2 sqrt(b)). Standard errors (nan with two
+    circles) from the line's, by the delta method (the covariance of a and b included); R^2.
+    A slope b < 1 (strength falling with confinement) has no friction angle: a ValueError."""
+    n = len(sigma3)
+    if n < 2 or n != len(sigma1):
+        raise ValueError(f"need at least two (sigma3, sigma1) pairs, got {n} and {len(sigma1)}")
+    m3, m1 = sum(sigma3) / n, sum(sigma1) / n
+    sxx = sum((s - m3) ** 2 for s in sigma3)
+    if sxx == 0:
+        raise ValueError("the confining stresses are all equal: no friction angle")
+    b = sum((s - m3) * (t - m1) for s, t in zip(sigma3, sigma1)) / sxx
+    a = m1 - b * m3
+    if b < 1:
+        raise ValueError(f"the strength falls with the confining stress (sigma1 = {a:.4g} + {b:.4g} sigma3): "
+                         "no friction angle")
+    sin_phi = (b - 1) / (b + 1)
+    phi = math.asin(sin_phi)
+    c = a / (2 * math.sqrt(b))
+    resid = [t - (a + b * s) for s, t in zip(sigma3, sigma1)]
+    sst = sum((t - m1) ** 2 for t in sigma1)
+    r2 = 1 - sum(r * r for r in resid) / sst if sst > 0 else 1.0
+    if n > 2:
+        s2 = sum(r * r for r in resid) / (n - 2)
+        var_b = s2 / sxx
+        var_a = s2 * (1.0 / n + m3 * m3 / sxx)
+        cov_ab = -m3 * s2 / sxx
+        # d phi/d b = 1/((b + 1) sqrt(b)); d c/d a = 1/(2 sqrt b), d c/d b = -a/(4 b^1.5)
+        se_phi = math.degrees(math.sqrt(var_b) / ((b + 1) * math.sqrt(b)))
+        ga, gb = 1 / (2 * math.sqrt(b)), -a / (4 * b ** 1.5)
+        se_c = math.sqrt(max(0.0, ga * ga * var_a + gb * gb * var_b + 2 * ga * gb * cov_ab))
+    else:
+        se_c = se_phi = float("nan")
+    return {"c_kPa": c, "phi_deg": math.degrees(phi), "c_se_kPa": se_c, "phi_se_deg": se_phi,
+            "r2": r2, "intercept_kPa": a, "slope": b}
+
+
+def mohr_coulomb_ucs(c_kpa, phi_deg):
+    """The unconfined compressive strength of a Mohr-Coulomb material, 2 c tan(45 + phi/2), kPa."""
+    return 2 * c_kpa * math.tan(math.radians(45 + phi_deg / 2))
