@@ -7,9 +7,12 @@
 
 #include "clay_law.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace clay {
 
@@ -108,6 +111,49 @@ inline std::string missingMessage(const ParameterSpec &s) {
   return std::string("model clay: required parameter ") + s.name + " (" + s.symbol + ", unit " +
          s.unit + ", valid range " + rangeText(s) + ") is missing: define it with 'fix ID all " +
          "property/global " + s.name + " " + layout + " ...'";
+}
+
+// Edit distance of two names, ignoring case (the misspellings a user makes: a letter's case,
+// one letter more, less or another).
+inline std::size_t nameDistance(const std::string &a, const std::string &b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j)
+    row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                        std::tolower(static_cast<unsigned char>(b[j - 1]));
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// A 'fix property/global' whose name starts with "clay" is meant for model clay: one that is
+// not a parameter of the model would silently leave the parameter it misspells at its
+// default (clayCohesionk3 for clayCohesionK3: k3 = 1, some 500 times less cohesion). Empty
+// when the name is a parameter or not meant for the model; else the message naming the
+// closest parameter.
+inline std::string unknownParameterMessage(const std::string &name) {
+  if (name.rfind("clay", 0) != 0 || findSpec(name))
+    return "";
+  const ParameterSpec *best = nullptr;
+  std::size_t bestDistance = 0;
+  for (const ParameterSpec &s : kParameterSpecs) {
+    const std::size_t d = nameDistance(name, s.name);
+    if (!best || d < bestDistance) {
+      best = &s;
+      bestDistance = d;
+    }
+  }
+  return std::string("model clay: fix property/global ") + name +
+         " is not a parameter of model clay (a name that starts with 'clay' is read as one); "
+         "did you mean " + best->name + " (" + best->symbol + ", unit " + best->unit +
+         ", valid range " + rangeText(*best) + ")? The parameters: docs/contact-model.md";
 }
 
 // Checks that involve more than one parameter of a pair; empty when fine.

@@ -14,11 +14,30 @@
 #include "lammps.h"
 #include "modify.h"
 
+#include <cstring>
 #include <set>
 #include <string>
 #include <vector>
 
 namespace clay {
+
+// The name a 'fix property/global' registers (its variablename) is private in LIGGGHTS 3.8 and
+// has no getter, and the check for misspelt parameters needs every fix's name. An explicit
+// instantiation may name a private member (C++ [temp.explicit]); this one hands out a
+// pointer to that member and nothing else. Read only.
+namespace detail {
+struct PropertyName {
+  typedef char *LAMMPS_NS::FixPropertyGlobal::*type;
+  friend type member(PropertyName);
+};
+template <typename Tag, typename Tag::type M> struct Expose {
+  friend typename Tag::type member(Tag) { return M; }
+};
+template struct Expose<PropertyName, &LAMMPS_NS::FixPropertyGlobal::variablename>;
+inline const char *propertyName(LAMMPS_NS::FixPropertyGlobal *fix) {
+  return fix->*member(PropertyName());
+}
+} // namespace detail
 
 class PropertyTable {
 public:
@@ -29,6 +48,15 @@ public:
             int wallTypeHi = 0) {
     ntypes_ = ntypes;
     defaultsUsed_.clear();
+    // a misspelt parameter would run with the default of the one it means: an error
+    for (int f = 0; f < lmp->modify->nfix; ++f)
+      if (std::strcmp(lmp->modify->fix[f]->style, "property/global") == 0) {
+        const char *name =
+            detail::propertyName(static_cast<LAMMPS_NS::FixPropertyGlobal *>(lmp->modify->fix[f]));
+        const std::string msg = name ? unknownParameterMessage(name) : "";
+        if (!msg.empty())
+          lmp->error->all(FLERR, msg.c_str());
+      }
     std::vector<std::vector<ClayParameters>> params(ntypes + 1,
                                                     std::vector<ClayParameters>(ntypes + 1));
     for (const ParameterSpec &spec : kParameterSpecs) {

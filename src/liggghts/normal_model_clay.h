@@ -61,8 +61,10 @@ public:
     // any other tangential model limits the shear force by coefficientFriction
     // times the net normal force, which is near zero for a bonded contact at
     // rest: the cohesive term of the Mohr-Coulomb strength is lost (the run
-    // is allowed, e.g. for a cohesionless check, but not silently)
-    if (shearOffset_ < 0 && comm->me == 0)
+    // is allowed, e.g. for a cohesionless check, but not silently). Once per process: a deck
+    // with a pair style and six walls would say it seven times
+    static bool warned = false;
+    if (shearOffset_ < 0 && comm->me == 0 && !warned && (warned = true))
       error->warning(FLERR, "model clay without 'tangential clay': the shear force is limited by "
                             "coefficientFriction x the net normal force, so bonded contacts lose "
                             "the cohesive shear strength of eq. 6 (docs/contact-model.md)");
@@ -206,6 +208,16 @@ protected:
                     dt, s.stabilityLimit, what, s.contactDuration);
       error->all(FLERR, msg);
     }
+    if (comm->me == 0 && dt != reportedDt_ && dt > s.contactDuration / kAccurateStepsPerContact) {
+      // runs, but less accurately than the decks' t_c/15 (t_c/10 lowered the UCS secant
+      // modulus by 4.5 %, bench/README.md's time-step study)
+      char msg[320];
+      std::snprintf(msg, sizeof msg,
+                    "model clay: timestep %g s = t_c/%.3g is coarser than t_c/%g, below which the "
+                    "results depend on the time step (%s, t_c = %g s; docs/contact-model.md, time step)",
+                    dt, s.contactDuration / dt, kAccurateStepsPerContact, what, s.contactDuration);
+      error->warning(FLERR, msg);
+    }
     if (comm->me == 0 && dt != reportedDt_) {
       reportedDt_ = dt;
       char msg[256];
@@ -217,6 +229,8 @@ protected:
     }
   }
 
+  // the coarsest time step the time-step study found accurate: t_c/10 (docs/contact-model.md)
+  static constexpr double kAccurateStepsPerContact = 10.0;
   clay::PropertyTable table_;
   IContactHistorySetup *hsetup_ = nullptr;
   const void *owner_ = nullptr;

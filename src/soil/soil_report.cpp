@@ -48,8 +48,8 @@ void tableRows(std::ostringstream &o, const ModelParameters &m) {
   row("shear strength T (not used)", m.macro.shearStrengthKPa, "kPa", "Table 2");
   row("soil cohesion c", m.macro.cohesionKPa, "kPa", "Table 2");
   row("soil adhesion", m.macro.adhesionKPa, "kPa", "Table 2");
-  row("soil internal friction phi", m.macro.soilFrictionDeg, "deg", "Table 2 (printed kPa)");
-  row("soil-metal friction delta", m.macro.metalFrictionDeg, "deg", "Table 2 (no unit printed)");
+  row("soil internal friction phi", m.macro.soilFrictionDeg, "deg", "Table 2 (an angle; its unit column says kPa)");
+  row("soil-metal friction delta", m.macro.metalFrictionDeg, "deg", "Table 2 (an angle; its unit column says kPa)");
   o << "  soil state\n";
   row("wet bulk density", m.wetBulkDensity, "kg/m^3", "gamma (1 + w)");
   row("void ratio e", m.voidRatio, "-", "Gs/gamma - 1");

@@ -259,6 +259,12 @@ def case_wall(args, tmp):
                   f"sphere on a mesh, E_wall={ewall:g}, c={c}: contact force matches the wall law "
                   f"(worst {worst:.3g} N of {fmax:.3g} N)")
             check(abs(res["vz"]) < 1e-5, f"sphere at rest on the mesh (vz {res['vz']:.2e})")
+            if ewall == e and c == 0:
+                # the same deck with tangential history: a pair style and a wall, one warning
+                _, hist = run_deck(args, tmp, "wall.liggghts", {"beta": 0.5, "c": c, "k3": k3, "Ewall": ewall,
+                                                                 "tangential": "history"})
+                n = hist.count("bonded contacts lose the cohesive shear strength")
+                check(n == 1, f"tangential history on a pair style and a wall: the warning is given once ({n})")
             if c == 0:
                 overlap = r - (res["z"] - zplane)
                 kn = math.pi * r * r / (r / e + r / ewall)  # eq. 2 on a wall: segments in series
@@ -320,6 +326,11 @@ BAD = [
                                           "peratomtypepair 2 0 0 0 0\nfix m_ec all property/global "
                                           "clayCohesionStrainLimit peratomtypepair 2 0 0 0 0")},
      "clayCohesionStrainLimit"),
+    ("misspelt parameter", {"line": ("m_eb", "fix m_eb all property/global clayBreakageLimit "
+                                     "peratomtypepair 2 0 0 0 0\nfix m_k all property/global "
+                                     "clayCohesionk3 peratomtypepair 2 0.01 0.01 0.01 0.01")},
+     "clayCohesionk3 is not a parameter of model clay (a name that starts with 'clay' is read as one); "
+     "did you mean clayCohesionK3"),
     # the library's own parser rejects an unknown model keyword; its message
     # does not name the keyword (pair_gran_proxy.cpp), see docs/contact-model.md
     ("unknown model keyword", {"var": {"tangential": "clayy"}}, "Invalid model specified"),
@@ -362,11 +373,13 @@ def case_bad_input(args, tmp):
 
 def case_timestep_limit(args, tmp):
     """Just below the stability limit of the stiffest contact a deck runs and
-    reports t_c; just above it stops before the first step."""
+    reports t_c, with one warning that the step is coarser than t_c/10; at t_c/15
+    (the decks') no warning; just above the limit it stops before the first step."""
     r, m = 0.005, sphere_mass()
     limit = 2 * math.sqrt((m / 2) / (5e6 * math.pi * r * r / (2 * r)))
     base = open(os.path.join(DECKS, "collision.liggghts")).read()
-    for dt, ok in ((0.98 * limit, True), (1.02 * limit, False)):
+    tc_time = math.pi * math.sqrt((m / 2) / (5e6 * math.pi * r * r / (2 * r)))
+    for dt, ok in ((0.98 * limit, True), (tc_time / 15, True), (1.02 * limit, False)):
         work = tempfile.mkdtemp(dir=tmp)
         for f in os.listdir(DECKS):
             shutil.copy(os.path.join(DECKS, f), work)
@@ -378,7 +391,13 @@ def case_timestep_limit(args, tmp):
         if ok:
             tc = [l for l in out.splitlines() if "model clay: stiffest contact" in l]
             check(p.returncode == 0 and tc and "sphere-sphere types 1-1" in tc[0],
-                  f"dt = 0.98 x limit runs and reports the stiffest contact: {tc[0] if tc else out[-300:]!r}")
+                  f"dt = {dt:.3g} s runs and reports the stiffest contact: {tc[0] if tc else out[-300:]!r}")
+            coarse = [l for l in out.splitlines() if "is coarser than t_c/10" in l]
+            if dt > tc_time / 10:
+                check(len(coarse) == 1, f"dt = t_c/{tc_time / dt:.2g} warns once that it is coarser than t_c/10: "
+                                        f"{coarse[0] if coarse else out[-300:]!r}")
+            else:
+                check(not coarse, f"dt = t_c/{tc_time / dt:.3g} gives no coarse-step warning")
         else:
             err = [l for l in out.splitlines() if "ERROR" in l]
             check(p.returncode != 0 and err and "stability limit" in err[0] and "Step" not in out,

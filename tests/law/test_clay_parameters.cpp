@@ -40,6 +40,20 @@ TEST(Parameters, RequiredSixAndDefaults) {
   EXPECT_NE(missingMessage(*findSpec("clayCohesion")).find("peratomtypepair"), std::string::npos);
 }
 
+TEST(Parameters, MisspeltNamesAreErrorsNamingTheClosest) {
+  EXPECT_EQ(unknownParameterMessage("clayCohesionK3"), "");  // a parameter
+  EXPECT_EQ(unknownParameterMessage("youngsModulus"), "");   // another's name space
+  EXPECT_EQ(unknownParameterMessage("coefficientRollingFriction"), "");
+  const std::string m = unknownParameterMessage("clayCohesionk3");
+  EXPECT_NE(m.find("clayCohesionk3 is not a parameter"), std::string::npos);
+  EXPECT_NE(m.find("did you mean clayCohesionK3"), std::string::npos);
+  EXPECT_NE(unknownParameterMessage("clayElasticLimt").find("did you mean clayElasticLimit"),
+            std::string::npos);
+  EXPECT_NE(unknownParameterMessage("clayBondShear").find("did you mean clayBondShearRatio"),
+            std::string::npos);
+  EXPECT_EQ(nameDistance("abc", "ABD"), 1u);
+}
+
 TEST(Parameters, PairChecks) {
   ClayParameters p;
   p.youngsA = p.youngsB = 50e6;
