@@ -9,9 +9,13 @@ set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:?usage: triaxial-references.sh OUT [RADIUS_M]}
 radius=${2:-0.004}
+# the frictionless packing is prepared as the cohesionless one and made frictionless for the test
 for ref in cohesionless frictionless; do
+  test_params=""
+  [ "$ref" = frictionless ] && test_params="--test-params $here/input/soils/reference/frictionless.liggghts"
+  # shellcheck disable=SC2086
   /usr/bin/python3 "$here/postprocess/triaxial.py" --soil "$here/input/soils/hard-dry.liggghts" \
-    --params "$here/input/soils/reference/$ref.liggghts" --radius "$radius" \
+    --params "$here/input/soils/reference/cohesionless.liggghts" $test_params --radius "$radius" \
     --sigma3 25e3 50e3 100e3 200e3 --mass-scale "${MASS_SCALE:-9}" --strain-end "${STRAIN_END:-0.12}" \
     --jobs "${JOBS:-2}" --out "$out/$ref"
 done

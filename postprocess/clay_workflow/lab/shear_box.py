@@ -57,10 +57,16 @@ def common_variables(args):
          "shearEnd": args.shear_end}
     if args.params:
         v["params"] = os.path.abspath(args.params)
+    if args.test_params:
+        v["testParams"] = os.path.abspath(args.test_params)
     if args.box:
         v["L"] = args.box
     if args.compaction_stress:
         v["compactionStress"] = args.compaction_stress
+    if args.in_box:
+        v["inBox"] = 1
+    if args.pour_pass:
+        v["pourPass"] = args.pour_pass
     return v
 
 
@@ -98,6 +104,7 @@ def analyse(args, folders):
     resid = fit_mohr_coulomb([r["normal_stress_kPa"] for r in runs],
                              [r["residual_kPa"] for r in runs])
     summary = {"soil": os.path.relpath(os.path.abspath(args.soil), ROOT), "radius_m": args.radius,
+               "in_box": bool(args.in_box),
                "runs": runs, "peak_fit": peak, "residual_fit": resid,
                "c_target_kPa": c_t, "phi_target_deg": phi_t,
                "c_error": peak["c_kPa"] / c_t - 1, "phi_error_deg": peak["phi_deg"] - phi_t}
@@ -146,6 +153,8 @@ def main():
                                  epilog=__doc__.split("\n", 1)[1])
     ap.add_argument("--soil", required=True, help="soil fragment (input/soils/...)")
     ap.add_argument("--params", help="fragment included after the soil (calibrated values)")
+    ap.add_argument("--test-params", help="fragment the test includes, not the preparation (a reference "
+                                          "packing that is prepared otherwise, input/soils/reference/)")
     ap.add_argument("--radius", type=float, required=True, help="sphere radius, m")
     ap.add_argument("--sigma", type=float, nargs="+", default=[25e3, 50e3, 100e3, 200e3],
                     help="normal stresses, Pa (default 25, 50, 100, 200 kPa)")
@@ -154,6 +163,12 @@ def main():
     ap.add_argument("--shear-end", type=float, default=0.15, help="final displacement / box side")
     ap.add_argument("--compaction-stress", type=float, default=0,
                     help="Pa; 0: the shared preparation's (input/common/compaction.liggghts)")
+    ap.add_argument("--in-box", action="store_true",
+                    help="prepare the specimen in the box (the mould stays, as it must for a cohesionless packing); "
+                         "default: demoulded, the box built around it")
+    ap.add_argument("--pour-pass", type=float, default=0,
+                    help="fill height of one pouring pass / specimen height, - (0: the deck's 0.5; a cohesionless "
+                         "packing needs 1)")
     ap.add_argument("--out", required=True)
     ap.add_argument("--np", type=int, default=1, help="MPI ranks per run")
     ap.add_argument("--jobs", type=int, default=max(1, (os.cpu_count() or 1)),

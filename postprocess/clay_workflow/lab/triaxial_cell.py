@@ -101,6 +101,8 @@ def common_variables(args):
          "massScale": args.mass_scale, "servoLoopGain": args.servo_loop_gain, "aspect": args.aspect}
     if args.params:
         v["params"] = os.path.abspath(args.params)
+    if args.test_params:
+        v["testParams"] = os.path.abspath(args.test_params)
     if args.cell:
         v["cell"] = os.path.abspath(args.cell)
     if args.side:
@@ -224,6 +226,8 @@ def parse(argv):
                 epilog=__doc__.split("\n", 1)[1])
     ap.add_argument("--soil", required=True, help="soil fragment (input/soils/...)")
     ap.add_argument("--params", help="fragment included after the soil (calibrated values)")
+    ap.add_argument("--test-params", help="fragment the test includes, not the preparation (a reference "
+                                          "packing that is prepared otherwise, input/soils/reference/)")
     ap.add_argument("--radius", type=float, required=True, help="sphere radius, m")
     ap.add_argument("--sigma3", type=float, nargs="+", default=[0.0, 50e3, 70e3, 100e3],
                     help="confining stresses, Pa (>= 0, 0: unconfined; default 0, 50, 70, 100 kPa, the paper's)")
@@ -280,7 +284,7 @@ def check(a):
         refuse(TOOL, "--np", a.np, "must be >= 1")
     if a.jobs < 1:
         refuse(TOOL, "--jobs", a.jobs, "must be >= 1")
-    for name, path in (("--soil", a.soil), ("--params", a.params)):
+    for name, path in (("--soil", a.soil), ("--params", a.params), ("--test-params", a.test_params)):
         if path is None:
             continue
         if not os.path.isfile(path):
@@ -303,7 +307,7 @@ def main(argv=None):
         args = parse(argv)
         args.jobs = max(1, args.jobs // args.np)
         os.makedirs(args.out, exist_ok=True)
-        fragments = [args.soil] + ([args.params] if args.params else [])
+        fragments = [args.soil] + [p for p in (args.params, args.test_params) if p]
         args.cell = cell_fragment(fragments, args.out) if args.walls == "smooth" else None
         s = analyse(args, run_all(args))
         f = s["fit"]
