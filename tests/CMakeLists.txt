@@ -4,7 +4,7 @@ include(GoogleTest)
 add_executable(test_clay_law law/test_clay_law.cpp law/test_clay_parameters.cpp law/test_clay_timestep.cpp)
 target_link_libraries(test_clay_law PRIVATE clay_law GTest::gtest_main)
 target_compile_options(test_clay_law PRIVATE ${CLAY_WARNINGS})
-# the parameter-table test reads docs/contact-model.md
+# the parameter-table test reads docs/reference/model_clay.md
 target_compile_definitions(test_clay_law PRIVATE CLAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(test_clay_law TEST_PREFIX "law." PROPERTIES LABELS unit)
 

@@ -1,7 +1,7 @@
 // The parameter table of model clay: names, units, ranges and defaults, and
 // the checks that turn bad input into a message naming the parameter, its
 // unit and its valid range. No LIGGGHTS include; the adapter raises the
-// messages as LIGGGHTS errors. docs/contact-model.md lists the same table.
+// messages as LIGGGHTS errors. docs/reference/model_clay.md lists the same table (a test compares them).
 #ifndef CLAY_PARAMETERS_H
 #define CLAY_PARAMETERS_H
 
@@ -153,7 +153,7 @@ inline std::string unknownParameterMessage(const std::string &name) {
   return std::string("model clay: fix property/global ") + name +
          " is not a parameter of model clay (a name that starts with 'clay' is read as one); "
          "did you mean " + best->name + " (" + best->symbol + ", unit " + best->unit +
-         ", valid range " + rangeText(*best) + ")? The parameters: docs/contact-model.md";
+         ", valid range " + rangeText(*best) + ")? The parameters: docs/reference/model_clay.md";
 }
 
 // Checks that involve more than one parameter of a pair; empty when fine.

@@ -86,7 +86,7 @@ public:
       // process is enough (a deck that changes the set gets the new one).
       const std::string msg = std::string(caller) +
                               ": parameters not set, defaults used: " + defaultsUsed_ +
-                              " (docs/contact-model.md)";
+                              " (docs/reference/model_clay.md)";
       static std::set<std::string> said;
       if (said.insert(msg).second)
         lmp->error->message(FLERR, msg.c_str());

@@ -150,7 +150,9 @@ int main(int argc, char **argv) {
     }
     return bad ? 2 : 0;
   } catch (const std::exception &e) {
-    std::cerr << "clay-soil: error: " << e.what() << "\n" << kUsage;
-    return 1;
+    // a user error is one line (the option, its value, what is allowed), exit status 2,
+    // as the project's other command-line tools; --help lists the options
+    std::cerr << "clay-soil: error: " << e.what() << " (clay-soil --help lists the options)\n";
+    return 2;
   }
 }

@@ -102,7 +102,7 @@ TEST(Parameters, PairChecks) {
   EXPECT_NE(checkPair(p, "types 1-1").find("cohesion too strong"), std::string::npos);
 }
 
-// docs/contact-model.md's parameter table is the one a user reads: every row
+// docs/reference/model_clay.md's parameter table is the one a user reads: every row
 // must agree with kParameterSpecs (name, unit, layout, default or 'required',
 // and a valid range that starts with the spec's), and no spec may be missing.
 #include <fstream>
@@ -131,8 +131,8 @@ std::string docRange(std::string text) { // the docs write infinity as ∞
 } // namespace
 
 TEST(Parameters, DocsTableAgreesWithTheSpecs) {
-  std::ifstream f(CLAY_SOURCE_DIR "/docs/contact-model.md");
-  ASSERT_TRUE(f) << "cannot read docs/contact-model.md";
+  std::ifstream f(CLAY_SOURCE_DIR "/docs/reference/model_clay.md");
+  ASSERT_TRUE(f) << "cannot read docs/reference/model_clay.md";
   std::map<std::string, std::vector<std::string>> rows;
   std::string line;
   while (std::getline(f, line))

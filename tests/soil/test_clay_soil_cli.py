@@ -68,7 +68,8 @@ with tempfile.TemporaryDirectory() as d:
            "user coefficient file replaces E")
     open(coeff, "w").write("youngs_modulus 30 ten\n")
     rc, _, err = run("--density", "1.2", "--water", "18", "--coefficients", coeff)
-    expect(rc == 1 and "mine.txt:1" in err, "bad coefficient file: exit 1 with file:line")
+    expect(rc == 2 and "mine.txt:1" in err and len(err.strip().splitlines()) == 1,
+           "bad coefficient file: one line with file:line, exit 2")
     rc, _, err = run("--density", "0.8", "--water", "40", "--liggghts", frag + "2")
     expect(rc == 2 and not os.path.exists(frag + "2"), "non-physical: exit 2, no fragment")
 
@@ -82,7 +83,8 @@ for args, what in ((("--density", "0", "--water", "10"), "density 0"),
                    (("--density", "1.2", "--water", "18", "--pan-top", "0.1"), "half a profile"),
                    (("--density", "1.2", "--water", "18", "--stiffness-factor", "0"), "stiffness factor 0")):
     rc, out, err = run(*args)
-    expect(rc == 1 and "error" in err, f"{what}: exit 1 with a message")
+    expect(rc == 2 and "error" in err and len(err.strip().splitlines()) == 1,
+           f"{what}: one line, exit 2: {err.strip()!r}")
 
 rc, out, _ = run("--density", "0.8", "--water", "40", "--json")
 expect(rc == 2 and any("Young" in e for e in json.loads(out)["errors"]), "E < 0: exit 2, named")
