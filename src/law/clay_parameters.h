@@ -43,7 +43,9 @@ inline const ParameterSpec kParameterSpecs[] = {
   {"clayDampingRatio",          "beta (eq. 5)",          "-",  Layout::PerTypePair, true,  0.0, 0.0, 1.0,      false, true, &ClayParameters::dampingRatio, nullptr},
   {"clayCohesion",              "c (eq. 6)",             "Pa", Layout::PerTypePair, true,  0.0, 0.0, HUGE_VAL, false, true, &ClayParameters::cohesion, nullptr},
   {"clayElasticLimit",          "eps_e = delta/D_eq",    "-",  Layout::PerTypePair, true,  0.0, 0.0, 1.0,      true,  false, &ClayParameters::elasticLimit, nullptr},
-  {"clayCohesionK3",            "k3 (eq. 6)",            "-",  Layout::PerTypePair, false, 1.0, 0.0, HUGE_VAL, true,  true, &ClayParameters::cohesionK3, nullptr},
+  // k3 has no default a soil would have (k3 = 1 is some 500 times less cohesion than any
+  // state's): a deck that leaves it out, or misspells it, is an error, not a weak soil
+  {"clayCohesionK3",            "k3 (eq. 6)",            "-",  Layout::PerTypePair, true,  0.0, 0.0, HUGE_VAL, true,  true, &ClayParameters::cohesionK3, nullptr},
   {"clayCohesionK4",            "k4 (eq. 6)",            "-",  Layout::PerTypePair, false, 1.0, 0.0, HUGE_VAL, false, true, &ClayParameters::cohesionK4, nullptr},
   {"clayPlasticStiffnessRatio", "k_p/k_n",               "-",  Layout::PerTypePair, false, 0.5, 0.0, 1.0,      true,  false, &ClayParameters::plasticStiffnessRatio, nullptr},
   {"clayBreakageLimit",         "eps_b = delta/D_eq",    "-",  Layout::PerTypePair, false, 0.0, 0.0, 1.0,      false, true, &ClayParameters::breakageLimit, nullptr},

@@ -405,10 +405,10 @@ def case_timestep_limit(args, tmp):
 
 
 def case_defaults_only(args, tmp):
-    """A deck with only the six required parameters runs."""
+    """A deck with only the seven required parameters runs; without k3 it stops."""
     base = open(os.path.join(DECKS, "collision.liggghts")).read()
     mats = "\n".join(l for l in open(os.path.join(DECKS, "materials.liggghts")).read().splitlines()
-                     if " m_k3 " not in l and " m_eb " not in l)
+                     if " m_eb " not in l)
     for f in os.listdir(DECKS):
         shutil.copy(os.path.join(DECKS, f), tmp)
     open(os.path.join(tmp, "six.liggghts"), "w").write(mats + "\n")
@@ -418,10 +418,18 @@ def case_defaults_only(args, tmp):
     p = subprocess.run([args.exe, "-in", "deck.liggghts", "-echo", "none", "-log", "none",
                         "-var", "c", "1e4", "-var", "epsE", "0.01"],
                        cwd=tmp, capture_output=True, text=True, errors="replace", env=ENV, timeout=120)
-    check(p.returncode == 0 and "RESULT" in p.stdout, "a deck with only the six required parameters runs")
+    check(p.returncode == 0 and "RESULT" in p.stdout, "a deck with only the seven required parameters runs")
     said = p.stdout.count("parameters not set, defaults used:")
     check(said == 1 and "clayStiffnessAlpha" in p.stdout,
           f"the defaults in effect are said once, with their names (said {said} times)")
+    no_k3 = "\n".join(l for l in mats.splitlines() if " m_k3 " not in l)
+    open(os.path.join(tmp, "six.liggghts"), "w").write(no_k3 + "\n")
+    p = subprocess.run([args.exe, "-in", "deck.liggghts", "-echo", "none", "-log", "none",
+                        "-var", "c", "1e4", "-var", "epsE", "0.01"],
+                       cwd=tmp, capture_output=True, text=True, errors="replace", env=ENV, timeout=120)
+    err = [l for l in (p.stdout + p.stderr).splitlines() if "ERROR" in l]
+    check(p.returncode != 0 and err and "required parameter clayCohesionK3" in err[0],
+          f"without clayCohesionK3 the deck stops, naming it: {err[0] if err else p.stdout[-300:]!r}")
 
 
 def case_unequal_spheres(args, tmp):

@@ -29,9 +29,9 @@ TEST(Parameters, RequiredSixAndDefaults) {
   int required = 0;
   for (const ParameterSpec &s : kParameterSpecs)
     required += s.required;
-  EXPECT_EQ(required, 6);
+  EXPECT_EQ(required, 7);
   for (const char *n : {"youngsModulus", "poissonsRatio", "coefficientFriction", "clayDampingRatio",
-                        "clayCohesion", "clayElasticLimit"})
+                        "clayCohesion", "clayElasticLimit", "clayCohesionK3"})
     EXPECT_TRUE(findSpec(n)->required) << n;
   for (const ParameterSpec &s : kParameterSpecs)
     if (!s.required && !s.fallbackText) {

@@ -148,6 +148,11 @@ class TriaxialMohrCoulomb(unittest.TestCase):
         self.assertAlmostEqual(s["e50_kPa"], 1e4, places=6)
         self.assertAlmostEqual(s["largest_compaction"], 0.001)
         self.assertAlmostEqual(s["sigma3_deviation"], 0.0)
+        # a curve on a plateau at its end has reached its strength; one still rising has not
+        flat = dict(d, deviator_kPa=[min(1e4 * e, 200.0) for e in eps])
+        self.assertTrue(triaxial.summarize(flat)["failed"])
+        rising = dict(d, deviator_kPa=[1e4 * e for e in eps])
+        self.assertFalse(triaxial.summarize(rising)["failed"])
 
 
 class TriaxialCellWalls(unittest.TestCase):
