@@ -45,6 +45,20 @@ for what, var, name in (("sigmaN = 0", {"sigmaN": 0}, "sigmaN"),
     check(p.returncode != 0 and err and name in err[0] and "Step" not in p.stdout,
           f"{what} stops with an error naming it: {err[0] if err else (p.stdout + p.stderr)[-300:]!r}")
 
+# the script's bad input: one line naming it, exit status 2, no traceback, nothing run
+script = [sys.executable, os.path.join(ROOT, "postprocess", "shear_box.py")]
+never = os.path.join(tmp, "never")
+for args, name in ((["--sigma", "-25e3", "50e3"], "--sigma = -25000"), (["--sigma", "50e3"], "--sigma"),
+                   (["--box", "0.05"], "--box = 0.05"), (["--shear-end", "0.5"], "--shear-end"),
+                   (["--pour-pass", "3"], "--pour-pass"), (["--soil", "nothing.liggghts"], "--soil = nothing")):
+    base = {"--soil": soil, "--radius": "0.004", "--out": never, "--exe": exe}
+    argv = [x for k, v in base.items() if k not in args for x in (k, v)] + args
+    p = subprocess.run(script + argv, cwd=ROOT, env=ENV, capture_output=True, text=True)
+    lines = p.stderr.strip().splitlines()
+    check(p.returncode == 2 and len(lines) == 1 and name in lines[0] and "Traceback" not in p.stderr
+          and not os.path.exists(os.path.join(never, "specimen")),
+          f"script: {' '.join(args)} is one line naming it, exit 2: {p.stderr.strip()!r}")
+
 # two normal stresses, serial, through the script (it prepares the specimen once)
 out = os.path.join(tmp, "serial")
 p = subprocess.run([sys.executable, os.path.join(ROOT, "postprocess", "shear_box.py"), *common,

@@ -26,7 +26,10 @@ from .shear import fit_mohr_coulomb, read_curve, summarize
 from ..io.deck_io import read_fragment
 
 from ..io.paths import DEFAULT_EXE, ROOT
+from ..io.cli import Parser, refuse, run_main
 from ..io.liggghts import ENV, mpirun_command
+
+TOOL = "shear_box.py"
 
 
 def finished(folder, marker):
@@ -147,10 +150,51 @@ def plot(args, folders, runs, peak, c_t, phi_t):
     fig.savefig(os.path.join(args.out, "shear.png"), dpi=120)
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0],
-                                 formatter_class=argparse.RawDescriptionHelpFormatter,
-                                 epilog=__doc__.split("\n", 1)[1])
+def check(a):
+    """Every argument and input file, before anything runs."""
+    if not a.radius > 0:
+        refuse(TOOL, "--radius", a.radius, "the sphere radius must be > 0 m")
+    if a.box < 0 or (a.box and a.box < 20 * a.radius):
+        refuse(TOOL, "--box", a.box, f"the box must be at least 10 sphere diameters across, 20 r = "
+                                     f"{20 * a.radius:g} m (or 0: 24 r)")
+    bad = [x for x in a.sigma if not x > 0]
+    if bad:
+        refuse(TOOL, "--sigma", f"{bad[0]:g}", "normal stresses must be > 0 Pa")
+    if len(set(a.sigma)) < 2 or len(set(a.sigma)) != len(a.sigma):
+        refuse(TOOL, "--sigma", " ".join(f"{x:g}" for x in a.sigma),
+               "at least two different normal stresses, each once, are needed for c and phi")
+    if not a.vshear > 0:
+        refuse(TOOL, "--vshear", a.vshear, "the lower half's speed must be > 0 m/s")
+    if not 0 < a.shear_end <= 0.3:
+        refuse(TOOL, "--shear-end", a.shear_end, "the final displacement / box side must be in (0, 0.3]")
+    if a.compaction_stress < 0:
+        refuse(TOOL, "--compaction-stress", a.compaction_stress, "must be >= 0 Pa (0: the shared preparation's)")
+    if a.pour_pass and not 0.25 <= a.pour_pass <= 2:
+        refuse(TOOL, "--pour-pass", a.pour_pass, "must be in [0.25, 2] (or 0: the deck's 0.5)")
+    if a.np < 1:
+        refuse(TOOL, "--np", a.np, "must be >= 1")
+    if a.jobs < 1:
+        refuse(TOOL, "--jobs", a.jobs, "must be >= 1")
+    for name, path in (("--soil", a.soil), ("--params", a.params), ("--test-params", a.test_params)):
+        if path is None:
+            continue
+        if not os.path.isfile(path):
+            refuse(TOOL, name, path, "no such file")
+        try:
+            variables, _ = read_fragment(path)
+        except (ValueError, IndexError) as e:
+            refuse(TOOL, name, path, f"not a soil fragment LIGGGHTS-Clay can read ({e})")
+        missing = [k for k in ("clayCohesionUpperKPa", "clayFrictionAngleUpperDeg") if k not in variables]
+        if name == "--soil" and missing:
+            refuse(TOOL, name, path, f"not a clay-soil fragment: no {', '.join(missing)}")
+    if not os.path.isfile(a.exe):
+        refuse(TOOL, "--exe", a.exe, "no such file (build first: scripts/build.sh)")
+
+
+def main(argv=None):
+    ap = Parser(prog=TOOL, description=__doc__.split("\n")[0],
+                formatter_class=argparse.RawDescriptionHelpFormatter,
+                epilog=__doc__.split("\n", 1)[1])
     ap.add_argument("--soil", required=True, help="soil fragment (input/soils/...)")
     ap.add_argument("--params", help="fragment included after the soil (calibrated values)")
     ap.add_argument("--test-params", help="fragment the test includes, not the preparation (a reference "
@@ -174,17 +218,16 @@ def main():
     ap.add_argument("--jobs", type=int, default=max(1, (os.cpu_count() or 1)),
                     help="runs side by side (default: one per core)")
     ap.add_argument("--exe", default=DEFAULT_EXE)
-    args = ap.parse_args()
-    if any(s <= 0 for s in args.sigma) or len(args.sigma) < 2:
-        ap.error(f"--sigma: at least two normal stresses > 0 Pa are needed (got {args.sigma})")
-    if not os.path.exists(args.soil):
-        ap.error(f"--soil: {args.soil} does not exist")
-    if not os.path.exists(args.exe):
-        ap.error(f"--exe: {args.exe} does not exist (build first)")
-    args.jobs = max(1, args.jobs // args.np)
-    os.makedirs(args.out, exist_ok=True)
-    s = analyse(args, run_all(args))
-    p = s["peak_fit"]
-    print(f"shear box: c = {p['c_kPa']:.1f} ± {p['c_se_kPa']:.1f} kPa (soil state {s['c_target_kPa']:g}), "
-          f"phi = {p['phi_deg']:.2f} ± {p['phi_se_deg']:.2f} deg (soil state {s['phi_target_deg']:g}); "
-          f"{os.path.join(args.out, 'summary.json')}")
+
+    def body(argv):
+        args = ap.parse_args(argv)
+        check(args)
+        args.jobs = max(1, args.jobs // args.np)
+        os.makedirs(args.out, exist_ok=True)
+        s = analyse(args, run_all(args))
+        p = s["peak_fit"]
+        print(f"shear box: c = {p['c_kPa']:.1f} ± {p['c_se_kPa']:.1f} kPa (soil state {s['c_target_kPa']:g}), "
+              f"phi = {p['phi_deg']:.2f} ± {p['phi_se_deg']:.2f} deg (soil state {s['phi_target_deg']:g}); "
+              f"{os.path.join(args.out, 'summary.json')}")
+        return 0
+    return run_main(TOOL, body, argv)

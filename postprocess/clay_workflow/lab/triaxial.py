@@ -21,9 +21,10 @@ def read_curve(folder):
 def summarize(d, tail_fraction=0.2):
     """The test's numbers: the peak deviator q (kPa) and the axial strain at it; sigma3 as the
     cell held it at the peak (the mean of the two lateral stresses over the rows around it,
-    kPa) and sigma1 = sigma3 + q there; failed: whether the peak lies before the last
-    tail_fraction of the test (a curve still rising at the end has not failed, its peak is a
-    lower bound); E50, the secant modulus at half the peak (kPa); the volumetric strain at the
+    kPa) and sigma1 = sigma3 + q there; failed: whether the test reached its strength, its
+    peak before the last tail_fraction of the test or the curve on a plateau there (its last
+    tenth within 2 % of the peak of the tenth before it; a curve still rising at the end has
+    not failed, its peak is a lower bound); E50, the secant modulus at half the peak (kPa); the volumetric strain at the
     peak and at the end (> 0: the specimen lost volume) and the largest compaction before
     dilation; the lateral stresses' mean relative deviation from their own mean over the test
     (how well the servo held sigma3)."""
@@ -42,8 +43,11 @@ def summarize(d, tail_fraction=0.2):
     mean_lateral = sum(lateral) / len(lateral)
     hold = (sum(abs(x - mean_lateral) for x in lateral) / len(lateral) / mean_lateral
             if mean_lateral > 0 else float("nan"))
+    n10 = max(1, len(q) // 10)
+    last, before = q[-n10:], q[-2 * n10:-n10] or q[-n10:]
+    plateau = q[i] > 0 and (sum(last) / len(last) - sum(before) / len(before)) < 0.02 * q[i]
     return {"peak_deviator_kPa": q[i], "strain_at_peak": eps[i], "sigma3_at_peak_kPa": s3,
-            "sigma1_at_peak_kPa": s3 + q[i], "failed": eps[i] < (1 - tail_fraction) * eps[-1],
+            "sigma1_at_peak_kPa": s3 + q[i], "failed": eps[i] < (1 - tail_fraction) * eps[-1] or plateau,
             "e50_kPa": half / e_half if e_half > 0 else float("nan"),
             "volumetric_strain_at_peak": ev[i], "volumetric_strain_end": ev[-1],
             "largest_compaction": max(ev), "sigma3_mean_kPa": mean_lateral,
