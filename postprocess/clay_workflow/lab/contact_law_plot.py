@@ -7,17 +7,17 @@ usage: postprocess/plot_contact_law.py [build-dir]
 import os
 import shutil
 import subprocess
-import sys
 import tempfile
 
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
+from ..io.cli import Parser, refuse, run_main
 from ..io.liggghts import ENV
 from ..io.paths import ROOT
 
-BUILD = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "build"))
+TOOL = "plot_contact_law.py"
 DECKS = os.path.join(ROOT, "tests", "engine", "decks")
 
 # E 5 MPa, c 10 kPa, k3 0.01, elastic limit 0.1 %, breakage limit 0.05 %, R 5 mm
@@ -28,11 +28,26 @@ LAW = ["--youngs", "5e6", "--poisson", "0.3", "--friction", "0.5", "--damping", 
        "--meff", str(2000 * 3.141592653589793 * 0.01 ** 3 / 6 / 2)]
 
 
-def main():
+def main(argv=None):
+    ap = Parser(prog=TOOL, description=__doc__.split("\n")[0])
+    ap.add_argument("build", nargs="?", default=os.path.join(ROOT, "build"),
+                    help="the build folder with liggghts-clay and clay-law-replay (default: build/)")
+
+    def body(argv):
+        build = os.path.abspath(ap.parse_args(argv).build)
+        for exe in ("liggghts-clay", "clay-law-replay"):
+            if not os.path.isfile(os.path.join(build, exe)):
+                refuse(TOOL, "build", build, f"holds no {exe} (build first: scripts/build.sh)")
+        draw(build)
+        return 0
+    return run_main(TOOL, body, argv)
+
+
+def draw(build):
     tmp = tempfile.mkdtemp()
     for f in os.listdir(DECKS):
         shutil.copy(os.path.join(DECKS, f), tmp)
-    cmd = [os.path.join(BUILD, "liggghts-clay"), "-in", "pull_apart.liggghts", "-log", "none",
+    cmd = [os.path.join(build, "liggghts-clay"), "-in", "pull_apart.liggghts", "-log", "none",
            "-echo", "none"]
     for k, v in VARS.items():
         cmd += ["-var", k, str(v)]
@@ -42,7 +57,7 @@ def main():
         x1, x2, vx2, fx1 = (float(w) for w in line.split())
         rows.append((0.01 - (x2 - x1), -vx2, -fx1))
     text = "".join(f"{d!r} {r!r}\n" for d, r, _ in rows)
-    law = subprocess.run([os.path.join(BUILD, "clay-law-replay")] + LAW, input=text,
+    law = subprocess.run([os.path.join(build, "clay-law-replay")] + LAW, input=text,
                          capture_output=True, text=True, check=True).stdout.split("\n")
     f_law = [float(l.split()[0]) for l in law if l]
     shutil.rmtree(tmp)
