@@ -2,7 +2,7 @@
 # Which of the law's shear options the soil needs (docs/contact-model.md, shear options):
 # the triaxial test (unconfined and at the paper's 50, 70, 100 kPa) on one soil fragment with
 # the paper's law and with each option set of input/soils/options/, the same preparation and
-# k3; then the table docs/results/shear-options/ commits: the unconfined peak, c and phi
+# k3; then the table OUT/options.md, to be committed with the results: the unconfined peak, c and phi
 # against Table 2's, and whether 2 c tan(45 + phi/2) is the unconfined peak. Resumable.
 #   scripts/shear-options.sh OUT [SOIL] [RADIUS_M]   (JOBS=2, MASS_SCALE=9, STRAIN_END=0.1,
 #                                                     OPTIONS="paper friction-on-net bond-shear")
