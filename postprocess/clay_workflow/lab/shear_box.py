@@ -22,6 +22,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
+from .lab_inputs import check_run_inputs
 from .shear import fit_mohr_coulomb, read_curve, summarize
 from ..io.deck_io import read_fragment
 
@@ -171,24 +172,7 @@ def check(a):
         refuse(TOOL, "--compaction-stress", a.compaction_stress, "must be >= 0 Pa (0: the shared preparation's)")
     if a.pour_pass and not 0.25 <= a.pour_pass <= 2:
         refuse(TOOL, "--pour-pass", a.pour_pass, "must be in [0.25, 2] (or 0: the deck's 0.5)")
-    if a.np < 1:
-        refuse(TOOL, "--np", a.np, "must be >= 1")
-    if a.jobs < 1:
-        refuse(TOOL, "--jobs", a.jobs, "must be >= 1")
-    for name, path in (("--soil", a.soil), ("--params", a.params), ("--test-params", a.test_params)):
-        if path is None:
-            continue
-        if not os.path.isfile(path):
-            refuse(TOOL, name, path, "no such file")
-        try:
-            variables, _ = read_fragment(path)
-        except (ValueError, IndexError) as e:
-            refuse(TOOL, name, path, f"not a soil fragment LIGGGHTS-Clay can read ({e})")
-        missing = [k for k in ("clayCohesionUpperKPa", "clayFrictionAngleUpperDeg") if k not in variables]
-        if name == "--soil" and missing:
-            refuse(TOOL, name, path, f"not a clay-soil fragment: no {', '.join(missing)}")
-    if not os.path.isfile(a.exe):
-        refuse(TOOL, "--exe", a.exe, "no such file (build first: scripts/build.sh)")
+    check_run_inputs(TOOL, a)
 
 
 def main(argv=None):

@@ -28,6 +28,7 @@ from ..io.cli import Parser, UserError, refuse, run_main
 from ..io.deck_io import property_line, read_fragment
 from ..io.liggghts import ENV, mpirun_command
 from ..io.paths import DEFAULT_EXE, ROOT
+from .lab_inputs import check_run_inputs
 from .triaxial import fit_mohr_coulomb, mohr_coulomb_ucs, read_curve, summarize
 
 TOOL = "triaxial.py"
@@ -280,26 +281,7 @@ def check(a):
         refuse(TOOL, "--servo-loop-gain", a.servo_loop_gain, "must be in (0, 1]")
     if a.compaction_stress < 0:
         refuse(TOOL, "--compaction-stress", a.compaction_stress, "must be >= 0 Pa (0: the shared preparation's)")
-    if a.np < 1:
-        refuse(TOOL, "--np", a.np, "must be >= 1")
-    if a.jobs < 1:
-        refuse(TOOL, "--jobs", a.jobs, "must be >= 1")
-    for name, path in (("--soil", a.soil), ("--params", a.params), ("--test-params", a.test_params)):
-        if path is None:
-            continue
-        if not os.path.isfile(path):
-            refuse(TOOL, name, path, "no such file")
-        try:
-            variables, _ = read_fragment(path)
-        except (ValueError, IndexError) as e:
-            refuse(TOOL, name, path, f"not a soil fragment LIGGGHTS-Clay can read ({e})")
-        if name == "--soil":
-            missing = [k for k in ("clayCohesionUpperKPa", "clayFrictionAngleUpperDeg", "clayYoungsUpper",
-                                   "clayDensityUpper") if k not in variables]
-            if missing:
-                refuse(TOOL, name, path, f"not a clay-soil fragment: no {', '.join(missing)}")
-    if not os.path.isfile(a.exe):
-        refuse(TOOL, "--exe", a.exe, "no such file (build first: scripts/build.sh)")
+    check_run_inputs(TOOL, a)
 
 
 def main(argv=None):
