@@ -82,9 +82,13 @@ if p.returncode == 0:
               f"{s3} kPa: the deviator rises from the start (to {max(q):.0f} kPa)")
         if s3:
             lateral = [0.5 * (a + b) for a, b in zip(d["sigma_x_kPa"], d["sigma_y_kPa"])]
+            # the walls lag while the specimen dilates, in proportion to the strain per step (docs/
+            # triaxial.md): 2.7 % on average and 12.6 % at worst measured here at density scaling 25
             worst = max(abs(x / s3 - 1) for x in lateral)
-            check(worst < 0.15, f"100 kPa: the servo walls hold sigma3 within 15 % at density scaling 25 "
-                                f"(worst {100 * worst:.1f} %)")
+            mean = runs[s3]["sigma3_deviation"]
+            check(mean < 0.05 and worst < 0.15,
+                  f"100 kPa: the servo walls hold sigma3, {100 * mean:.1f} % off on average (< 5 %), "
+                  f"{100 * worst:.1f} % at worst (< 15 %) at density scaling 25")
     check(runs[100]["peak_deviator_kPa"] > runs[0]["peak_deviator_kPa"],
           f"confinement raises the strength ({runs[0]['peak_deviator_kPa']:.0f} and "
           f"{runs[100]['peak_deviator_kPa']:.0f} kPa)")

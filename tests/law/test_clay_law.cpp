@@ -473,18 +473,31 @@ TEST_F(ShearOptions, BondShearedAtZeroNetLoadBreaksAtItsShearStrength) {
 }
 
 TEST_F(ShearOptions, BondShearRatioOneIsTheBrittleBond) {
-  ClayParameters q = p;
-  q.bondShearRatio = 1.0;
-  const ContactConstants b = with(q);
-  NormalHistory hb, hr;
-  NormalForce fb, fr;
-  double forceB[3], forceR[3];
-  const int brittle = shearUntilSliding(true, hb, fb, forceB);
-  k = b; // the fixture's helper shears the fixture's constants
-  const int ratio = shearUntilSliding(pairCoefficients(q).breaksInShear, hr, fr, forceR);
-  EXPECT_EQ(ratio, brittle);
+  // the two parameter sets map to the same rule: both break in shear, both at S = mu F_rep + F_coh
+  ClayParameters brittle = p, ratio = p, stronger = p;
+  brittle.brittleBond = 1.0;
+  ratio.bondShearRatio = 1.0;
+  stronger.bondShearRatio = 2.0;
+  const PairCoefficients cb = pairCoefficients(brittle), cr = pairCoefficients(ratio);
+  EXPECT_TRUE(cb.breaksInShear);
+  EXPECT_TRUE(cr.breaksInShear);
+  EXPECT_EQ(cb.bondShearRatio, cr.bondShearRatio);
+  NormalHistory hb, hr, hs;
+  NormalForce fb, fr, fs;
+  double forceB[3], forceR[3], forceS[3];
+  k = with(brittle);
+  const int stepBrittle = shearUntilSliding(cb.breaksInShear, hb, fb, forceB);
+  k = with(ratio);
+  const int stepRatio = shearUntilSliding(cr.breaksInShear, hr, fr, forceR);
+  EXPECT_EQ(stepRatio, stepBrittle);
   EXPECT_EQ(hr.bondState, kBroken);
   EXPECT_EQ(forceR[1], forceB[1]);
+  // a bond twice as strong in shear holds longer, by its extra F_coh of spring travel
+  k = with(stronger);
+  const int stepStronger = shearUntilSliding(true, hs, fs, forceS);
+  EXPECT_EQ(hs.bondState, kBroken);
+  const double increment = k.ks * 1e-3 * 1e-6; // spring force added per step
+  EXPECT_NEAR((stepStronger - stepBrittle) * increment, fs.cohesive, 2.0 * increment);
 }
 
 TEST_F(ShearOptions, CohesionStopsGrowingAtItsStrainLimit) {

@@ -37,3 +37,31 @@ def run_logged(cmd, cwd, log):
         out.write("# cd " + cwd + " && " + " ".join(cmd) + "\n")
         out.flush()
         return subprocess.run(cmd, cwd=cwd, env=ENV, stdout=out, stderr=subprocess.STDOUT).returncode
+
+
+def finished(folder, marker):
+    """Whether the run in folder got as far as the line `marker` of its log.lammps (how the
+    resumable lab tests tell a finished run from one to do again)."""
+    log = os.path.join(folder, "log.lammps")
+    return os.path.exists(log) and marker in open(log, errors="replace").read()
+
+
+def run_deck(exe, deck, ranks, folder, variables, cwd, what):
+    """Runs `deck` (a path from cwd, the repository root) with `-var NAME VALUE` for every
+    variable on `ranks` ranks, its output in folder/screen.txt and a clean folder/log.lammps
+    (the decks append to it); a failure raises RuntimeError naming `what`, the folder and
+    the deck's error line."""
+    os.makedirs(folder, exist_ok=True)
+    log = os.path.join(folder, "log.lammps")
+    if os.path.exists(log):
+        os.remove(log)
+    args = ["-in", deck, "-echo", "none", "-log", "none"]
+    for k, v in variables.items():
+        args += ["-var", k, str(v)]
+    screen = os.path.join(folder, "screen.txt")
+    with open(screen, "w") as out:
+        p = subprocess.run(mpirun_command(exe, ranks, args), cwd=cwd, env=ENV, stdout=out,
+                           stderr=subprocess.STDOUT)
+    if p.returncode != 0:
+        raise RuntimeError(f"{what} in {folder} failed (exit {p.returncode}): "
+                           f"{error_line(open(screen, errors='replace').read())}")

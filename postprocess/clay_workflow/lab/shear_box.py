@@ -16,7 +16,6 @@ import concurrent.futures
 import json
 import math
 import os
-import subprocess
 
 import matplotlib
 matplotlib.use("Agg")
@@ -28,32 +27,14 @@ from ..io.deck_io import read_fragment
 
 from ..io.paths import DEFAULT_EXE, ROOT
 from ..io.cli import Parser, refuse, run_main
-from ..io.liggghts import ENV, mpirun_command
+from ..io.liggghts import finished, run_deck
 
 TOOL = "shear_box.py"
 
 
-def finished(folder, marker):
-    log = os.path.join(folder, "log.lammps")
-    return os.path.exists(log) and marker in open(log, errors="replace").read()
-
-
 def liggghts(args, folder, variables):
-    """Runs the shear-box deck from the repository root; raises with the
-    end of the output when it fails."""
-    os.makedirs(folder, exist_ok=True)
-    log = os.path.join(folder, "log.lammps")
-    if os.path.exists(log):
-        os.remove(log)  # the deck appends; a rerun starts a clean log
-    cmd = [args.exe, "-in", "input/shearbox/shearbox.liggghts", "-echo", "none", "-log", "none"]
-    for k, v in variables.items():
-        cmd += ["-var", k, str(v)]
-    cmd = mpirun_command(cmd[0], args.np, cmd[1:])
-    with open(os.path.join(folder, "screen.txt"), "w") as out:
-        p = subprocess.run(cmd, cwd=ROOT, env=ENV, stdout=out, stderr=subprocess.STDOUT)
-    if p.returncode != 0:
-        tail = open(os.path.join(folder, "screen.txt"), errors="replace").read()[-2000:]
-        raise RuntimeError(f"shear box run in {folder} failed (exit {p.returncode}):\n{tail}")
+    """Runs the deck from the repository root (io.liggghts.run_deck)."""
+    run_deck(args.exe, "input/shearbox/shearbox.liggghts", args.np, folder, variables, ROOT, "shear box run")
 
 
 def common_variables(args):

@@ -18,7 +18,6 @@ import concurrent.futures
 import json
 import math
 import os
-import subprocess
 
 import matplotlib
 matplotlib.use("Agg")
@@ -26,7 +25,7 @@ import matplotlib.pyplot as plt
 
 from ..io.cli import Parser, UserError, refuse, run_main
 from ..io.deck_io import property_line, read_fragment
-from ..io.liggghts import ENV, mpirun_command
+from ..io.liggghts import finished, run_deck
 from ..io.paths import DEFAULT_EXE, ROOT
 from .lab_inputs import check_run_inputs
 from .triaxial import fit_mohr_coulomb, mohr_coulomb_ucs, read_curve, summarize
@@ -36,11 +35,6 @@ DECK = "input/triaxial/triaxial.liggghts"
 WALL_TYPE = 3  # the fragments' tool type, which the cell's walls are
 # the wall pairs' properties a smooth, non-adhesive cell sets to 0
 SMOOTH = ("coefficientFriction", "clayCohesion")
-
-
-def finished(folder, marker):
-    log = os.path.join(folder, "log.lammps")
-    return os.path.exists(log) and marker in open(log, errors="replace").read()
 
 
 def active_fixes(paths):
@@ -78,23 +72,8 @@ def cell_fragment(paths, out):
 
 
 def liggghts(args, folder, variables):
-    """Runs the triaxial deck from the repository root; raises RuntimeError with the end of
-    its output when it fails (the deck's own ERROR line names what it refused)."""
-    os.makedirs(folder, exist_ok=True)
-    log = os.path.join(folder, "log.lammps")
-    if os.path.exists(log):
-        os.remove(log)  # the deck appends; a rerun starts a clean log
-    cmd = [args.exe, "-in", DECK, "-echo", "none", "-log", "none"]
-    for k, v in variables.items():
-        cmd += ["-var", k, str(v)]
-    cmd = mpirun_command(cmd[0], args.np, cmd[1:])
-    with open(os.path.join(folder, "screen.txt"), "w") as out:
-        p = subprocess.run(cmd, cwd=ROOT, env=ENV, stdout=out, stderr=subprocess.STDOUT)
-    if p.returncode != 0:
-        text = open(os.path.join(folder, "screen.txt"), errors="replace").read()
-        errors = [line for line in text.splitlines() if "ERROR" in line]
-        raise RuntimeError(f"triaxial run in {folder} failed (exit {p.returncode}): "
-                           + (errors[0] if errors else text[-1500:]))
+    """Runs the deck from the repository root (io.liggghts.run_deck)."""
+    run_deck(args.exe, DECK, args.np, folder, variables, ROOT, "triaxial run")
 
 
 def common_variables(args):
