@@ -2,8 +2,9 @@
 # Contact-cost benchmark: the same settled bed of about 40,000
 # spheres timed with model clay (cohesion and plasticity active), LIGGGHTS'
 # hertz + history + sjkr, and hooke/stiffness as a bare spring, on 1 and 2
-# MPI ranks; each number the median of REPEAT runs. Ends with one line
-#   clay/hertz_sjkr=R1 clay/spring=R2 speedup_2ranks=S
+# MPI ranks (model clay on the plug-in's own contact loop, and as clay_generic on
+# LIGGGHTS' generic loop); each number the median of REPEAT runs. Ends with one line
+#   clay/hertz_sjkr=R1 clay/spring=R2 speedup_2ranks=S generic/own=G
 # usage: bench/contact_cost.sh [build-dir]   (N=35 STEPS=2000 REPEAT=5 MODELS=... to change)
 #   BEFORE=other-build-dir adds "clay_before": model clay of another build
 #   (an earlier commit), interleaved with the rest, for before/after records.
@@ -16,7 +17,7 @@ cd "$here"
 results=$(mktemp)
 # interleaved (repeat, model, ranks) so that drifts of the machine hit all models alike
 for r in $(seq "$REPEAT"); do
-  for model in ${MODELS:-clay clay_nohistory hertz_sjkr spring} ${BEFORE:+clay_before}; do
+  for model in ${MODELS:-clay clay_generic clay_nohistory hertz_sjkr spring} ${BEFORE:+clay_before}; do
     for np in 1 2; do
       e=$exe; m=$model
       if [ "$model" = clay_before ]; then e=$BEFORE/liggghts-clay; m=clay; fi
@@ -43,6 +44,7 @@ for (m, np), t in sorted(med.items()):
 r1 = med["clay", "1"] / med["hertz_sjkr", "1"]
 r2 = med["clay", "1"] / med["spring", "1"]
 s = med["clay", "1"] / med["clay", "2"]
-print(f"clay/hertz_sjkr={r1:.3f} clay/spring={r2:.3f} speedup_2ranks={s:.3f}")
+g = f" generic/own={med['clay_generic', '1'] / med['clay', '1']:.3f}" if ("clay_generic", "1") in med else ""
+print(f"clay/hertz_sjkr={r1:.3f} clay/spring={r2:.3f} speedup_2ranks={s:.3f}{g}")
 PY
 rm -f "$results"

@@ -28,7 +28,8 @@ foreach(case restitution rolling pull_apart shear wall wall_check_types restart 
 endforeach()
 add_test(NAME engine.pull_apart_2ranks COMMAND ${ENGINE} pull_apart --np 2)
 add_test(NAME engine.ranks_1_vs_2 COMMAND ${ENGINE} ranks)
-set_tests_properties(engine.pull_apart_2ranks engine.ranks_1_vs_2 PROPERTIES PROCESSORS 2)
+add_test(NAME engine.own_loop COMMAND ${ENGINE} own_loop)
+set_tests_properties(engine.pull_apart_2ranks engine.ranks_1_vs_2 engine.own_loop PROPERTIES PROCESSORS 2)
 
 # --- tier 3: the demo deck, serial and on 2 ranks
 add_test(NAME decks.column_1_and_2_ranks
@@ -102,7 +103,7 @@ foreach(case restitution rolling pull_apart shear wall wall_check_types restart 
              unequal_spheres)
   set_tests_properties(engine.${case} PROPERTIES LABELS engine)
 endforeach()
-set_tests_properties(engine.pull_apart_2ranks engine.ranks_1_vs_2 PROPERTIES LABELS engine)
+set_tests_properties(engine.pull_apart_2ranks engine.ranks_1_vs_2 engine.own_loop PROPERTIES LABELS engine)
 set_tests_properties(calibration.identifiability tillage.tool_meshes decks.timestep_fragment
                      tillage.fullscale_study_script
                      decks.soilbin_length_factor

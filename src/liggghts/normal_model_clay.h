@@ -21,6 +21,7 @@ NORMAL_MODEL(CLAY, clay, 20)
 #include "normal_model_base.h"
 #include "update.h"
 
+#include "clay_contact_step.h"
 #include "clay_law.h"
 #include "clay_model_link.h"
 #include "clay_property_table.h"
@@ -109,27 +110,14 @@ public:
     const clay::ContactConstants k = clay::contactConstants(pc, sidata.radi, rb, sidata.meff);
 
     double *const hist = &sidata.contact_history[historyOffset_];
-    const long long step = update->ntimestep;
-    bool fresh = false;
-    clay::NormalHistory h = clay::continueOrStart(hist[0], hist[1], hist[2], step, fresh);
-    if (fresh) { // stored as the law started it, also when this pass updates no history
-      hist[0] = h.plasticOverlap;
-      hist[1] = h.maxOverlap;
-      if (shearOffset_ >= 0)
-        clay::freshShearSpring(&sidata.contact_history[shearOffset_]);
-    }
+    double *const spring = shearOffset_ >= 0 ? &sidata.contact_history[shearOffset_] : nullptr;
     const bool updateHistory = sidata.computeflag && sidata.shearupdate;
-    // LIGGGHTS' vn < 0 when approaching; the law's deltaDot > 0 when approaching
-    const clay::NormalForce f = clay::normalForce(k, sidata.deltan, -sidata.vn, h, updateHistory);
-    if (updateHistory) {
-      hist[0] = h.plasticOverlap;
-      hist[1] = h.maxOverlap;
-    }
-    hist[2] = clay::encodeTouch(step, h.bondState);
+    const clay::NormalStepResult f = clay::normalStep(k, sidata.deltan, sidata.vn, hist, spring,
+                                                      update->ntimestep, updateHistory);
     // The Mohr-Coulomb shear strength goes to 'tangential clay' in sidata.Ft,
     // a field of LIGGGHTS' contact data that no stock model reads; keeping
     // it out of the history saves memory traffic per contact (bench/).
-    sidata.Ft = clay::shearStrength(k, f);
+    sidata.Ft = f.strength;
 
     sidata.Fn = f.total;
     sidata.kn = k.kn;
@@ -157,8 +145,7 @@ public:
   inline void surfacesClose(SurfacesCloseData &scdata, ForceData &, ForceData &) {
     if (scdata.contact_flags)
       *scdata.contact_flags &= ~CONTACT_NORMAL_MODEL;
-    double *const hist = &scdata.contact_history[historyOffset_];
-    hist[0] = hist[1] = hist[2] = 0.0;
+    clay::endContact(&scdata.contact_history[historyOffset_], nullptr);
   }
 
   // Called once per step by pair gran (not by walls): at the start of every

@@ -17,6 +17,7 @@ TANGENTIAL_MODEL(TANGENTIAL_CLAY, clay, 20)
 #include "tangential_model_base.h"
 #include "update.h"
 
+#include "clay_contact_step.h"
 #include "clay_law.h"
 #include "clay_model_link.h"
 #include "clay_property_table.h"
@@ -61,37 +62,17 @@ public:
       *sidata.contact_flags |= CONTACT_TANGENTIAL_MODEL;
     double *const spring = &sidata.contact_history[springOffset_];
 
-    clay::ContactConstants k;
-    k.ks = sidata.kt;
-    k.etaS = sidata.gammat;
     // Mohr-Coulomb strength mu F_rep + F_coh, from model clay (sidata.Ft)
-    const double strength = sidata.Ft;
-
     const double vt[3] = {sidata.vtr1, sidata.vtr2, sidata.vtr3};
     double ft[3];
     const bool updateHistory = sidata.computeflag && sidata.shearupdate;
     const clay::PairCoefficients *pc =
         anyBreaking_ ? &table_->pair(sidata.itype, sidata.jtype) : nullptr;
-    if (!pc || !pc->breaksInShear) {
-      clay::shearForce(k, strength, sidata.en, vt, update->dt, updateHistory, spring, ft);
-    } else {
-      // the normal force as model clay made it this step, from the history it
-      // left (plastic and maximum overlap, the bond state in the low bits of the
-      // last-touch code): evaluating the law again at the same overlap without
-      // a history update gives the same repulsion and attraction
-      double *const normal = &sidata.contact_history[normalOffset_];
-      const double rb = sidata.is_wall ? 0.0 : sidata.radj;
-      const clay::ContactConstants kc = clay::contactConstants(*pc, sidata.radi, rb, sidata.meff);
-      clay::NormalHistory h;
-      h.plasticOverlap = normal[0];
-      h.maxOverlap = normal[1];
-      h.bondState = clay::touchBondState(normal[2]);
-      const double stateBefore = h.bondState;
-      const clay::NormalForce f = clay::normalForce(kc, sidata.deltan, 0.0, h, false);
-      clay::bondedShearForce(kc, f, true, h, sidata.en, vt, update->dt, updateHistory, spring, ft);
-      if (h.bondState == clay::kBroken && stateBefore == clay::kBonded)
-        normal[2] = clay::encodeTouch(clay::touchStep(normal[2]), clay::kBroken);
-    }
+    clay::ContactConstants kc;
+    if (pc && pc->breaksInShear)
+      kc = clay::contactConstants(*pc, sidata.radi, sidata.is_wall ? 0.0 : sidata.radj, sidata.meff);
+    clay::shearStep(sidata.kt, sidata.gammat, sidata.Ft, pc, &kc, sidata.deltan, sidata.en, vt,
+                    update->dt, updateHistory, &sidata.contact_history[normalOffset_], spring, ft);
 
     // torque from the tangential force at the contact point (as tangential history)
     const double *en = sidata.en;
@@ -126,7 +107,7 @@ public:
     if (scdata.contact_flags)
       *scdata.contact_flags &= ~CONTACT_TANGENTIAL_MODEL;
     double *const spring = &scdata.contact_history[springOffset_];
-    spring[0] = spring[1] = spring[2] = 0.0;
+    spring[0] = spring[1] = spring[2] = 0.0; // as clay::endContact
   }
 
   inline void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) {}

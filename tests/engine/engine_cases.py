@@ -272,6 +272,68 @@ def case_wall(args, tmp):
                       f"rest overlap on the mesh (E_wall={ewall:g}) {overlap:.4e} m vs m g/kn {m * 9.81 / kn:.4e} m")
 
 
+def write_blade(path, x=-0.036, half_y=0.02, z_lo=-0.035, z_hi=0.0):
+    """A vertical plate facing +x (the blade of loop_bed.liggghts)."""
+    corners = ((x, -half_y, z_lo), (x, half_y, z_lo), (x, half_y, z_hi), (x, -half_y, z_hi))
+    with open(path, "w") as f:
+        f.write("solid blade\n")
+        for tri in ((0, 1, 2), (0, 2, 3)):
+            f.write(" facet normal 1 0 0\n  outer loop\n")
+            for c in tri:
+                f.write("   vertex {} {} {}\n".format(*corners[c]))
+            f.write("  endloop\n endfacet\n")
+        f.write("endsolid blade\n")
+
+
+def loop_lines(out):
+    return [line for line in out.splitlines() if "contacts computed by" in line]
+
+
+def case_own_loop(args, tmp):
+    """The plug-in's own contact loop against LIGGGHTS' generic loop on a bed cut
+    by a blade (two sphere sizes, floor and mesh walls, contacts that yield, bond,
+    slide and break): every particle's position, velocity, force and torque and
+    the blade's force bit for bit, on 1 and on 2 ranks; the log names the loop;
+    a compute pair/gran/local sends its steps to the generic loop, unchanged
+    results; a loop that does not exist is an error naming it."""
+    write_blade(os.path.join(tmp, "plate.stl"))
+
+    def run(loop, np, label, **extra):
+        out = f"{label}_{loop}_{np}.dump"
+        rc, text = run_deck(args, tmp, "loop_bed.liggghts", {"loop": loop, "out": out, **extra}, np=np)
+        with open(os.path.join(tmp, out)) as f:
+            dump = f.read().split("ITEM: ATOMS", 1)[1]
+        with open(os.path.join(tmp, "blade_" + out)) as f:
+            blade = f.read()
+        return dump, blade, text
+
+    variants = {"paper": {}, "bond shear 0.4, friction on the net force": {"rs": 0.4, "fnet": 1}}
+    for label, extra in variants.items():
+        key = "bs" if extra else "paper"
+        for np in (1, 2):
+            own, own_blade, own_log = run("own", np, key, **extra)
+            gen, gen_blade, gen_log = run("generic", np, key, **extra)
+            check(own == gen and own_blade == gen_blade,
+                  f"{label}, {np} rank(s): own and generic loop agree bit for bit "
+                  f"({own.count(chr(10)) - 1} particles, blade force {own_blade.split()[-1]} N)")
+            check(any("LIGGGHTS-Clay's own loop" in line for line in loop_lines(own_log))
+                  and any("generic LIGGGHTS loop (clayLoop generic)" in line for line in loop_lines(gen_log)),
+                  f"{label}, {np} rank(s): the log names the loop of each run")
+            peak = max(abs(float(w)) for w in own_blade.split())
+            check(peak > 0.05, f"{label}, {np} rank(s): the blade cuts the bed (peak force {peak:.3g} N)")
+    own, own_blade, own_log = run("own", 1, "local", local=1)
+    gen, gen_blade, _ = run("generic", 1, "local", local=1)
+    lines = loop_lines(own_log)
+    check(own == gen and own_blade == gen_blade
+          and any("generic LIGGGHTS loop (compute pair/gran/local)" in line for line in lines)
+          and any("own loop" in line for line in lines),
+          f"with compute pair/gran/local the sampled steps run on the generic loop, same results: {lines}")
+    rc, out = run_deck(args, tmp, "loop_bed.liggghts", {"loop": "fast", "steps": 0}, expect_fail=True)
+    err = [line for line in out.splitlines() if "ERROR" in line]
+    check(rc != 0 and err and "clayLoop fast" in err[0] and "own" in err[0] and "generic" in err[0],
+          f"clayLoop fast stops naming the keyword and its values: {err[0] if err else out[-300:]!r}")
+
+
 def case_restart(args, tmp):
     v = {"c": 1e4, "epsE": 0.001, "k3": 0.01, "epsB": 0.0}
     run_deck(args, tmp, "restart_write.liggghts", v)
