@@ -13,9 +13,8 @@ import os
 import re
 import sys
 
-from paraview.simple import (ColorBy, GetActiveViewOrCreate, GetAnimationScene, Glyph,  # noqa: E402
-                             GetColorTransferFunction, LegacyVTKReader, Render, ResetCamera,
-                             SaveScreenshot, Show)
+TOOL = "paraview_case"
+USAGE = "usage: pvpython postprocess/paraview_case.py CASE [--screenshot FILE.png]"
 
 
 def series(folder, prefix):
@@ -24,15 +23,47 @@ def series(folder, prefix):
     return sorted(files, key=lambda f: int(re.findall(r"(\d+)\.vtk$", f)[0]))
 
 
+def user_error(message):
+    """One line, exit status 2 (as the project's other tools; pvpython's Python may not have
+    the project's package on its path, so this script checks its arguments by itself)."""
+    print(f"{TOOL}: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
+def arguments(argv):
+    """(case folder, screenshot or None) from argv, each checked, before ParaView is loaded."""
+    if argv in (["-h"], ["--help"]):
+        print(USAGE + "\n" + __doc__)
+        sys.exit(0)
+    folder, shot, rest = None, None, list(argv)
+    while rest:
+        a = rest.pop(0)
+        if a == "--screenshot":
+            if not rest:
+                user_error("--screenshot needs a FILE.png")
+            shot = rest.pop(0)
+            if not shot.endswith(".png") or not os.path.isdir(os.path.dirname(os.path.abspath(shot))):
+                user_error(f"--screenshot = {shot}: must be a .png in an existing folder")
+        elif a.startswith("-") or folder is not None:
+            user_error(f"{a}: not an option or a second case ({USAGE})")
+        else:
+            folder = a
+    if folder is None:
+        user_error(f"no CASE given ({USAGE})")
+    if not os.path.isdir(folder):
+        user_error(f"CASE = {folder}: no such folder (a case of the runner's output, OUT/cases/<case>)")
+    if not series(folder, "particles"):
+        user_error(f"CASE = {folder}: no particles_*.vtk in it (the pull's VTK dumps)")
+    return folder, shot
+
+
 def main(argv):
-    if not argv:
-        sys.exit(__doc__)
-    folder = argv[0]
-    shot = argv[argv.index("--screenshot") + 1] if "--screenshot" in argv else None
+    folder, shot = arguments(argv)
+    from paraview.simple import (ColorBy, GetActiveViewOrCreate, GetAnimationScene, Glyph,
+                                 GetColorTransferFunction, LegacyVTKReader, Render, ResetCamera,
+                                 SaveScreenshot, Show)
     particles = series(folder, "particles")
     tool = series(folder, "tool")
-    if not particles:
-        sys.exit(f"no particles_*.vtk in {folder}")
     view = GetActiveViewOrCreate("RenderView")
     reader = LegacyVTKReader(FileNames=particles)
     spheres = Glyph(Input=reader, GlyphType="Sphere")

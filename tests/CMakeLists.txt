@@ -57,6 +57,9 @@ add_test(NAME tillage.study_status COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/pyt
 add_test(NAME tillage.restore_published_cases COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_restore.py)
 add_test(NAME tillage.fullscale_study_script COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_fullscale_study.py)
 add_test(NAME postprocess.package_layout COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_package_layout.py)
+add_test(NAME postprocess.cli_input_checked_first
+         COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_cli_entry_points.py $<TARGET_FILE:clay-soil>
+                 $<TARGET_FILE:liggghts-clay>)
 add_test(NAME calibration.slurm_dry_run COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/calibration_slurm_dry_run.py)
 
 # --- tillage: tool meshes; a tiny bin and short pulls (physical sense, resume)
@@ -97,7 +100,7 @@ set_tests_properties(soil.cli soil.committed_states_are_current calibration.stat
                      postprocess.pure_functions postprocess.interfaces_agree_with_the_decks
                      calibration.slurm_dry_run tillage.slurm_dry_run tillage.report_judges_against_the_seed_spread
                      tillage.targeted_experiments tillage.study_status tillage.restore_published_cases
-                     docs.links_resolve postprocess.package_layout
+                     docs.links_resolve postprocess.package_layout postprocess.cli_input_checked_first
                      PROPERTIES LABELS unit)
 foreach(case restitution rolling pull_apart shear wall wall_check_types restart bad_input timestep_limit defaults_only
              unequal_spheres)

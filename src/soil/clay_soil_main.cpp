@@ -119,8 +119,19 @@ int main(int argc, char **argv) {
     profile.table = soil::publishedTable2();
     if (opt.count("--coefficients"))
       profile.userRows = soil::applyCoefficientsFile(opt["--coefficients"], profile.table);
-    soil::SoilState upper{number("--density", opt["--density"].c_str()),
-                          number("--water", opt["--water"].c_str())};
+    // a soil state's two options, checked here so that the error names the option
+    auto state = [&](const char *densityOption, const char *waterOption) {
+      soil::SoilState s{number(densityOption, opt[densityOption].c_str()),
+                        number(waterOption, opt[waterOption].c_str())};
+      if (!(s.gamma > 0))
+        throw std::invalid_argument(std::string(densityOption) + " = " + opt[densityOption] +
+                                    ": the dry bulk density must be a number > 0 g/cm^3");
+      if (!(s.water >= 0))
+        throw std::invalid_argument(std::string(waterOption) + " = " + opt[waterOption] +
+                                    ": the water content must be a number >= 0 % of dry weight");
+      return s;
+    };
+    const soil::SoilState upper = state("--density", "--water");
     profile.upper = soil::mapToModel(profile.table, upper, mo);
     profile.name = opt.count("--name")
                        ? opt["--name"]
@@ -130,8 +141,7 @@ int main(int argc, char **argv) {
       profile.panTop = number("--pan-top", opt["--pan-top"].c_str());
       if (!(profile.panTop > 0))
         throw std::invalid_argument("--pan-top must be a depth > 0 m");
-      soil::SoilState pan{number("--pan-density", opt["--pan-density"].c_str()),
-                          number("--pan-water", opt["--pan-water"].c_str())};
+      const soil::SoilState pan = state("--pan-density", "--pan-water");
       profile.pan = soil::mapToModel(profile.table, pan, mo);
     }
 

@@ -5,6 +5,7 @@ nothing."""
 import os
 import subprocess
 import sys
+import tempfile
 
 from clay_checks import check, finish, work_dir
 
@@ -40,9 +41,10 @@ checks = [
     (not os.path.exists(os.path.join(out, "bins")), "nothing ran"),
 ]
 # a soil state without a fragment in --soils is an error before anything runs
+empty = tempfile.mkdtemp()
 bad = subprocess.run([sys.executable, os.path.join(ROOT, "postprocess", "tillage_runner.py"), "--cases", "chisel:hard-dry",
-                      "--soils", "/nonexistent", "--out", out + "-bad", "--exe", "/bin/true"], capture_output=True, text=True)
-checks.append((bad.returncode != 0 and "no soil fragment /nonexistent/hard-dry.liggghts" in bad.stderr
+                      "--soils", empty, "--out", out + "-bad", "--exe", "/bin/true"], capture_output=True, text=True)
+checks.append((bad.returncode == 2 and f"has no soil fragment {empty}/hard-dry.liggghts" in bad.stderr
                and not os.path.exists(out + "-bad"), f"a missing fragment is refused: {bad.stderr.strip()[-100:]!r}"))
 for ok, w in checks:
     check(ok, w)

@@ -39,7 +39,7 @@ check(p.returncode != 0 and "stepsPerContact = 3" in out and ">= 5" in out,
       "stepsPerContact 3 stops with an error naming the variable and its range")
 p = subprocess.run([sys.executable, os.path.join(ROOT, "postprocess", "tillage_runner.py"), "--pull-var", "skin",
                     "--out", work_dir("pv")], capture_output=True, text=True, errors="replace")
-check(p.returncode != 0 and "--pull-var 'skin' is not NAME=VALUE" in p.stderr,
+check(p.returncode == 2 and "--pull-var = 'skin': must be NAME=VALUE" in p.stderr and len(p.stderr.splitlines()) == 1,
       f"a --pull-var without a value is refused: {p.stderr.strip()[-120:]!r}")
 # density scaling: a factor outside [1, 100] stops the deck (and the runner) with its name and range
 ms = os.path.join(os.path.dirname(deck), "ms.liggghts")
@@ -64,6 +64,6 @@ check(p.returncode == 0 and abs(got / weight - 1) < 1e-9 and "gravity 2.4525 m/s
       f"massScale 4: gravity 9.81/4, the weight stays m g = {weight:.6g} N ({got:.6g} N)")
 p = subprocess.run([sys.executable, os.path.join(ROOT, "postprocess", "tillage_runner.py"), "--mass-scale", "0.5",
                     "--out", work_dir("ms")], capture_output=True, text=True, errors="replace")
-check(p.returncode != 0 and "--mass-scale (density factor, -) must be in [1, 100]" in p.stderr,
+check(p.returncode == 2 and "--mass-scale = 0.5: the density factor, -, must be in [1, 100]" in p.stderr,
       f"the runner refuses --mass-scale 0.5: {p.stderr.strip()[-120:]!r}")
 finish()

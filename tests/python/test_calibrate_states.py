@@ -116,9 +116,9 @@ check(p.returncode != 0 and "unknown state loam" in p.stderr, "an unknown state 
 for bad, says in (("hard-dry=-0.001", "clayCohesionK3 of hard-dry must be a finite number > 0"),
                   ("hard-dry=abc", "clayCohesionK3 of hard-dry must be a finite number > 0"),
                   ("hard-dry=inf", "clayCohesionK3 of hard-dry must be a finite number > 0"),
-                  ("loam=0.001", "--k3-start: unknown state loam")):
+                  ("loam=0.001", "unknown state loam")):
     p = subprocess.run([sys.executable, os.path.join(ROOT, "postprocess", "calibrate_states.py"), "--out", work,
                         "--states", "hard-dry", "--k3-start", bad], capture_output=True, text=True)
-    check(p.returncode != 0 and says in p.stderr and not os.path.exists(os.path.join(work, "hard-dry")),
+    check(p.returncode == 2 and says in p.stderr and len(p.stderr.splitlines()) == 1 and not os.path.exists(os.path.join(work, "hard-dry")),
           f"--k3-start {bad} is refused before anything runs ({says})")
 finish()

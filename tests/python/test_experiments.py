@@ -241,8 +241,8 @@ check(rc == 0 and len(bins) == len(set(bins)) == 11 and events.index(("bin", bin
 
 # 6. the runner's errors
 for argv, want in ((["--experiments", "walls"], "unknown experiment walls"),
-                   (["--bin-length", "0.5", "--exe", "/bin/true"], "--bin-length (the bin length over 650 mm x scale, -) "
-                                                                    "must be in [1, 4]")):
+                   (["--bin-length", "0.5", "--exe", "/bin/true"], "--bin-length = 0.5: the bin length over 650 mm x "
+                                                                    "scale, -, must be in [1, 4]")):
     p = subprocess.run([sys.executable, RUNNER, "--out", work] + argv, capture_output=True, text=True)
-    check(p.returncode != 0 and want in p.stderr, f"{' '.join(argv)}: exit {p.returncode}, '{p.stderr.strip()[-120:]}'")
+    check(p.returncode == 2 and want in p.stderr and len(p.stderr.splitlines()) == 1, f"{' '.join(argv)}: exit {p.returncode}, '{p.stderr.strip()[-120:]}'")
 finish()

@@ -15,6 +15,7 @@ import numpy as np
 from clay_checks import check, finish, work_dir
 from clay_workflow.study import runner
 from clay_workflow.study.findings import finished_cases
+from clay_workflow.study.matrix import COMPACTION_FACTOR
 from clay_workflow.study.report import write_report
 from clay_workflow.study.restore import BIN_INFO, RECORD, check_restored, restore_case
 from synthetic_cases import write_case
@@ -97,7 +98,7 @@ check(check_restored(folder)["draft_mean_N"] == 36800.0,
       "a restored case counts as finished when the rebuilt bin is the published one")
 
 # through the runner: a case under way in OUT is neither overwritten nor restored over
-args = argparse.Namespace(out=out, scale=1.0, compaction=runner.COMPACTION_FACTOR, bin_length=1.0, seed=0,
+args = argparse.Namespace(out=out, scale=1.0, compaction=COMPACTION_FACTOR, bin_length=1.0, seed=0,
                           soils=work, travel=0.5, mass_scale=9.0)
 os.makedirs(knife)
 open(os.path.join(knife, "forces_from0.csv"), "w").close()

@@ -2,6 +2,7 @@
 its value and what is allowed, with exit status 2 and no traceback; a negative number is a
 value, not an option (`--sigma3 -25e3` reaches the range check)."""
 import argparse
+import os
 import re
 import sys
 
@@ -9,8 +10,10 @@ import sys
 _NEGATIVE = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$")
 
 
-class UserError(Exception):
-    """An input the tool refuses: raised by the checks, printed by main() as one line."""
+class UserError(SystemExit):
+    """An input the tool refuses: raised by the checks, printed by run_main() as one line with
+    exit status 2. A SystemExit, so that a check called outside run_main still stops the tool
+    with its message and no traceback."""
 
 
 class Parser(argparse.ArgumentParser):
@@ -30,6 +33,21 @@ def argv_with_negative_numbers(argv):
 def refuse(tool, argument, value, allowed):
     """Raises the UserError "TOOL: ARGUMENT = VALUE: ALLOWED"."""
     raise UserError(f"{tool}: {argument} = {value}: {allowed}")
+
+
+# a SLURM time limit: [DAYS-]HH[:MM[:SS]] (what the study's and the calibration's --slurm-time take)
+_SLURM_TIME = re.compile(r"^(\d+-)?\d{1,2}(:\d{2}){0,2}$")
+
+
+def check_slurm_time(tool, value, option="--slurm-time"):
+    if not _SLURM_TIME.match(value):
+        refuse(tool, option, repr(value), "must be SLURM's [DAYS-]HH[:MM[:SS]]")
+
+
+def check_png(tool, option, path):
+    """A picture to write: a .png in a folder that exists."""
+    if not path.endswith(".png") or not os.path.isdir(os.path.dirname(os.path.abspath(path))):
+        refuse(tool, option, path, "must be a .png in an existing folder")
 
 
 def run_main(tool, body, argv=None):

@@ -45,21 +45,28 @@ from .calibration_states import prepared_fragment
 from ..io.deck_io import fix_prefix, property_line, read_fragment
 from .ucs import read_curve, summarize
 
+from ..io.cli import Parser, check_slurm_time, refuse, run_main
 from ..io.paths import DEFAULT_EXE, ROOT
 from ..io.liggghts import ENV, error_line
+from .lab_inputs import check_executable, check_fragment
+
+TOOL = "calibrate"
 
 
 # ------------------------------------------------------------ parameters
 class Param:
     def __init__(self, spec):
-        name, rng = spec.split("=", 1)
+        name, _, rng = spec.partition("=")
         parts = rng.split(":")
-        if len(parts) not in (2, 3) or (len(parts) == 3 and parts[2] != "log"):
-            raise SystemExit(f"calibrate: --param {spec}: expected NAME=LO:HI or NAME=LO:HI:log")
-        self.name, self.lo, self.hi = name, float(parts[0]), float(parts[1])
+        if not name or len(parts) not in (2, 3) or (len(parts) == 3 and parts[2] != "log"):
+            refuse(TOOL, "--param", repr(spec), "must be NAME=LO:HI or NAME=LO:HI:log")
+        try:
+            self.name, self.lo, self.hi = name, float(parts[0]), float(parts[1])
+        except ValueError:
+            refuse(TOOL, "--param", repr(spec), "LO and HI must be numbers")
         self.log = len(parts) == 3
         if not self.lo < self.hi or (self.log and self.lo <= 0):
-            raise SystemExit(f"calibrate: --param {spec}: need 0 < LO < HI on a log scale, LO < HI otherwise")
+            refuse(TOOL, "--param", repr(spec), "needs 0 < LO < HI on a log scale, LO < HI otherwise")
 
     def to_unit(self, v):
         if self.log:
@@ -93,15 +100,27 @@ def rounded(values):
 
 # ------------------------------------------------------------ experiment and objective
 def read_experiment(path):
+    """The lab curve of --experiment: a header, then rows of axial strain (-) and axial stress
+    (kPa); a row that is not two numbers, a strain outside [0, 1] or fewer than 3 rows is a
+    user error naming the file and the row."""
     strain, stress = [], []
+    if not os.path.isfile(path):
+        refuse(TOOL, "--experiment", path, "no such file")
     with open(path) as f:
         rows = list(csv.reader(f))
-    for row in rows[1:]:
-        if len(row) >= 2 and row[0].strip():
-            strain.append(float(row[0]))
-            stress.append(float(row[1]))
+    for n, row in enumerate(rows[1:], start=2):
+        if not row or not row[0].strip():
+            continue
+        try:
+            e, q = float(row[0]), float(row[1])
+        except (ValueError, IndexError):
+            refuse(TOOL, "--experiment", path, f"row {n} {row!r} is not axial strain (-), axial stress (kPa)")
+        if not (0 <= e <= 1 and math.isfinite(q)):
+            refuse(TOOL, "--experiment", path, f"row {n}: strain {e:g} must be in [0, 1] and the stress a number")
+        strain.append(e)
+        stress.append(q)
     if len(strain) < 3:
-        raise SystemExit(f"calibrate: {path}: need a header and at least 3 rows of strain, stress_kPa")
+        refuse(TOOL, "--experiment", path, "needs a header and at least 3 rows of strain, stress_kPa")
     return strain, stress
 
 
@@ -336,8 +355,12 @@ def quadratic_minimum(history, best, box):
     return out
 
 
-def main():
-    ap = argparse.ArgumentParser(description="Calibrate model clay to an unconfined compression curve.",
+def main(argv=None):
+    return run_main(TOOL, _main, argv)
+
+
+def _main(argv):
+    ap = Parser(prog=TOOL, description="Calibrate model clay to an unconfined compression curve.",
                                  formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
     ap.add_argument("--experiment", help="CSV: axial strain (-), axial stress (kPa)")
     ap.add_argument("--target-peak-kpa", type=float, help="fit the peak stress to this (no lab curve)")
@@ -365,15 +388,10 @@ def main():
     ap.add_argument("--slurm", action="store_true", help="run each round as a SLURM job array")
     ap.add_argument("--slurm-time", default="04:00:00")
     ap.add_argument("--dry-run", action="store_true", help="with --slurm: print the first job script, run nothing")
-    args = ap.parse_args()
+    args = ap.parse_args(argv)
 
     params = [Param(s) for s in args.param]
-    if bool(args.experiment) == bool(args.target_peak_kpa):
-        ap.error("give either --experiment (a lab curve) or --target-peak-kpa (and --target-e50-mpa)")
-    if args.target_peak_kpa is not None and not args.target_peak_kpa > 0:
-        ap.error(f"--target-peak-kpa must be > 0 kPa (got {args.target_peak_kpa})")
-    if args.target_e50_mpa is not None and not args.target_e50_mpa > 0:
-        ap.error(f"--target-e50-mpa must be > 0 MPa (got {args.target_e50_mpa})")
+    check_arguments(args, params)
     if args.experiment:
         exp = read_experiment(args.experiment)
         exp_name = args.experiment
@@ -391,8 +409,8 @@ def main():
         # curve can end before the experiment's, and the missing points count
         # as full misses (objective) whatever the parameters.
         args.strain_end = 1.25 * max(exp[0]) + 0.002
-    starts = dict(s.split("=", 1) for s in args.start)
-    start = [p.to_unit(float(starts[p.name])) if p.name in starts else 0.5 for p in params]
+    starts = start_values(args.start, params)
+    start = [p.to_unit(starts[p.name]) if p.name in starts else 0.5 for p in params]
     jobs = args.jobs or free_cores()
     batch = args.batch or max(jobs, 2 * len(params) + 1)
     runner = Runner(args, params)
@@ -447,6 +465,73 @@ def main():
           f" misfit {best_f:.4g} after {len(history)} runs")
     print(f"calibrate: wrote {runner.run_dir}/best.liggghts, best.json, fit.png, {os.path.basename(calibrated)}")
     return 0
+
+
+def check_arguments(args, params):
+    """Every option against its range and every input file, before any run (UserError)."""
+    if (args.experiment is None) == (args.target_peak_kpa is None):
+        refuse(TOOL, "--experiment / --target-peak-kpa", f"{args.experiment} / {args.target_peak_kpa}",
+               "give one: a lab curve, or a peak stress (and --target-e50-mpa)")
+    positive = (("--target-peak-kpa", args.target_peak_kpa, "the peak stress, kPa"),
+                ("--target-e50-mpa", args.target_e50_mpa, "the secant modulus E50, MPa"),
+                ("--diameter", args.diameter, "the specimen diameter, m"),
+                ("--specimen-height", args.specimen_height, "the specimen height, m"),
+                ("--radius", args.radius, "the sphere radius, m"),
+                ("--vplaten", args.vplaten, "the platen speed, m/s"),
+                ("--dstrain", args.dstrain, "the strain between curve points, -"))
+    for option, value, what in positive:
+        if value is not None and not (value > 0 and math.isfinite(value)):
+            refuse(TOOL, option, value, f"{what}, must be > 0")
+    if args.target_e50_mpa is not None and args.target_peak_kpa is None:
+        refuse(TOOL, "--target-e50-mpa", args.target_e50_mpa, "needs --target-peak-kpa")
+    if not args.e50_weight >= 0:
+        refuse(TOOL, "--e50-weight", args.e50_weight, "the weight of the E50 misfit must be >= 0")
+    for option, value in (("--strain-target", args.strain_target), ("--strain-end", args.strain_end)):
+        if value is not None and not (0 < value <= 0.5):
+            refuse(TOOL, option, value, "the axial strain, -, must be in (0, 0.5]")
+    if args.vplaten > 1.0:
+        refuse(TOOL, "--vplaten", args.vplaten, "the platen speed, m/s, must be in (0, 1] (quasi-static)")
+    d = args.diameter or 0.05
+    if args.radius >= d / 4:
+        refuse(TOOL, "--radius", args.radius, f"must be below a quarter of the specimen diameter {d:g} m")
+    for option, value, low in (("--jobs", args.jobs, 1), ("--rounds", args.rounds, 1), ("--batch", args.batch, 1)):
+        if value is not None and value < low:
+            refuse(TOOL, option, value, f"must be >= {low}")
+    if not (0 < args.tolerance < 1):
+        refuse(TOOL, "--tolerance", args.tolerance, "the search box's size (unit cube) must be in (0, 1)")
+    if args.dry_run and not args.slurm:
+        refuse(TOOL, "--dry-run", "set", "it applies to --slurm only")
+    check_slurm_time(TOOL, args.slurm_time)
+    _, props = check_fragment(TOOL, "--soil", args.soil)
+    names = [p.name for p in params]
+    for p in params:
+        if p.name not in props:
+            refuse(TOOL, "--param", p.name, f"is no fix property/global of the --soil fragment {args.soil} "
+                                            f"(it has {', '.join(sorted(n for n in props if n.startswith('clay')))})")
+    if len(set(names)) != len(names):
+        refuse(TOOL, "--param", ",".join(names), "names a parameter twice")
+    start_values(args.start, params)
+    if not args.dry_run:  # a dry run only prints the job script (for the cluster's executable)
+        check_executable(TOOL, args.exe)
+
+
+def start_values(specs, params):
+    """{NAME: value} of --start NAME=VALUE, each a --param and inside its range."""
+    by_name = {p.name: p for p in params}
+    starts = {}
+    for spec in specs:
+        name, _, value = spec.partition("=")
+        if name not in by_name:
+            refuse(TOOL, "--start", repr(spec), f"NAME must be one of the --param names ({', '.join(by_name)})")
+        try:
+            v = float(value)
+        except ValueError:
+            refuse(TOOL, "--start", repr(spec), "must be NAME=VALUE, VALUE a number")
+        p = by_name[name]
+        if not (p.lo <= v <= p.hi):
+            refuse(TOOL, "--start", repr(spec), f"VALUE must be inside the --param range [{p.lo:g}, {p.hi:g}]")
+        starts[name] = v
+    return starts
 
 
 def write_calibrated(run_dir, soil, best_dir):

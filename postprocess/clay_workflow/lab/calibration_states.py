@@ -23,19 +23,24 @@ Resumable: both tools skip what they finished (same OUT, same inputs).
 """
 import argparse
 import json
+import math
 import os
 import re
 import shutil
 import subprocess
 import sys
 
+from ..io.cli import Parser, refuse, run_main
 from ..io.deck_io import fix_prefix, property_line, read_fragment
 from ..io.interface import CALIBRATED_VARIABLES, CALIBRATED_WRITER, STANDIN_HEADER
 from ..io.liggghts import error_line
 from .packing import coordination, read_dump
-from ..io.paths import ROOT
+from ..io.paths import DEFAULT_EXE, ROOT
+from .lab_inputs import check_executable
 from .shear import read_curve as shear_curve, summarize as shear_summarize
 from .ucs import read_curve, summarize
+
+TOOL = "calibrate_states"
 
 PY = sys.executable
 # the paper's states (section 2.2) and the soil fragments they start from; the
@@ -235,8 +240,63 @@ def publish_standins(summary, soils_dir, dest):
     return written
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0],
+def k3_range(spec):
+    """(LO, HI) of --k3-range LO:HI, factors of the start, 0 < LO < HI."""
+    try:
+        lo, hi = (float(x) for x in spec.split(":"))
+    except ValueError:
+        refuse(TOOL, "--k3-range", repr(spec), "must be LO:HI, two numbers")
+    if not 0 < lo < hi < float("inf"):
+        refuse(TOOL, "--k3-range", repr(spec), "the factors of the start must be 0 < LO < HI")
+    return lo, hi
+
+
+def bin_packings(spec):
+    """{state: packing.txt} of --bin-packing STATE=PATH[,STATE=PATH]; each file must exist."""
+    bins = {}
+    for item in (x for x in (spec or "").split(",") if x):
+        state, _, path = item.partition("=")
+        if state not in STATES:
+            refuse(TOOL, "--bin-packing", repr(item), f"unknown state {state} (known: {', '.join(STATES)})")
+        if not os.path.isfile(path):
+            refuse(TOOL, "--bin-packing", repr(item), "PATH must be a bin's packing.txt (no such file)")
+        bins[state] = path
+    return bins
+
+
+def check_arguments(a):
+    """The options' ranges and the files and executables the runs need, before any run."""
+    for option, value, what in (("--radius", a.radius, "the sphere radius, m"),
+                                ("--diameter", a.diameter, "the specimen diameter, m"),
+                                ("--height", a.height, "the specimen height, m")):
+        if not (value > 0 and math.isfinite(value)):
+            refuse(TOOL, option, value, f"{what}, must be > 0")
+    if a.radius >= a.diameter / 4:
+        refuse(TOOL, "--radius", a.radius, f"must be below a quarter of the --diameter {a.diameter:g} m")
+    if a.height < a.diameter:
+        refuse(TOOL, "--height", a.height, f"the specimen must be at least as tall as wide (--diameter {a.diameter:g} m)")
+    for option, value in (("--strain-end", a.strain_end), ("--shear-end", a.shear_end)):
+        if not (0 < value <= 0.5):
+            refuse(TOOL, option, value, "must be in (0, 0.5]")
+    for option, value in (("--rounds", a.rounds), ("--jobs", a.jobs)):
+        if value < 1:
+            refuse(TOOL, option, value, "must be >= 1")
+    if not (1 <= a.stiffness_factor <= 1000):
+        refuse(TOOL, "--stiffness-factor", a.stiffness_factor, "the stiffness factor F, -, must be in [1, 1000]")
+    k3_range(a.k3_range)
+    bin_packings(a.bin_packing)
+    if a.brittle_bonds or a.stiffness_factor != 1.0:
+        check_executable(TOOL, a.clay_soil, "--clay-soil")
+    if not a.publish_only:
+        check_executable(TOOL, DEFAULT_EXE, "the build's liggghts-clay")
+
+
+def main(argv=None):
+    return run_main(TOOL, _main, argv)
+
+
+def _main(argv):
+    ap = Parser(prog=TOOL, description=__doc__.split("\n")[0],
                                  formatter_class=argparse.RawDescriptionHelpFormatter,
                                  epilog=__doc__.split("\n", 1)[1])
     ap.add_argument("--out", required=True)
@@ -270,26 +330,27 @@ def main():
     ap.add_argument("--publish-only", action="store_true",
                     help="run nothing: write the stand-ins of the states docs/results/calibration/summary.json "
                          "says are not calibrated, and the calibrated hardpan profile")
-    a = ap.parse_args()
+    a = ap.parse_args(argv)
+    check_arguments(a)
     if a.publish_only:
         a.publish, a.states = True, ""
     states = [s for s in a.states.split(",") if s]
     for s in states:
         if s not in STATES:
-            ap.error(f"--states: unknown state {s} (known: {', '.join(STATES)})")
-    lo, hi = (float(x) for x in a.k3_range.split(":"))
-    bins = dict(x.split("=", 1) for x in a.bin_packing.split(",")) if a.bin_packing else {}
+            refuse(TOOL, "--states", a.states, f"unknown state {s} (known: {', '.join(STATES)})")
+    lo, hi = k3_range(a.k3_range)
+    bins = bin_packings(a.bin_packing)
     k3_starts = {}
     for item in (x for x in a.k3_start.split(",") if x):
         state, _, value = item.partition("=")
         if state not in STATES:
-            ap.error(f"--k3-start: unknown state {state} (known: {', '.join(STATES)})")
+            refuse(TOOL, "--k3-start", a.k3_start, f"unknown state {state} (known: {', '.join(STATES)})")
         try:
             k3_starts[state] = float(value)
         except ValueError:
             k3_starts[state] = float("nan")
         if not 0 < k3_starts[state] < float("inf"):
-            ap.error(f"--k3-start: clayCohesionK3 of {state} must be a finite number > 0 (got {value!r})")
+            refuse(TOOL, "--k3-start", a.k3_start, f"clayCohesionK3 of {state} must be a finite number > 0 (got {value!r})")
     os.makedirs(a.out, exist_ok=True)
     results = {}
     for state in states:

@@ -2,7 +2,6 @@
 particles outside the mould against time after the mould is removed, and a
 side view of the final state, for the cohesive and the cohesionless column.
 """
-import argparse
 import os
 
 import matplotlib
@@ -10,15 +9,26 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 from ..io.deck_io import read_csv
+from ..io.cli import Parser, check_png, refuse, run_main
 from ..io.vtk_io import dump_files, read_particles
 
+TOOL = "plot_column"
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__)
+
+def main(argv=None):
+    return run_main(TOOL, _main, argv)
+
+
+def _main(argv):
+    ap = Parser(prog=TOOL, description=__doc__)
     ap.add_argument("cohesive_dir", help="output folder of the cohesive column (scripts/demo-column.sh)")
     ap.add_argument("cohesionless_dir", help="output folder of the column with clayCohesion = 0")
     ap.add_argument("out_png")
-    a = ap.parse_args()
+    a = ap.parse_args(argv)
+    for name, folder in (("cohesive_dir", a.cohesive_dir), ("cohesionless_dir", a.cohesionless_dir)):
+        if not os.path.isfile(os.path.join(folder, "column.csv")):
+            refuse(TOOL, name, folder, "not a column run: no column.csv (scripts/demo-column.sh writes it)")
+    check_png(TOOL, "out_png", a.out_png)
     wet, dry, out = a.cohesive_dir, a.cohesionless_dir, a.out_png
     cases = [(wet, "cohesive (clayCohesion from the soil state)", "tab:brown"),
              (dry, "same soil, clayCohesion = 0", "tab:gray")]
@@ -62,3 +72,4 @@ def main():
         print(f"{label}: centre of mass at {h:.2f} of its height, {f:.0%} of the particles "
               f"outside the mould")
     print("wrote", out)
+    return 0

@@ -1,5 +1,6 @@
-"""The checks the lab tests' command-line tools share (shear_box.py, triaxial.py): the MPI and
-job counts, the soil fragments and the executable, before anything runs."""
+"""The checks the lab tests' command-line tools share (shear_box.py, triaxial.py, calibrate.py,
+calibrate_states.py): the MPI and job counts, the soil fragments and the executable, before
+anything runs."""
 import os
 
 from ..io.cli import refuse
@@ -17,16 +18,26 @@ def check_run_inputs(tool, a):
     if a.jobs < 1:
         refuse(tool, "--jobs", a.jobs, "must be >= 1")
     for name, path in (("--soil", a.soil), ("--params", a.params), ("--test-params", a.test_params)):
-        if path is None:
-            continue
-        if not os.path.isfile(path):
-            refuse(tool, name, path, "no such file")
-        try:
-            variables, _ = read_fragment(path)
-        except (ValueError, IndexError) as e:
-            refuse(tool, name, path, f"not a soil fragment LIGGGHTS-Clay can read ({e})")
-        missing = [k for k in SOIL_VARIABLES if k not in variables]
-        if name == "--soil" and missing:
-            refuse(tool, name, path, f"not a clay-soil fragment: no {', '.join(missing)}")
-    if not os.path.isfile(a.exe):
-        refuse(tool, "--exe", a.exe, "no such file (build first: scripts/build.sh)")
+        if path is not None:
+            check_fragment(tool, name, path, soil=name == "--soil")
+    check_executable(tool, a.exe)
+
+
+def check_fragment(tool, name, path, soil=True):
+    """A fragment LIGGGHTS-Clay can read; with soil, one clay-soil wrote (the soil state's
+    variables the lab tests read). Returns its (variables, properties)."""
+    if not os.path.isfile(path):
+        refuse(tool, name, path, "no such file")
+    try:
+        variables, props = read_fragment(path)
+    except (ValueError, IndexError) as e:
+        refuse(tool, name, path, f"not a soil fragment LIGGGHTS-Clay can read ({e})")
+    missing = [k for k in SOIL_VARIABLES if k not in variables]
+    if soil and missing:
+        refuse(tool, name, path, f"not a clay-soil fragment: no {', '.join(missing)}")
+    return variables, props
+
+
+def check_executable(tool, exe, option="--exe"):
+    if not (os.path.isfile(exe) and os.access(exe, os.X_OK)):
+        refuse(tool, option, exe, "no such executable (build first: scripts/build.sh)")

@@ -5,12 +5,15 @@ box (the measuring region of the deck). Prints one line; --json for a dict.
 
 usage: packing.py PACKING.txt.dump [--box XLO XHI YLO YHI ZLO ZHI] [--json]
 """
-import argparse
 import json
 import os
 
 import numpy as np
 from scipy.spatial import cKDTree
+
+from ..io.cli import Parser, refuse, run_main
+
+TOOL = "packing"
 
 
 def read_dump(path):
@@ -40,13 +43,24 @@ def coordination(radius, pos, inside=None):
     return mean_all, mean_in
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("dump")
-    ap.add_argument("--box", type=float, nargs=6, metavar=("XLO", "XHI", "YLO", "YHI", "ZLO", "ZHI"))
+def main(argv=None):
+    return run_main(TOOL, _main, argv)
+
+
+def _main(argv):
+    ap = Parser(prog=TOOL, description=__doc__.split("\n")[0])
+    ap.add_argument("dump", help="a LIGGGHTS text dump with the columns id radius x y z")
+    ap.add_argument("--box", type=float, nargs=6, metavar=("XLO", "XHI", "YLO", "YHI", "ZLO", "ZHI"),
+                    help="the region, m, whose spheres' mean coordination is given beside all of them")
     ap.add_argument("--json", action="store_true")
-    a = ap.parse_args()
-    _, radius, pos = read_dump(a.dump)
+    a = ap.parse_args(argv)
+    if a.box and not all(lo < hi for lo, hi in zip(a.box[0::2], a.box[1::2])):
+        refuse(TOOL, "--box", " ".join(f"{v:g}" for v in a.box), "each LO must be below its HI")
+    try:
+        _, radius, pos = read_dump(a.dump)
+    except (FileNotFoundError, ValueError, KeyError, StopIteration) as e:
+        refuse(TOOL, "dump", a.dump, "not a LIGGGHTS text dump with the columns id radius x y z "
+                                     f"({e or 'no ITEM: ATOMS line'})")
     inside = None
     if a.box:
         lo, hi = np.array(a.box[0::2]), np.array(a.box[1::2])
@@ -55,3 +69,4 @@ def main():
     result = {"spheres": int(len(radius)), "coordination_all": mean_all, "coordination_region": mean_in}
     print(json.dumps(result) if a.json else
           f"{len(radius)} spheres: mean coordination number {mean_all:.3f} (all), {mean_in:.3f} (region)")
+    return 0

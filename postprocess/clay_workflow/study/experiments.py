@@ -19,6 +19,7 @@ import math
 import os
 from dataclasses import dataclass
 
+from ..io.cli import refuse
 from ..io.deck_io import fix_prefix, property_line, read_fragment
 from ..io.paths import ROOT
 from .findings import finished_cases, findings, fmt, mm, relative_difference, spreads_of
@@ -159,8 +160,8 @@ def select(spec):
     names = spec.split(",")
     unknown = [n for n in names if n not in BY_NAME]
     if unknown:
-        raise SystemExit(f"tillage_runner: unknown experiment {', '.join(unknown)} "
-                         f"(known: {', '.join(BY_NAME)}, or all)")
+        refuse("tillage_runner", "--experiments", spec,
+               f"unknown experiment {', '.join(unknown)} (known: {', '.join(BY_NAME)}, or all)")
     return [BY_NAME[n] for n in names]
 
 

@@ -15,6 +15,9 @@ import matplotlib.pyplot as plt
 
 from ..tillage.metrics import read_case_summary, read_forces
 from ..lab.ucs import read_curve, read_log, summarize
+from ..io.cli import Parser, refuse, run_main
+
+TOOL = "mass_scale_table"
 
 
 def plot(out, factors):
@@ -40,11 +43,25 @@ def plot(out, factors):
     fig.savefig(os.path.join(out, "mass_scale.png"), dpi=110)
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("out")
-    ap.add_argument("factors", type=float, nargs="+")
-    a = ap.parse_args()
+def main(argv=None):
+    return run_main(TOOL, _main, argv)
+
+
+def _main(argv):
+    ap = Parser(prog=TOOL, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("out", help="the study's output folder (bench/mass_scale_study.sh)")
+    ap.add_argument("factors", type=float, nargs="+", help="the density factors F, in [1, 100], 1 among them")
+    a = ap.parse_args(argv)
+    if 1.0 not in a.factors:
+        refuse(TOOL, "factors", " ".join(f"{f:g}" for f in a.factors), "must include 1 (the reference)")
+    for f in a.factors:
+        if not (1 <= f <= 100):
+            refuse(TOOL, "factors", f, "a density factor F, -, must be in [1, 100]")
+        for need in (os.path.join(a.out, f"seed{s}-f{f:g}", "cases", "chisel-hard-dry", "summary.json") for s in (0, 1)):
+            if not os.path.isfile(need):
+                refuse(TOOL, "out", a.out, f"has no {os.path.relpath(need, a.out)} (the study's pull at F = {f:g})")
+        if not os.path.isfile(os.path.join(a.out, "ucs", f"f{f:g}", "ucs_raw.csv")):
+            refuse(TOOL, "out", a.out, f"has no ucs/f{f:g}/ucs_raw.csv (the study's UCS test at F = {f:g})")
     rows = []
     for f in a.factors:
         tag = f"{f:g}"
@@ -92,3 +109,4 @@ def main():
     open(os.path.join(a.out, "mass_scale.md"), "w").write(text)
     plot(a.out, a.factors)
     print(text)
+    return 0

@@ -5,6 +5,7 @@ import json
 import os
 import re
 
+from ..io.cli import refuse
 from ..io.paths import ROOT
 
 SOILS = ("soft-wet", "friable", "hard-dry", "hardpan")
@@ -90,14 +91,14 @@ def parse_cases(spec, seed=0):
     for item in spec.split(","):
         parts = item.split(":")
         if len(parts) not in (2, 3):
-            raise SystemExit(f"tillage_runner: case '{item}' is not TOOL:SOIL or TOOL:SOIL:SEED")
+            refuse("tillage_runner", "--cases", repr(item), "a case is TOOL:SOIL or TOOL:SOIL:SEED")
         tool, soil = parts[:2]
         if tool not in TOOLS:
-            raise SystemExit(f"tillage_runner: unknown tool '{tool}' (known: {', '.join(TOOLS)})")
+            refuse("tillage_runner", "--cases", repr(item), f"unknown tool '{tool}' (known: {', '.join(TOOLS)})")
         if soil not in SOILS:
-            raise SystemExit(f"tillage_runner: unknown soil '{soil}' (known: {', '.join(SOILS)})")
+            refuse("tillage_runner", "--cases", repr(item), f"unknown soil '{soil}' (known: {', '.join(SOILS)})")
         if len(parts) == 3 and not re.fullmatch(r"\d+", parts[2]):
-            raise SystemExit(f"tillage_runner: case '{item}': the bin seed must be a whole number >= 0")
+            refuse("tillage_runner", "--cases", repr(item), "the bin seed must be a whole number >= 0")
         cases.append((tool, soil, int(parts[2]) if len(parts) == 3 else seed))
     return cases
 

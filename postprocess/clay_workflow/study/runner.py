@@ -15,7 +15,6 @@ runs. Output: OUT/bins/<soil>-s<scale>[-seedN][-lenF]/, OUT/cases/<tool>-<soil>[
 (forces.csv, VTK dumps, summary.json, plots) and OUT/report.md, which covers every
 case finished in OUT (a study may run its cases over several sessions).
 """
-import argparse
 import concurrent.futures
 import glob
 import hashlib
@@ -25,12 +24,14 @@ import re
 import subprocess
 import time
 
+from ..io.cli import refuse, run_main
 from ..io.deck_io import calibration_status
 from ..io.interface import CSV_COLUMNS
 from ..io.liggghts import mpirun_command, run_logged
-from ..io.paths import DEFAULT_EXE, ROOT
-from .matrix import (COMPACTION_FACTOR, args_bin_dir, bin_fragment, by_bin, case_name, fragment,
+from ..io.paths import ROOT
+from .matrix import (args_bin_dir, bin_fragment, by_bin, case_name, fragment,
                      parse_cases, tool_info, tool_mesh)
+from .runner_arguments import TOOL, check as check_arguments, check_executable, parser
 from .restore import check_restored, check_restored_in, is_restored, restore_case, source_of
 
 
@@ -303,71 +304,13 @@ def study_order(args, cases):
     return [c for c in ordered if under_way(c)] + [c for c in ordered if not under_way(c)]
 
 
-def main():
-    ap = argparse.ArgumentParser(description="Run the paper's tillage matrix.",
-                                 formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
-    ap.add_argument("--cases", help="TOOL:SOIL[:SEED][,...] (default: the paper's matrix in a bin of --seed, "
-                                    "and chisel and knife in hard-dry again in a bin of --seed + 1)")
-    ap.add_argument("--scale", type=float, default=1.0, help="bin and tool scale (1: 650 x 400 x 300 mm)")
-    ap.add_argument("--travel", type=float, default=0.5, help="travel at scale 1, m (scaled)")
-    ap.add_argument("--speed", type=float, default=2.0 / 60.0, help="tool speed, m/s (2 m/min)")
-    ap.add_argument("--dx-out", type=float, default=0.002, help="m of travel between CSV rows (scaled)")
-    ap.add_argument("--dx-dump", type=float, default=0.05, help="m between VTK dumps (scaled)")
-    ap.add_argument("--dx-checkpoint", type=float, default=0.05, help="m between checkpoints (scaled)")
-    ap.add_argument("--compaction", type=float, default=COMPACTION_FACTOR,
-                    help="the bound on the bins' compaction stress as a multiple of each soil state's "
-                         "unconfined strength q_u: a bin is pressed to its fragment's compaction stress or "
-                         "else to its state's dry density, never beyond the bound "
-                         "(input/common/compaction.liggghts; 0: gravity-settled only; default %(default)g)")
-    ap.add_argument("--bin-length", type=float, default=1.0,
-                    help="the bins' length as a multiple of the paper's 650 mm (x --scale; width and depth "
-                         "stay): the rear wall further ahead of the tool (docs/tillage.md, the bin's length); "
-                         "in [1, 4], default %(default)g")
-    ap.add_argument("--mass-scale", type=float, default=1.0,
-                    help="density scaling of the pull (densities x F, gravity / F, time step x sqrt F; "
-                         "docs/tillage.md, density scaling); a resumed case keeps its first segment's")
-    ap.add_argument("--pull-var", action="append", default=[], metavar="NAME=VALUE",
-                    help="a variable of input/tillage/pull.liggghts for every pull (repeatable), "
-                         "e.g. stepsPerContact=10, skin=0.002, px=2")
-    ap.add_argument("--soils", default=os.path.join(ROOT, "input", "soils", "calibrated"),
-                    help="the folder of the soil fragments <soil>.liggghts (default: input/soils/calibrated, "
-                         "the calibrated states and the stand-ins of those that could not be calibrated; "
-                         "input/soils: the uncalibrated ones, for comparison)")
-    ap.add_argument("--seed", type=int, default=0,
-                    help="bins with another random radius assignment (0: the default bins)")
-    ap.add_argument("--jobs", type=int, default=None, help="cases side by side (default: cores / np-per-case)")
-    ap.add_argument("--np-per-case", type=int, default=1, help="MPI ranks per case")
-    ap.add_argument("--out", default=os.path.join(ROOT, "out", "tillage"))
-    ap.add_argument("--exe", default=DEFAULT_EXE,
-                    help="the liggghts-clay executable (default: this repository's build/)")
-    ap.add_argument("--list", action="store_true", help="print the matrix and exit")
-    ap.add_argument("--no-report", action="store_true")
-    ap.add_argument("--pictures", action="store_true",
-                    help="render each finished case with ParaView offscreen (pvpython, Xvfb) to "
-                         "OUT/cases/<case>/paraview.png, which the report shows")
-    ap.add_argument("--experiments", metavar="NAME[,NAME...]|all",
-                    help="run the targeted experiments (clay_workflow/study/experiments.py, docs/tillage.md) into "
-                         "OUT/experiments/ instead of the matrix: each experiment's cases at bin scale 0.5 in "
-                         "the study's preparation and in its variant; the report of OUT shows them. With "
-                         "--list: what they run")
-    ap.add_argument("--publish", metavar="DEST",
-                    help="write the report of the cases finished in OUT, then copy it with its plots, "
-                         "summaries, forces CSVs, wall times and bin info (never restarts, VTK dumps or logs) "
-                         "to DEST, e.g. docs/results/full-scale; runs nothing")
-    ap.add_argument("--status", action="store_true",
-                    help="print the progress of the cases in OUT (or, with --experiments, of the experiments' "
-                         "runs): state, travel, wall time and an estimate of what is left; runs nothing")
-    ap.add_argument("--restore", metavar="FROM",
-                    help="take the cases finished in FROM (a study's published folder, e.g. docs/results/full-scale; "
-                         "with --experiments, the experiments' cases in it) that OUT lacks back into OUT (an output "
-                         "folder lost with its machine): they count as finished, with their published metrics; a bin "
-                         "built again for a case still to pull is checked to be the one they were pulled through")
-    ap.add_argument("--bins-only", action="store_true", help="build the cases' soil bins and stop")
-    ap.add_argument("--slurm", action="store_true",
-                    help="write SLURM job arrays (bins, pulls, report) to OUT/slurm/ and submit them")
-    ap.add_argument("--slurm-time", default="24:00:00", help="time limit of each SLURM task")
-    ap.add_argument("--dry-run", action="store_true", help="with --slurm: write and print the scripts, submit nothing")
-    args = ap.parse_args()
+def main(argv=None):
+    return run_main(TOOL, _main, argv)
+
+
+def _main(argv):
+    args = parser("Run the paper's tillage matrix.", __doc__).parse_args(argv)
+    check_arguments(args)
     cases = parse_cases(args.cases, args.seed)
     args.out = os.path.abspath(args.out)
     if args.experiments:
@@ -385,8 +328,6 @@ def main():
                   f"soils {vargs.soils} out {vargs.out} bin {args_bin_dir(vargs, s, seed)}"
                   + (f" mesh {tool_mesh(vargs, t)}" if tool_mesh(vargs, t) != t else ""))
         return 0
-    if not (0 < args.scale <= 1.0):
-        raise SystemExit("tillage_runner: --scale must be in (0, 1]")
     if args.status:
         from .status import status_lines
         print("\n".join(status_lines(
@@ -401,27 +342,15 @@ def main():
         print(f"published {publish(args.out, os.path.abspath(args.publish))} files to {args.publish}")
         return 0
     args.exe = os.path.abspath(args.exe)
-    if not args.dry_run and not os.access(args.exe, os.X_OK):
-        raise SystemExit(f"tillage_runner: --exe {args.exe} is not an executable (build it: scripts/build.sh)")
-    for name_value in args.pull_var:
-        if "=" not in name_value or not re.fullmatch(r"[A-Za-z_]\w*", name_value.split("=", 1)[0]):
-            raise SystemExit(f"tillage_runner: --pull-var '{name_value}' is not NAME=VALUE")
-    if not (1 <= args.mass_scale <= 100):
-        raise SystemExit("tillage_runner: --mass-scale (density factor, -) must be in [1, 100]")
-    if not (1 <= args.bin_length <= 4):
-        raise SystemExit("tillage_runner: --bin-length (the bin length over 650 mm x scale, -) must be in [1, 4]")
-    if not (0 <= args.compaction <= 50):
-        raise SystemExit("tillage_runner: --compaction (multiple of q_u, -) must be in [0, 50]")
+    check_executable(args)
     if args.experiments:
-        if args.slurm:
-            raise SystemExit("tillage_runner: --experiments runs on this machine only (not with --slurm)")
         restore = (lambda tasks: restore_tasks(tasks, os.path.abspath(args.restore), args.out)) \
             if args.restore else None
         return run_experiments(args, chosen, run_tasks, jobs_of(args), restore)
     args.soils = os.path.abspath(args.soils)
     missing = sorted({fragment(args, s) for _, s, _ in cases if not os.path.exists(fragment(args, s))})
     if missing:
-        raise SystemExit(f"tillage_runner: no soil fragment {', '.join(missing)} (--soils {args.soils})")
+        refuse(TOOL, "--soils", args.soils, f"has no soil fragment {', '.join(missing)}")
     if args.restore:
         restore_tasks([(args, c) for c in cases], os.path.abspath(args.restore), args.out)
     if args.slurm:

@@ -10,13 +10,31 @@ import os
 
 from ..tillage.metrics import read_case_summary
 from ..lab.ucs import read_curve, read_log, summarize
+from ..io.cli import Parser, refuse, run_main
+
+TOOL = "timestep_table"
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("out")
-    ap.add_argument("ns", type=int, nargs="+")
-    a = ap.parse_args()
+def main(argv=None):
+    return run_main(TOOL, _main, argv)
+
+
+def _main(argv):
+    ap = Parser(prog=TOOL, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("out", help="the study's output folder (bench/timestep_study.sh)")
+    ap.add_argument("ns", type=int, nargs="+", help="the steps per contact time N = t_c/dt, >= 5, 15 among them")
+    a = ap.parse_args(argv)
+    if 15 not in a.ns:
+        refuse(TOOL, "ns", " ".join(map(str, a.ns)), "must include 15 (the spread's reference)")
+    needs = [os.path.join(f"n{n}", "cases", "chisel-hard-dry", "summary.json") for n in a.ns] + \
+        [os.path.join("ucs", f"n{n}", "ucs_raw.csv") for n in a.ns] + \
+        [os.path.join("seed1-n15", "cases", "chisel-hard-dry", "summary.json")]
+    for n in a.ns:
+        if n < 5:
+            refuse(TOOL, "ns", n, "N = t_c/dt must be >= 5")
+    for need in needs:
+        if not os.path.isfile(os.path.join(a.out, need)):
+            refuse(TOOL, "out", a.out, f"has no {need} (a run of the study)")
     rows = []
     for n in a.ns:
         s = read_case_summary(os.path.join(a.out, f"n{n}"))
@@ -60,3 +78,4 @@ def main():
     text = "\n".join(lines) + "\n"
     open(os.path.join(a.out, "timestep.md"), "w").write(text)
     print(text)
+    return 0

@@ -15,12 +15,14 @@ in the output folder (they are not published). The floor is the bin's bottom pla
 import argparse
 import os
 import re
-import sys
 
 import numpy as np
 
+from ..io.cli import Parser, refuse, run_main
 from ..lab.packing import read_dump
 from ..io.vtk_io import dump_files, read_particles
+
+TOOL = "bed_lift"
 
 ON_FLOOR_M = 0.5e-3  # a sphere rests on the floor when its lowest point is within 0.5 mm of it (m)
 BAND_M = 0.1  # the bands along the travel (m)
@@ -111,17 +113,22 @@ def table(case_folder, band=BAND_M, every=False):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+    return run_main(TOOL, _main, argv)
+
+
+def _main(argv):
+    ap = Parser(prog=TOOL, description=__doc__.split("\n\n")[0],
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("case", help="a case folder of the runner's output (OUT/cases/<case>), with its dumps")
     ap.add_argument("--band", type=float, default=BAND_M, help="band length along the travel, m (> 0)")
     ap.add_argument("--every", action="store_true", help="every particle dump, not only the last")
     args = ap.parse_args(argv)
     if not args.band > 0:
-        ap.error(f"--band {args.band}: the band length along the travel (m) must be > 0")
+        refuse(TOOL, "--band", args.band, "the band length along the travel, m, must be > 0")
+    if not os.path.isdir(args.case):
+        refuse(TOOL, "case", args.case, "no such folder (a case of the runner's output, OUT/cases/<case>)")
     try:
         print("\n".join(table(args.case, args.band, args.every)).lstrip("\n"))
-    except (FileNotFoundError, ValueError) as e:
-        print(f"bed_lift: {e}", file=sys.stderr)
-        return 1
+    except (FileNotFoundError, ValueError, KeyError) as e:
+        refuse(TOOL, "case", args.case, f"cannot be read: {e}")
     return 0

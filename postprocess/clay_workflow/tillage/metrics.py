@@ -13,7 +13,6 @@ bed's motion away from the tool's path), exceeds DISTURBED_FRACTION x the top
 layer's mean diameter (8.5 mm) and three times the far field's scatter about
 that motion (docs/tillage.md).
 """
-import argparse
 import json
 import math
 import os
@@ -22,10 +21,13 @@ import sys
 
 import numpy as np
 
+from ..io.cli import Parser, refuse, run_main
 from ..io.paths import ROOT
 from .analytical import analytical_drafts
 from ..io.deck_io import calibration_status, read_bin_info, read_csv, read_pull_start
 from ..io.vtk_io import dump_files, read_particles
+
+TOOL = "tillage_metrics"
 
 STEADY = (0.4, 1.0)
 DISTURBED_FRACTION = 0.5
@@ -312,14 +314,36 @@ def case_metrics(folder, tool, soil, scale, travel, fragment=None, mesh=None):
     return summary
 
 
-def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("case")
-    ap.add_argument("tool")
-    ap.add_argument("soil")
-    ap.add_argument("--scale", type=float, default=1.0)
-    ap.add_argument("--travel", type=float, default=0.5)
+def main(argv=None):
+    return run_main(TOOL, _main, argv)
+
+
+def _main(argv):
+    ap = Parser(prog=TOOL, description="The metrics of one pull (summary.json's contents) as JSON.")
+    ap.add_argument("case", help="a case folder of the runner's output (OUT/cases/<case>)")
+    ap.add_argument("tool", help="the tool pulled (meshes/tools.json)")
+    ap.add_argument("soil", help="the soil state (input/soils/SOIL.liggghts unless --fragment)")
+    ap.add_argument("--scale", type=float, default=1.0, help="bin and tool scale, in (0, 1]")
+    ap.add_argument("--travel", type=float, default=0.5, help="travel at scale 1, m, > 0")
     ap.add_argument("--fragment", help="the soil fragment the pull ran with (default: input/soils/SOIL.liggghts)")
-    a = ap.parse_args()
-    s = case_metrics(a.case, a.tool, a.soil, a.scale, a.travel, a.fragment)
+    a = ap.parse_args(argv)
+    tools = json.load(open(os.path.join(ROOT, "meshes", "tools.json")))
+    if a.tool not in tools:
+        refuse(TOOL, "tool", a.tool, f"unknown tool (meshes/tools.json: {', '.join(tools)})")
+    if not (0 < a.scale <= 1):
+        refuse(TOOL, "--scale", a.scale, "the bin and tool scale must be in (0, 1]")
+    if not a.travel > 0:
+        refuse(TOOL, "--travel", a.travel, "the travel at scale 1, m, must be > 0")
+    fragment = a.fragment or os.path.join(ROOT, "input", "soils", f"{a.soil}.liggghts")
+    if not os.path.isfile(fragment):
+        refuse(TOOL, "--fragment" if a.fragment else "soil", a.fragment or a.soil,
+               f"no soil fragment {fragment}")
+    for name in ("bin.txt", "pull_start.liggghts"):
+        if not os.path.isfile(os.path.join(a.case, name)):
+            refuse(TOOL, "case", a.case, f"not a pull's case folder: no {name} (tillage_runner.py writes them)")
+    try:
+        s = case_metrics(a.case, a.tool, a.soil, a.scale, a.travel, a.fragment)
+    except (FileNotFoundError, ValueError, RuntimeError, KeyError) as e:
+        refuse(TOOL, "case", a.case, f"cannot be read: {e}")
     print(json.dumps(s, indent=1))
+    return 0
