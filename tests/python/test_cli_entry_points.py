@@ -8,6 +8,7 @@ usage: test_cli_entry_points.py CLAY_SOIL LIGGGHTS_CLAY
 """
 import glob
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -16,6 +17,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 PY = "/usr/bin/python3" if os.path.exists("/usr/bin/python3") else sys.executable
 SOIL = os.path.join(ROOT, "input", "soils", "hard-dry.liggghts")
+SECTIONS = ("Syntax", "Examples", "Description", "Restrictions", "Related commands", "Default")
 failures = []
 
 
@@ -92,6 +94,15 @@ def main():
     for tool, cmd in runs:
         p = subprocess.run(cmd + ["--help"], capture_output=True, text=True, cwd=ROOT)
         check(p.returncode == 0 and "usage" in (p.stdout + p.stderr).lower(), f"{tool} --help: exit {p.returncode}")
+        # its reference page: the engine's sections, and every option --help lists
+        page = os.path.join(ROOT, "docs", "reference", (tool[:-3] if tool.endswith(".py") else tool) + ".md")
+        text = open(page).read() if os.path.exists(page) else ""
+        sections = [s for s in SECTIONS if f"\n## {s}\n" not in text]
+        options = sorted(set(re.findall(r"(?<![\w-])(--[a-z][a-z0-9-]+)", p.stdout)) - {"--help"})
+        undocumented = [o for o in options if f"`{o}" not in text]
+        check(text and not sections and not undocumented,
+              f"{tool}: docs/reference page with every section (missing: {sections}) and option "
+              f"(missing: {undocumented})")
         for argv, words in cases[tool]:
             p = subprocess.run(cmd + argv, capture_output=True, text=True, cwd=ROOT, timeout=120)
             lines = p.stderr.strip().splitlines()
