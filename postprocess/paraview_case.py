@@ -6,7 +6,8 @@ tool dumps, as time series. Run with ParaView's pvpython:
   pvpython postprocess/paraview_case.py out/tillage/cases/chisel-hard-dry [--screenshot view.png]
 
 or from ParaView's Python shell (Tools > Python Shell > Run Script). On a
-machine without a display: xvfb-run -a pvpython postprocess/paraview_case.py CASE --screenshot view.png
+machine without a display (ParaView opens the display twice: the server must not reset):
+  xvfb-run -a -s "-noreset -screen 0 1600x1000x24" pvpython postprocess/paraview_case.py CASE --screenshot view.png
 """
 import glob
 import os

@@ -88,6 +88,10 @@ set_tests_properties(decks.triaxial_1_and_2_ranks PROPERTIES PROCESSORS 2 LABELS
 
 # --- the docs: every link and path resolves, nothing points outside the repository
 add_test(NAME docs.links_resolve COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py)
+# docs/tutorial.md's commands as written (clay-soil, a blade, a deck from scratch, mpirun on 2
+# ranks, the plot, the ParaView picture), so that the page cannot rot
+add_test(NAME docs.tutorial_runs COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/docs/tutorial_runs.py)
+set_tests_properties(docs.tutorial_runs PROPERTIES PROCESSORS 2 LABELS decks DEPENDS liggghts-clay)
 
 # --- ParaView: postprocess/paraview_case.py renders a tiny case offscreen
 add_test(NAME paraview.case_picture

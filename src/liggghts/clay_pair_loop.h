@@ -117,7 +117,6 @@ public:
     for (const PairCoefficients &pc : table_->all())
       anyBreaking_ = anyBreaking_ || pc.breaksInShear;
     cacheValid_ = false;
-    reported_.clear();
   }
 
   void compute_force(LAMMPS_NS::PairGran *pg, int eflag, int vflag, int addflag) override {
@@ -154,7 +153,8 @@ private:
     return nullptr;
   }
 
-  // One line on rank 0 the first time a step runs on a loop for a reason (a
+  // One line on rank 0 the first time a step runs on a loop for a reason, once per
+  // pair style (not again for every run of the deck; a
   // compute pair/gran/local sends only the steps it samples to the generic loop).
   void report(const char *why) {
     const std::string now = why ? std::string("the generic LIGGGHTS loop (") + why + ")"
