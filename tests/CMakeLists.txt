@@ -127,6 +127,7 @@ set_tests_properties(calibration.identifiability PROPERTIES COST 560)
 set_tests_properties(tillage.small_bin_pulls_and_resume PROPERTIES COST 250)
 set_tests_properties(decks.shear_box_1_and_2_ranks PROPERTIES COST 215)
 set_tests_properties(decks.column_1_and_2_ranks PROPERTIES COST 130)
+set_tests_properties(docs.tutorial_runs PROPERTIES COST 90)
 
 # the Python tests import the workflow package (postprocess/clay_workflow), the shared checks
 # (tests/support) and the mesh tools (meshes/) from PYTHONPATH, never by editing sys.path

@@ -11,18 +11,11 @@ import csv
 import os
 import re
 import subprocess
-import sys
-import tempfile
+
+from clay_checks import check, finish, work_dir
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 PAGE = os.path.join(ROOT, "docs", "tutorial.md")
-failures = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        failures.append(what)
 
 
 def script(page):
@@ -41,7 +34,7 @@ def main():
     page = open(PAGE).read()
     text, blocks = script(page)
     check(blocks >= 8, f"the page has its file and run blocks ({blocks})")
-    work = tempfile.mkdtemp(prefix="clay-tutorial-")
+    work = work_dir("tutorial")
     # python3 as on a Debian machine: the system's, with its matplotlib (not one a user put first)
     env = dict(os.environ, CLAY=ROOT, PATH="/usr/bin:" + os.environ.get("PATH", ""), OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
                OMPI_MCA_rmaps_base_oversubscribe="1")
@@ -65,11 +58,8 @@ def main():
     for name in ("mysoil.liggghts", "blade.stl", "plate.stl", "draft.png", "pull.png"):
         path = os.path.join(d, name)
         check(os.path.exists(path) and os.path.getsize(path) > 0, f"{name} written")
-    if failures:
-        print(f"{len(failures)} check(s) failed")
-        return 1
-    return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    main()
+    finish()

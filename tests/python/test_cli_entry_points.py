@@ -11,25 +11,19 @@ import os
 import re
 import subprocess
 import sys
-import tempfile
+
+from clay_checks import check, finish, work_dir
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 PY = "/usr/bin/python3" if os.path.exists("/usr/bin/python3") else sys.executable
 SOIL = os.path.join(ROOT, "input", "soils", "hard-dry.liggghts")
 SECTIONS = ("Syntax", "Examples", "Description", "Restrictions", "Related commands", "Default")
-failures = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        failures.append(what)
 
 
 def main():
     clay_soil, exe = sys.argv[1], sys.argv[2]
-    work = tempfile.mkdtemp(prefix="clay-cli-")
+    work = work_dir("cli")
     out = os.path.join(work, "never-made")
     bad_csv = os.path.join(work, "bad.csv")
     with open(bad_csv, "w") as f:
@@ -111,11 +105,8 @@ def main():
                   and lines[0].startswith((name, tool)) and all(w in lines[0] for w in words)
                   and not os.path.exists(out))
             check(ok, f"{tool} {' '.join(argv)[:70]}: exit {p.returncode}, {lines[-1] if lines else ''!r}")
-    if failures:
-        print(f"{len(failures)} check(s) failed")
-        return 1
-    return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    main()
+    finish()
