@@ -9,6 +9,8 @@ repository points outside it.
   (a file the reader is sent to that is not there is a broken link as well).
 - No tracked file points outside the repository: neither at the folder beside
   it that the developers' machines share, nor at a tracker's ticket number.
+- docs/contact-model.md's list of headers to copy into a LIGGGHTS source tree names every
+  header of src/ that the two model headers include.
 
 Run from anywhere: /usr/bin/python3 tests/docs/check_docs.py
 """
@@ -83,8 +85,30 @@ def check(files):
     return problems
 
 
+def source_tree_headers():
+    """Every header of src/ that the two model headers include, directly or through each other:
+    what docs/contact-model.md's "Compiling the model into a LIGGGHTS source tree" must list."""
+    folders = [os.path.join(ROOT, "src", d) for d in ("law", "liggghts")]
+    todo, seen = ["normal_model_clay.h", "tangential_model_clay.h"], set()
+    while todo:
+        name = todo.pop()
+        path = next((os.path.join(f, name) for f in folders if os.path.exists(os.path.join(f, name))), None)
+        if path is None or name in seen:
+            continue
+        seen.add(name)
+        todo += re.findall(r'#include "([^"]+)"', open(path).read())
+    return seen
+
+
+def check_source_tree_list():
+    text = open(os.path.join(ROOT, "docs", "contact-model.md")).read()
+    section = text.split("## Compiling the model into a LIGGGHTS source tree", 1)[-1]
+    return [f"docs/contact-model.md: the source-tree header list leaves out {h}"
+            for h in sorted(source_tree_headers()) if h not in section]
+
+
 def main():
-    problems = check(tracked())
+    problems = check(tracked()) + check_source_tree_list()
     for p in problems:
         print(p)
     if problems:
