@@ -23,7 +23,7 @@ done
 PYTHONPATH="$here/postprocess" /usr/bin/python3 - "$out" "$options" <<'PY'
 import json, os, sys
 out, options = sys.argv[1], sys.argv[2].split()
-rows = ["| law | unconfined peak, kPa | c, kPa | φ, ° | 2c tan(45+φ/2) / unconfined peak | E50 unconfined, MPa | tests failed |",
+rows = ["| law | unconfined peak, kPa | c, kPa | φ, ° | 2c tan(45+φ/2) / unconfined peak | E50 unconfined, MPa | specimens that peaked by 10 % strain |",
         "|---|---|---|---|---|---|---|"]
 for opt in options:
     s = json.load(open(os.path.join(out, opt, "summary.json")))

@@ -6,6 +6,8 @@ import os
 import re
 import sys
 
+from .liggghts import RunFailed
+
 # argparse reads '-25e3' as an option (its own pattern knows only '-25' and '-2.5')
 _NEGATIVE = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$")
 
@@ -51,10 +53,14 @@ def check_png(tool, option, path):
 
 
 def run_main(tool, body, argv=None):
-    """Runs body(argv) and turns a UserError into its one line on stderr and exit status 2."""
+    """Runs body(argv) and turns a UserError into its one line on stderr and exit status 2, and a
+    LIGGGHTS run that failed (RunFailed, with the deck's error line) into one line and exit 1."""
     argv = sys.argv[1:] if argv is None else argv
     try:
         return body(argv_with_negative_numbers(argv))
     except UserError as e:
         print(str(e), file=sys.stderr)
         return 2
+    except RunFailed as e:
+        print(f"{tool}: {e}", file=sys.stderr)
+        return 1

@@ -6,6 +6,12 @@ import subprocess
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 
 
+
+class RunFailed(RuntimeError):
+    """A LIGGGHTS run that ended in an error: the message names the run, its folder and the
+    deck's error line (the command-line tools print it as one line, exit status 1)."""
+
+
 def mpirun_command(exe, ranks, args):
     """The command that runs exe with args on `ranks` MPI ranks (serial without mpirun)."""
     cmd = [exe] + list(args)
@@ -63,5 +69,5 @@ def run_deck(exe, deck, ranks, folder, variables, cwd, what):
         p = subprocess.run(mpirun_command(exe, ranks, args), cwd=cwd, env=ENV, stdout=out,
                            stderr=subprocess.STDOUT)
     if p.returncode != 0:
-        raise RuntimeError(f"{what} in {folder} failed (exit {p.returncode}): "
+        raise RunFailed(f"{what} in {folder} failed (exit {p.returncode}): "
                            f"{error_line(open(screen, errors='replace').read())}")
