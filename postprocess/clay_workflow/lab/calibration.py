@@ -361,7 +361,7 @@ def main(argv=None):
 
 def _main(argv):
     ap = Parser(prog=TOOL, description="Calibrate model clay to an unconfined compression curve.",
-                                 formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
+                formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
     ap.add_argument("--experiment", help="CSV: axial strain (-), axial stress (kPa)")
     ap.add_argument("--target-peak-kpa", type=float, help="fit the peak stress to this (no lab curve)")
     ap.add_argument("--target-e50-mpa", type=float, help="and the secant modulus E50 to this")

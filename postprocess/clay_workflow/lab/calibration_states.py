@@ -281,8 +281,8 @@ def check_arguments(a):
     for option, value in (("--rounds", a.rounds), ("--jobs", a.jobs)):
         if value < 1:
             refuse(TOOL, option, value, "must be >= 1")
-    if not (1 <= a.stiffness_factor <= 1000):
-        refuse(TOOL, "--stiffness-factor", a.stiffness_factor, "the stiffness factor F, -, must be in [1, 1000]")
+    if not (0.1 <= a.stiffness_factor <= 100):  # clay-soil's range
+        refuse(TOOL, "--stiffness-factor", a.stiffness_factor, "the stiffness factor F, -, must be in [0.1, 100]")
     k3_range(a.k3_range)
     bin_packings(a.bin_packing)
     if a.brittle_bonds or a.stiffness_factor != 1.0:
@@ -297,8 +297,7 @@ def main(argv=None):
 
 def _main(argv):
     ap = Parser(prog=TOOL, description=__doc__.split("\n")[0],
-                                 formatter_class=argparse.RawDescriptionHelpFormatter,
-                                 epilog=__doc__.split("\n", 1)[1])
+                formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__.split("\n", 1)[1])
     ap.add_argument("--out", required=True)
     ap.add_argument("--states", default=",".join(STATES), help="comma-separated (default: all)")
     ap.add_argument("--radius", type=float, default=0.00425, help="sphere radius, m (the bin's top layer)")

@@ -118,7 +118,7 @@ def main(argv=None):
 
 def _main(argv):
     ap = Parser(prog=TOOL, description=__doc__.split("\n\n")[0],
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+                formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("case", help="a case folder of the runner's output (OUT/cases/<case>), with its dumps")
     ap.add_argument("--band", type=float, default=BAND_M, help="band length along the travel, m (> 0)")
     ap.add_argument("--every", action="store_true", help="every particle dump, not only the last")
