@@ -157,6 +157,12 @@ private:
   // pair style (not again for every run of the deck; a
   // compute pair/gran/local sends only the steps it samples to the generic loop).
   void report(const char *why) {
+    // the usual step runs on the loop of the step before: nothing to build or look up
+    // (the reasons are string literals, so the pointer names the reason)
+    if (reportedAny_ && why == lastWhy_)
+      return;
+    reportedAny_ = true;
+    lastWhy_ = why;
     const std::string now = why ? std::string("the generic LIGGGHTS loop (") + why + ")"
                                 : std::string("LIGGGHTS-Clay's own loop");
     if (!reported_.insert(now).second)
@@ -330,6 +336,8 @@ private:
   int shearOffset_ = -1;
   bool anyBreaking_ = false;
   std::set<std::string> reported_;
+  bool reportedAny_ = false;
+  const char *lastWhy_ = nullptr;
   // the contact constants of the last contact's (types, radii, effective mass)
   bool cacheValid_ = false;
   int cItype_ = 0, cJtype_ = 0;

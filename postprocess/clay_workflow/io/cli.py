@@ -46,6 +46,12 @@ def check_slurm_time(tool, value, option="--slurm-time"):
         refuse(tool, option, repr(value), "must be SLURM's [DAYS-]HH[:MM[:SS]]")
 
 
+def check_executable(tool, exe, option="--exe"):
+    """The LIGGGHTS-Clay (or clay-soil) executable a run needs."""
+    if not (os.path.isfile(exe) and os.access(exe, os.X_OK)):
+        refuse(tool, option, exe, "no such executable (build first: scripts/build.sh)")
+
+
 def check_png(tool, option, path):
     """A picture to write: a .png in a folder that exists."""
     if not path.endswith(".png") or not os.path.isdir(os.path.dirname(os.path.abspath(path))):

@@ -45,10 +45,10 @@ from .calibration_states import prepared_fragment
 from ..io.deck_io import fix_prefix, property_line, read_fragment
 from .ucs import read_curve, summarize
 
-from ..io.cli import Parser, check_slurm_time, refuse, run_main
+from ..io.cli import Parser, check_executable, check_slurm_time, refuse, run_main
 from ..io.paths import DEFAULT_EXE, ROOT
 from ..io.liggghts import ENV, error_line
-from .lab_inputs import check_executable, check_fragment
+from .lab_inputs import check_fragment
 
 TOOL = "calibrate"
 

@@ -30,13 +30,12 @@ import shutil
 import subprocess
 import sys
 
-from ..io.cli import Parser, refuse, run_main
+from ..io.cli import Parser, check_executable, refuse, run_main
 from ..io.deck_io import fix_prefix, property_line, read_fragment
 from ..io.interface import CALIBRATED_VARIABLES, CALIBRATED_WRITER, STANDIN_HEADER
 from ..io.liggghts import error_line
 from .packing import coordination, read_dump
 from ..io.paths import DEFAULT_EXE, ROOT
-from .lab_inputs import check_executable
 from .shear import read_curve as shear_curve, summarize as shear_summarize
 from .ucs import read_curve, summarize
 

@@ -3,7 +3,7 @@ calibrate_states.py): the MPI and job counts, the soil fragments and the executa
 anything runs."""
 import os
 
-from ..io.cli import refuse
+from ..io.cli import check_executable, refuse
 from ..io.deck_io import read_fragment
 
 # what a lab test reads of the soil fragment (clay-soil writes them)
@@ -37,7 +37,3 @@ def check_fragment(tool, name, path, soil=True):
         refuse(tool, name, path, f"not a clay-soil fragment: no {', '.join(missing)}")
     return variables, props
 
-
-def check_executable(tool, exe, option="--exe"):
-    if not (os.path.isfile(exe) and os.access(exe, os.X_OK)):
-        refuse(tool, option, exe, "no such executable (build first: scripts/build.sh)")

@@ -31,7 +31,7 @@ from ..io.liggghts import mpirun_command, run_logged
 from ..io.paths import ROOT
 from .matrix import (args_bin_dir, bin_fragment, by_bin, case_name, fragment,
                      parse_cases, tool_info, tool_mesh)
-from .runner_arguments import TOOL, check as check_arguments, check_executable, parser
+from .runner_arguments import TOOL, check as check_arguments, check_run_executable, parser
 from .restore import check_restored, check_restored_in, is_restored, restore_case, source_of
 
 
@@ -342,7 +342,7 @@ def _main(argv):
         print(f"published {publish(args.out, os.path.abspath(args.publish))} files to {args.publish}")
         return 0
     args.exe = os.path.abspath(args.exe)
-    check_executable(args)
+    check_run_executable(args)
     if args.experiments:
         restore = (lambda tasks: restore_tasks(tasks, os.path.abspath(args.restore), args.out)) \
             if args.restore else None

@@ -6,7 +6,7 @@ import os
 import re
 import shutil
 
-from ..io.cli import Parser, check_slurm_time, refuse
+from ..io.cli import Parser, check_executable, check_slurm_time, refuse
 from ..io.deck_io import read_deck_variables
 from ..io.paths import DEFAULT_EXE, ROOT
 from .matrix import COMPACTION_FACTOR
@@ -144,7 +144,7 @@ def check(args):
         refuse(TOOL, "--pictures", "set", "needs ParaView's pvpython on the PATH (scripts/install-deps.sh)")
 
 
-def check_executable(args):
+def check_run_executable(args):
     """The executable a run needs (not --list, --status, --publish or --slurm --dry-run)."""
-    if not args.dry_run and not os.access(args.exe, os.X_OK):
-        refuse(TOOL, "--exe", args.exe, "must be an executable (build it: scripts/build.sh)")
+    if not args.dry_run:
+        check_executable(TOOL, args.exe)
