@@ -49,6 +49,7 @@ add_test(NAME postprocess.pure_functions COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DI
 add_test(NAME postprocess.interfaces_agree_with_the_decks
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_interfaces.py)
 add_test(NAME calibration.states_driver_unit COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_calibrate_states.py)
+add_test(NAME calibration.joint_unit COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_joint_calibration.py)
 add_test(NAME tillage.report_judges_against_the_seed_spread
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_report.py)
 add_test(NAME tillage.targeted_experiments
@@ -100,7 +101,7 @@ add_test(NAME paraview.case_picture
 # --- labels, so that the suite can be run in pieces: ctest -L unit (seconds),
 # -L engine (the adapter against the law), -L decks (the decks and the
 # workflow), -LE slow (all but the runs of a minute or more)
-set_tests_properties(soil.cli soil.committed_states_are_current calibration.states_driver_unit
+set_tests_properties(soil.cli soil.committed_states_are_current calibration.states_driver_unit calibration.joint_unit
                      postprocess.pure_functions postprocess.interfaces_agree_with_the_decks
                      calibration.slurm_dry_run tillage.slurm_dry_run tillage.report_judges_against_the_seed_spread
                      tillage.targeted_experiments tillage.study_status tillage.restore_published_cases

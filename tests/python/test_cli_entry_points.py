@@ -54,6 +54,17 @@ def main():
         ],
         "triaxial.py": [
             (["--soil", SOIL, "--radius", "0.004", "--sigma3", "-25e3", "--out", out] + common, ["--sigma3"]),
+            (["--soil", SOIL, "--radius", "0.004", "--seed", "-1", "--out", out] + common, ["--seed = -1"]),
+        ],
+        "calibrate_joint.py": [
+            (["--soil", SOIL, "--param", "clayBondShearRatio=0.5:1", "--radius", "0.004", "--sigma3", "50e3", "70e3",
+              "--run-dir", out] + common, ["--sigma3", "must include 0"]),
+            (["--soil", SOIL, "--param", "clayBondShearRatio=1:0.5", "--radius", "0.004", "--run-dir", out] + common,
+             ["--param", "LO < HI"]),
+            (["--soil", SOIL, "--param", "clayBondShearRatio=0.5:1", "--radius", "0.004", "--budget", "2",
+              "--run-dir", out] + common, ["--budget = 2", ">= the number of --param + 2"]),
+            (["--soil", SOIL, "--param", "clayBondShearRatio=0.5:1", "--radius", "0.004", "--strain-end", "0.5",
+              "--run-dir", out] + common, ["--strain-end = 0.5"]),
         ],
         "shear_box.py": [
             (["--soil", SOIL, "--radius", "0.004", "--sigma", "-25e3", "--out", out] + common, ["--sigma"]),

@@ -62,8 +62,8 @@ def run_deck(exe, deck, ranks, folder, variables, cwd, what):
     if os.path.exists(log):
         os.remove(log)
     args = ["-in", deck, "-echo", "none", "-log", "none"]
-    for k, v in variables.items():
-        args += ["-var", k, str(v)]
+    for k, v in variables.items():  # a list or tuple: an index variable of several values
+        args += ["-var", k] + ([str(x) for x in v] if isinstance(v, (list, tuple)) else [str(v)])
     screen = os.path.join(folder, "screen.txt")
     with open(screen, "w") as out:
         p = subprocess.run(mpirun_command(exe, ranks, args), cwd=cwd, env=ENV, stdout=out,

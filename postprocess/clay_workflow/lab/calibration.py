@@ -55,18 +55,20 @@ TOOL = "calibrate"
 
 # ------------------------------------------------------------ parameters
 class Param:
-    def __init__(self, spec):
+    """A free parameter NAME=LO:HI[:log] (--param of a calibration tool) and its unit scale."""
+
+    def __init__(self, spec, tool=TOOL):
         name, _, rng = spec.partition("=")
         parts = rng.split(":")
         if not name or len(parts) not in (2, 3) or (len(parts) == 3 and parts[2] != "log"):
-            refuse(TOOL, "--param", repr(spec), "must be NAME=LO:HI or NAME=LO:HI:log")
+            refuse(tool, "--param", repr(spec), "must be NAME=LO:HI or NAME=LO:HI:log")
         try:
             self.name, self.lo, self.hi = name, float(parts[0]), float(parts[1])
         except ValueError:
-            refuse(TOOL, "--param", repr(spec), "LO and HI must be numbers")
+            refuse(tool, "--param", repr(spec), "LO and HI must be numbers")
         self.log = len(parts) == 3
         if not self.lo < self.hi or (self.log and self.lo <= 0):
-            refuse(TOOL, "--param", repr(spec), "needs 0 < LO < HI on a log scale, LO < HI otherwise")
+            refuse(tool, "--param", repr(spec), "needs 0 < LO < HI on a log scale, LO < HI otherwise")
 
     def to_unit(self, v):
         if self.log:
@@ -515,21 +517,21 @@ def check_arguments(args, params):
         check_executable(TOOL, args.exe)
 
 
-def start_values(specs, params):
+def start_values(specs, params, tool=TOOL):
     """{NAME: value} of --start NAME=VALUE, each a --param and inside its range."""
     by_name = {p.name: p for p in params}
     starts = {}
     for spec in specs:
         name, _, value = spec.partition("=")
         if name not in by_name:
-            refuse(TOOL, "--start", repr(spec), f"NAME must be one of the --param names ({', '.join(by_name)})")
+            refuse(tool, "--start", repr(spec), f"NAME must be one of the --param names ({', '.join(by_name)})")
         try:
             v = float(value)
         except ValueError:
-            refuse(TOOL, "--start", repr(spec), "must be NAME=VALUE, VALUE a number")
+            refuse(tool, "--start", repr(spec), "must be NAME=VALUE, VALUE a number")
         p = by_name[name]
         if not (p.lo <= v <= p.hi):
-            refuse(TOOL, "--start", repr(spec), f"VALUE must be inside the --param range [{p.lo:g}, {p.hi:g}]")
+            refuse(tool, "--start", repr(spec), f"VALUE must be inside the --param range [{p.lo:g}, {p.hi:g}]")
         starts[name] = v
     return starts
 

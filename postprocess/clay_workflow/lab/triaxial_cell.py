@@ -91,7 +91,32 @@ def common_variables(args):
         v["strainRate"] = args.strain_rate
     if args.compaction_stress:
         v["compactionStress"] = args.compaction_stress
+    if args.seed:
+        v["seed"] = seed_primes(args.seed)
     return v
+
+
+def is_prime(n):
+    if n < 2 or n % 2 == 0:
+        return n == 2
+    k = 3
+    while k * k <= n:
+        if n % k == 0:
+            return False
+        k += 2
+    return True
+
+
+def seed_primes(k, count=20):
+    """The pours' seeds of packing k > 0 (k = 0: the deck's own list): the first `count` primes
+    from 50,000,000 + 1,000,000 k (LIGGGHTS' insertion seeds must be primes above 10,000). The
+    deck's `variable seed index` list is then the one given on the command line."""
+    out, n = [], 50_000_000 + 1_000_000 * k
+    while len(out) < count:
+        if is_prime(n):
+            out.append(n)
+        n += 1
+    return out
 
 
 def test_dir(out, sigma3):
@@ -138,7 +163,7 @@ def analyse(args, folders):
     fit_confined = fit_mohr_coulomb(*zip(*confined)) if len(confined) >= 2 else None
     ucs = next((r["peak_deviator_kPa"] for r in runs if r["sigma3_target_kPa"] == 0), None)
     mc_ucs = mohr_coulomb_ucs(fit["c_kPa"], fit["phi_deg"])
-    summary = {"soil": os.path.relpath(os.path.abspath(args.soil), ROOT), "radius_m": args.radius,
+    summary = {"soil": os.path.relpath(os.path.abspath(args.soil), ROOT), "radius_m": args.radius, "seed": args.seed,
                "side_m": args.side or 24 * args.radius, "aspect": args.aspect, "walls": args.walls, "runs": runs, "fit": fit,
                "fit_confined": fit_confined, "c_target_kPa": c_t, "phi_target_deg": phi_t,
                "c_error": fit["c_kPa"] / c_t - 1, "phi_error_deg": fit["phi_deg"] - phi_t,
@@ -223,6 +248,9 @@ def parse(argv):
                     help="the cell's walls: smooth and non-adhesive (default) or the fragment's soil-steel values")
     ap.add_argument("--compaction-stress", type=float, default=0,
                     help="Pa; 0: the shared preparation's (input/common/compaction.liggghts)")
+    ap.add_argument("--seed", type=int, default=0,
+                    help="packing: 0 the deck's pour seeds, K > 0 another random packing of the same "
+                         "preparation (repeats that measure the packing's scatter; 0 to 1000)")
     ap.add_argument("--out", required=True)
     ap.add_argument("--np", type=int, default=1, help="MPI ranks per test")
     ap.add_argument("--jobs", type=int, default=max(1, (os.cpu_count() or 1)),
@@ -258,19 +286,27 @@ def check(a):
         refuse(TOOL, "--mass-scale", a.mass_scale, "must be in [1, 100]")
     if not 0 < a.servo_loop_gain <= 1:
         refuse(TOOL, "--servo-loop-gain", a.servo_loop_gain, "must be in (0, 1]")
+    if not 0 <= a.seed <= 1000:
+        refuse(TOOL, "--seed", a.seed, "the packing's number must be in [0, 1000] (0: the deck's seeds)")
     if a.compaction_stress < 0:
         refuse(TOOL, "--compaction-stress", a.compaction_stress, "must be >= 0 Pa (0: the shared preparation's)")
     check_run_inputs(TOOL, a)
 
 
+def run(args):
+    """Prepares the specimen, runs every test and analyses them (args from parse); the summary.
+    The calibration on two tests (joint_calibration) runs its candidates through this."""
+    args.jobs = max(1, args.jobs // args.np)
+    os.makedirs(args.out, exist_ok=True)
+    fragments = [args.soil] + [p for p in (args.params, args.test_params) if p]
+    args.cell = cell_fragment(fragments, args.out) if args.walls == "smooth" else None
+    return analyse(args, run_all(args))
+
+
 def main(argv=None):
     def body(argv):
         args = parse(argv)
-        args.jobs = max(1, args.jobs // args.np)
-        os.makedirs(args.out, exist_ok=True)
-        fragments = [args.soil] + [p for p in (args.params, args.test_params) if p]
-        args.cell = cell_fragment(fragments, args.out) if args.walls == "smooth" else None
-        s = analyse(args, run_all(args))
+        s = run(args)
         f = s["fit"]
         print(f"triaxial: c = {f['c_kPa']:.1f} ± {f['c_se_kPa']:.1f} kPa (soil state {s['c_target_kPa']:g}), "
               f"phi = {f['phi_deg']:.2f} ± {f['phi_se_deg']:.2f} deg (soil state {s['phi_target_deg']:g}); "

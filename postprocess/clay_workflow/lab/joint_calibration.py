@@ -1,0 +1,356 @@
+"""Calibrates model clay on two lab tests at once: the unconfined compression (its peak, and E50
+as a weighted term) and the triaxial test (c and phi from the Mohr circles), both read off one
+triaxial series per candidate (sigma3 = 0 is the unconfined test, in the same cell).
+
+Every candidate prepares its own specimen with its own parameters (the bonds form while the
+soil is pressed) and is tested at every sigma3 by the triaxial test of postprocess/triaxial.py
+(input/triaxial/); the free parameters are searched by scipy's COBYLA (a derivative-free
+trust-region method for a few expensive evaluations) on the unit cube of their ranges. The
+misfit counts each target in units of its tolerance (docs/calibration.md):
+
+  ((peak/q_u - 1)/0.10)^2 + ((c/c_T - 1)/0.20)^2 + w_phi ((phi - phi_T)/4 deg)^2
+    + w_E ((E50/E - 1)/1.0)^2
+
+q_u = 2 c_T tan(45 + phi_T/2), c_T, phi_T and E of the soil fragment (Table 2). Finished
+candidates are never run again (RUN_DIR/runs/<hash>/ keeps their tests' numbers, scored with
+the call's weights): the search is deterministic, so an interrupted calibration replays the
+finished ones from their results and goes on. The best
+candidate is then tested again on --repeats other packings (triaxial --seed) and the mean and
+scatter of its numbers reported; RUN_DIR/calibrated.liggghts is the soil fragment with the
+compaction stress at which the best candidate's specimen reached the state's density, the
+fixed options and the fitted values: the fragment to use everywhere (the shear box checks it,
+the bin is pressed like the specimen).
+
+  postprocess/calibrate_joint.py --soil input/soils/hard-dry.liggghts \\
+      --options input/soils/options/friction-on-net.liggghts \\
+      --param clayBondShearRatio=0.5:1.2 --param clayCohesionK3=0.0003:0.001:log \\
+      --radius 0.00425 --mass-scale 9 --run-dir out/joint/hard-dry
+
+Free parameters are peratomtypepair properties: the soil-soil entries of a property the soil
+or options fragment sets are replaced (the tool pairs keep their values); a property neither
+sets (an option such as clayBondShearRatio) is set for every pair. --slurm writes the
+calibration as one SLURM job of --jobs cores (RUN_DIR/slurm-calibration.sh) and submits it.
+"""
+import argparse
+import hashlib
+import json
+import math
+import os
+import shlex
+import subprocess
+import sys
+
+from ..io.cli import Parser, UserError, check_slurm_time, refuse, run_main
+from ..io.deck_io import property_line, read_fragment
+from ..io.liggghts import RunFailed
+from ..io.paths import DEFAULT_EXE, ROOT
+from . import triaxial_cell
+from .calibration import Param, candidate_key, rounded, start_values, write_calibrated
+from .lab_inputs import check_fragment
+from .triaxial import mohr_coulomb_ucs
+
+TOOL = "calibrate_joint"
+# the tolerances the misfit counts in (docs/calibration.md, the targets)
+PEAK_TOLERANCE, C_TOLERANCE, PHI_TOLERANCE_DEG, E50_TOLERANCE = 0.10, 0.20, 4.0, 1.0
+# the misfit of a candidate the law rejects or whose tests give no envelope: finite, so that
+# COBYLA steps back from it instead of stopping
+FAILED_MISFIT = 1.0e4
+
+
+def targets(soil):
+    """Table 2's numbers for the soil fragment: c (kPa), phi (deg), q_u (kPa), E (MPa)."""
+    v, _ = read_fragment(soil)
+    c, phi = v["clayCohesionUpperKPa"], v["clayFrictionAngleUpperDeg"]
+    return {"c_kPa": c, "phi_deg": phi, "q_u_kPa": mohr_coulomb_ucs(c, phi), "E_MPa": v["clayYoungsUpper"] / 1e6}
+
+
+def misfit_terms(n, target, phi_weight, e50_weight):
+    """{term: value} of the misfit (the module's formula) for a candidate's numbers (numbers())."""
+    return {"peak": ((n["ucs_peak_kPa"] / target["q_u_kPa"] - 1) / PEAK_TOLERANCE) ** 2,
+            "c": ((n["c_kPa"] / target["c_kPa"] - 1) / C_TOLERANCE) ** 2,
+            "phi": phi_weight * ((n["phi_deg"] - target["phi_deg"]) / PHI_TOLERANCE_DEG) ** 2,
+            "e50": e50_weight * ((n["e50_MPa"] / target["E_MPa"] - 1) / E50_TOLERANCE) ** 2}
+
+
+def numbers(summary):
+    """The candidate's numbers a reader compares with Table 2, from its triaxial summary."""
+    f = summary["fit"]
+    e50 = next(r["e50_kPa"] for r in summary["runs"] if r["sigma3_target_kPa"] == 0) / 1000
+    return {"ucs_peak_kPa": summary["ucs_peak_kPa"], "c_kPa": f["c_kPa"], "c_se_kPa": f["c_se_kPa"],
+            "phi_deg": f["phi_deg"], "phi_se_deg": f["phi_se_deg"], "e50_MPa": e50,
+            "mohr_coulomb_over_ucs": summary["mohr_coulomb_over_ucs"],
+            "peaked": sum(bool(r["failed"]) for r in summary["runs"]), "tests": len(summary["runs"])}
+
+
+class Candidates:
+    """Writes, runs and remembers the candidates of one run folder."""
+
+    def __init__(self, args, params):
+        self.args, self.params = args, params
+        self.run_dir = os.path.abspath(args.run_dir)
+        self.fragments = [args.soil] + ([args.options] if args.options else [])
+        self.active = triaxial_cell.active_fixes(self.fragments)
+        _, self.soil_props = read_fragment(args.soil)
+        self.ntypes = len(next(m for m in self.soil_props.values() if isinstance(m, list)))
+        self.target = targets(args.soil)
+        self.history = []
+
+    def fragment_text(self, values):
+        """The params fragment of a candidate: the options fragment, then each free value."""
+        text = "# candidate of postprocess/calibrate_joint.py\n"
+        if self.args.options:
+            text += f"# the fixed options: {self.args.options}\n" + open(self.args.options).read().rstrip("\n") + "\n"
+        for name, v in values.items():
+            if name in self.active:  # replace the soil-soil entries of the fix in effect
+                fix_id, matrix = self.active[name]
+                m = [row[:] for row in matrix]
+                for i in (0, 1):
+                    for j in (0, 1):
+                        m[i][j] = v
+                prefix = fix_id[:-len(name)]
+                text += property_line(name, m, prefix, new_id="joint")
+            else:  # an option neither fragment sets: every pair
+                rows = " &\n   ".join(" ".join(f"{v:.8g}" for _ in range(self.ntypes)) for _ in range(self.ntypes))
+                text += f"fix joint_{name} all property/global {name} peratomtypepair {self.ntypes} &\n   {rows}\n"
+        return text
+
+    def folder(self, values, seed=0):
+        key = candidate_key(values)
+        return os.path.join(self.run_dir, "runs", key if seed == 0 else f"{key}-seed{seed}")
+
+    def triaxial_args(self, values, folder, seed):
+        a = self.args
+        argv = ["--soil", a.soil, "--params", os.path.join(folder, "params.liggghts"), "--radius", str(a.radius),
+                "--sigma3"] + [f"{s:g}" for s in a.sigma3] + [
+                "--mass-scale", str(a.mass_scale), "--strain-end", str(a.strain_end), "--seed", str(seed),
+                "--out", folder, "--jobs", str(a.jobs), "--exe", a.exe]
+        if a.compaction_stress:
+            argv += ["--compaction-stress", str(a.compaction_stress)]
+        return triaxial_cell.parse(argv)
+
+    def evaluate(self, values, seed=0):
+        """The candidate's result {params, seed, numbers, terms, misfit} (cached in its folder)."""
+        folder = self.folder(values, seed)
+        result_path = os.path.join(folder, "result.json")
+        if os.path.exists(result_path):  # the test's numbers; the misfit with today's weights
+            return self.scored(json.load(open(result_path)))
+        os.makedirs(folder, exist_ok=True)
+        with open(os.path.join(folder, "params.liggghts"), "w") as f:
+            f.write(self.fragment_text(values))
+        result = {"params": values, "seed": seed}
+        print(f"{TOOL}: candidate " + " ".join(f"{k}={x:.4g}" for k, x in values.items())
+              + (f" (packing {seed})" if seed else "") + f" in {folder}", flush=True)
+        try:
+            result["numbers"] = numbers(triaxial_cell.run(self.triaxial_args(values, folder, seed)))
+        except (RunFailed, ValueError) as e:  # the law refuses the set, or no envelope
+            result["error"] = str(e)[-2000:]
+        with open(result_path, "w") as f:
+            json.dump(result, f, indent=1)
+        return self.scored(result)
+
+    def scored(self, result):
+        """The result with its misfit terms and misfit under this calibration's weights."""
+        if "numbers" in result:
+            terms = misfit_terms(result["numbers"], self.target, self.args.phi_weight, self.args.e50_weight)
+            return dict(result, terms=terms, misfit=sum(terms.values()))
+        return dict(result, terms=None, misfit=FAILED_MISFIT)
+
+    def misfit(self, unit_point):
+        values = rounded({p.name: p.from_unit(u) for p, u in zip(self.params, unit_point)})
+        r = self.evaluate(values)
+        self.history.append(r)
+        n = r.get("numbers")
+        print(f"  {len(self.history):2d}: " + " ".join(f"{k}={x:.4g}" for k, x in values.items())
+              + (f"  peak {n['ucs_peak_kPa']:.0f} kPa, c {n['c_kPa']:.0f} kPa, phi {n['phi_deg']:.1f} deg,"
+                 f" E50 {n['e50_MPa']:.1f} MPa" if n else "  failed: " + r["error"][-200:])
+              + f"  misfit {r['misfit']:.4g}", flush=True)
+        return r["misfit"]
+
+
+def search(cands, start, budget, step):
+    """COBYLA on the unit cube from start: at most `budget` candidates, first steps `step`."""
+    from scipy.optimize import minimize
+    d = len(start)
+    cons = [{"type": "ineq", "fun": (lambda u, k=k: u[k])} for k in range(d)] + \
+           [{"type": "ineq", "fun": (lambda u, k=k: 1.0 - u[k])} for k in range(d)]
+    minimize(cands.misfit, start, method="COBYLA", constraints=cons,
+             options={"rhobeg": step, "maxiter": budget, "catol": 0.0, "tol": 0.02})
+    return min(cands.history, key=lambda r: r["misfit"])
+
+
+def repeats(cands, best, n):
+    """The best candidate on n more packings: every result, the mean and the sample standard
+    deviation of its numbers."""
+    runs = [best] + [cands.evaluate(best["params"], seed) for seed in range(1, n + 1)]
+    ok = [r for r in runs if "numbers" in r]
+    stats = {}
+    for key in ("ucs_peak_kPa", "c_kPa", "phi_deg", "e50_MPa", "mohr_coulomb_over_ucs"):
+        xs = [r["numbers"][key] for r in ok]
+        mean = sum(xs) / len(xs)
+        sd = math.sqrt(sum((x - mean) ** 2 for x in xs) / (len(xs) - 1)) if len(xs) > 1 else float("nan")
+        stats[key] = {"mean": mean, "sd": sd, "values": xs}
+    return runs, stats
+
+
+def slurm(args, argv):
+    """RUN_DIR/slurm-calibration.sh: this calibration as one SLURM job of --jobs cores."""
+    cmd = [sys.executable, os.path.join(ROOT, "postprocess", "calibrate_joint.py")] + \
+          [a for a in argv if a not in ("--slurm", "--dry-run")]
+    lines = ["#!/bin/bash", "#SBATCH --job-name=clay-calibrate-joint", "#SBATCH --ntasks=1",
+             f"#SBATCH --cpus-per-task={args.jobs}", f"#SBATCH --time={args.slurm_time}",
+             f"#SBATCH --output={os.path.abspath(args.run_dir)}/slurm-%j.out",
+             "# postprocess/calibrate_joint.py in one allocation: its candidates' tests run side by",
+             "# side on the job's cores; resubmitted, it resumes from the finished candidates",
+             "set -euo pipefail", f"cd {ROOT}", " ".join(shlex.quote(c) for c in cmd)]
+    path = os.path.join(os.path.abspath(args.run_dir), "slurm-calibration.sh")
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    open(path, "w").write("\n".join(lines) + "\n")
+    if args.dry_run:
+        print(open(path).read(), end="")
+    else:
+        subprocess.run(["sbatch", path], check=True)
+    return 0
+
+
+def parse(argv):
+    ap = Parser(prog=TOOL, description=__doc__.split("\n")[0],
+                formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__.split("\n", 1)[1])
+    ap.add_argument("--soil", required=True, help="soil fragment (input/soils/...): its Table 2 c, phi, E are the targets")
+    ap.add_argument("--options", help="fragment of fixed law options included before the candidate's values "
+                                      "(input/soils/options/...)")
+    ap.add_argument("--param", action="append", required=True, help="NAME=LO:HI[:log], repeatable")
+    ap.add_argument("--start", action="append", default=[], help="NAME=VALUE initial guess (default: middle)")
+    ap.add_argument("--radius", type=float, required=True, help="sphere radius, m")
+    ap.add_argument("--sigma3", type=float, nargs="+", default=[0.0, 50e3, 70e3, 100e3],
+                    help="confining stresses, Pa; must include 0 (the unconfined test; default 0, 50, 70, 100 kPa)")
+    ap.add_argument("--mass-scale", type=float, default=1, help="density scaling of the tests, - (1 to 100)")
+    ap.add_argument("--strain-end", type=float, default=0.1, help="axial strain at the end of a test, -")
+    ap.add_argument("--compaction-stress", type=float, default=0,
+                    help="Pa; 0: the shared preparation's (pressed to the state's density)")
+    ap.add_argument("--phi-weight", type=float, default=1.0, help="weight of the friction angle's term, - (>= 0)")
+    ap.add_argument("--e50-weight", type=float, default=0.1, help="weight of the E50 term, - (>= 0)")
+    ap.add_argument("--budget", type=int, default=12, help="candidates the search may run (>= number of params + 2)")
+    ap.add_argument("--step", type=float, default=0.25, help="the search's first step, unit cube (0, 0.5]")
+    ap.add_argument("--repeats", type=int, default=2, help="other packings the best is tested on (0 to 10)")
+    ap.add_argument("--run-dir", required=True)
+    ap.add_argument("--jobs", type=int, default=max(1, os.cpu_count() or 1), help="tests side by side")
+    ap.add_argument("--exe", default=DEFAULT_EXE)
+    ap.add_argument("--slurm", action="store_true", help="submit the calibration as one SLURM job")
+    ap.add_argument("--slurm-time", default="24:00:00")
+    ap.add_argument("--dry-run", action="store_true", help="with --slurm: print the job script, submit nothing")
+    args = ap.parse_args(argv)
+    params = [Param(s, TOOL) for s in args.param]
+    check(args, params)
+    return args, params
+
+
+def check(a, params):
+    """Every argument and input file before anything runs (UserError)."""
+    _, props = check_fragment(TOOL, "--soil", a.soil)
+    if a.options:
+        check_fragment(TOOL, "--options", a.options, soil=False)
+    names = [p.name for p in params]
+    if len(set(names)) != len(names):
+        refuse(TOOL, "--param", ",".join(names), "names a parameter twice")
+    for p in params:
+        if not p.name.startswith("clay") and p.name not in props:
+            refuse(TOOL, "--param", p.name, "must be a clay parameter (docs/reference/model_clay.md) or a "
+                                            "property/global of the --soil fragment")
+    start_values(a.start, params, TOOL)
+    if 0 not in a.sigma3:
+        refuse(TOOL, "--sigma3", " ".join(f"{s:g}" for s in a.sigma3), "must include 0: the unconfined test")
+    for option, value, ok, what in (
+            ("--phi-weight", a.phi_weight, a.phi_weight >= 0, ">= 0"),
+            ("--e50-weight", a.e50_weight, a.e50_weight >= 0, ">= 0"),
+            ("--budget", a.budget, a.budget >= len(params) + 2, f">= the number of --param + 2 = {len(params) + 2}"),
+            ("--step", a.step, 0 < a.step <= 0.5, "in (0, 0.5] of the unit cube"),
+            ("--repeats", a.repeats, 0 <= a.repeats <= 10, "in [0, 10]"),
+            ("--jobs", a.jobs, a.jobs >= 1, ">= 1")):
+        if not ok:
+            refuse(TOOL, option, value, f"must be {what}")
+    if a.dry_run and not a.slurm:
+        refuse(TOOL, "--dry-run", "set", "it applies to --slurm only")
+    check_slurm_time(TOOL, a.slurm_time)
+    # the triaxial test's own checks (radius, sigma3, strain, mass scale, executable), in this
+    # tool's name
+    try:
+        triaxial_cell.parse(["--soil", a.soil, "--radius", str(a.radius), "--sigma3"]
+                            + [f"{s:g}" for s in a.sigma3]
+                            + ["--mass-scale", str(a.mass_scale), "--strain-end", str(a.strain_end),
+                               "--compaction-stress", str(a.compaction_stress), "--out", a.run_dir]
+                            + ([] if a.dry_run else ["--exe", a.exe]))
+    except UserError as e:
+        raise UserError(TOOL + str(e)[len(triaxial_cell.TOOL):]) from None
+
+
+def check_inputs(run_dir, inputs, files, deck_folders):
+    """The candidates of a folder are cached by their parameter values only (their results keep
+    the tests' numbers; the misfit is scored from them with each call's weights): every other
+    input that changes a result (the options, the fragments' and the decks' contents) is kept in
+    RUN_DIR/inputs.json on the first use, and a later call with other inputs is refused (it
+    would silently reuse runs)."""
+    h = hashlib.sha256()
+    for path in files:
+        h.update(open(path, "rb").read())
+    for folder in deck_folders:
+        for name in sorted(os.listdir(os.path.join(ROOT, "input", folder))):
+            h.update(name.encode() + open(os.path.join(ROOT, "input", folder, name), "rb").read())
+    inputs = dict(inputs, inputs_sha256=h.hexdigest()[:16])
+    inputs = json.loads(json.dumps(inputs))  # as it reads back (lists, floats)
+    path = os.path.join(run_dir, "inputs.json")
+    if os.path.exists(path):
+        old = json.load(open(path))
+        diff = {k: (old.get(k), v) for k, v in inputs.items() if old.get(k) != v}
+        if diff:
+            raise SystemExit(f"{TOOL}: {run_dir} holds candidates run with other inputs "
+                             f"(was, now: {diff}); use another --run-dir")
+    else:
+        with open(path, "w") as f:
+            json.dump(inputs, f, indent=1)
+
+
+def write_outputs(cands, best, runs, stats):
+    run_dir = cands.run_dir
+    with open(os.path.join(run_dir, "best.liggghts"), "w") as f:
+        f.write(f"# best of postprocess/calibrate_joint.py (misfit {best['misfit']:.4g}): "
+                + json.dumps(best["params"]) + "\n# " + " ".join(sys.argv) + "\n")
+        f.write(cands.fragment_text(best["params"]))
+    summary = {"params": best["params"], "misfit": best["misfit"], "terms": best["terms"],
+               "numbers": best["numbers"], "repeats": stats, "targets": cands.target,
+               "options": cands.args.options, "evaluations": len(cands.history),
+               "history": [{"params": r["params"], "misfit": r["misfit"], "numbers": r.get("numbers"),
+                            "error": r.get("error")} for r in cands.history]}
+    with open(os.path.join(run_dir, "best.json"), "w") as f:
+        json.dump(summary, f, indent=1)
+    return write_calibrated(run_dir, cands.args.soil, os.path.join(cands.folder(best["params"]), "specimen"))
+
+
+def main(argv=None):
+    def body(argv):
+        argv = sys.argv[1:] if argv is None else argv
+        args, params = parse(argv)
+        if args.slurm:
+            return slurm(args, argv)
+        cands = Candidates(args, params)
+        os.makedirs(cands.run_dir, exist_ok=True)
+        check_inputs(cands.run_dir, {
+            "soil": os.path.abspath(args.soil), "options": args.options and os.path.abspath(args.options), "radius_m": args.radius, "sigma3_Pa": args.sigma3,
+            "mass_scale": args.mass_scale, "strain_end": args.strain_end,
+            "compaction_stress_Pa": args.compaction_stress, "exe": os.path.abspath(args.exe)},
+            files=[args.soil] + ([args.options] if args.options else []), deck_folders=("triaxial", "common"))
+        starts = start_values(args.start, params, TOOL)
+        start = [p.to_unit(starts[p.name]) if p.name in starts else 0.5 for p in params]
+        best = search(cands, start, args.budget, args.step)
+        if "numbers" not in best:
+            raise SystemExit(f"{TOOL}: every one of the {len(cands.history)} candidates failed: no fit")
+        runs, stats = repeats(cands, best, args.repeats)
+        calibrated = write_outputs(cands, best, runs, stats)
+        t = cands.target
+        print(f"{TOOL}: best " + " ".join(f"{k}={v:.4g}" for k, v in best["params"].items())
+              + f" misfit {best['misfit']:.4g} after {len(cands.history)} candidates; over {len(runs)} packings "
+              f"peak {stats['ucs_peak_kPa']['mean']:.0f} ± {stats['ucs_peak_kPa']['sd']:.0f} kPa (q_u {t['q_u_kPa']:.0f}), "
+              f"c {stats['c_kPa']['mean']:.0f} ± {stats['c_kPa']['sd']:.0f} kPa ({t['c_kPa']:g}), "
+              f"phi {stats['phi_deg']['mean']:.1f} ± {stats['phi_deg']['sd']:.1f} deg ({t['phi_deg']:g})")
+        print(f"{TOOL}: wrote {cands.run_dir}/best.liggghts, best.json, {os.path.basename(calibrated)}")
+        return 0
+    return run_main(TOOL, body, argv)

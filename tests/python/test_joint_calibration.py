@@ -1,0 +1,99 @@
+#!/usr/bin/python3
+"""Unit tier: the pure parts of postprocess/calibrate_joint.py (no LIGGGHTS): the targets read
+from a soil fragment, the misfit's terms in units of their tolerances, the candidate's params
+fragment (a fitted property replaces the fix in effect, an option neither fragment sets is set
+for every pair), the packings' seeds, and the search: COBYLA on the unit cube finds the minimum
+of a known misfit, and a second search over the same cache runs no candidate again."""
+import math
+import os
+import types
+
+from clay_workflow.io.deck_io import read_fragment
+from clay_workflow.lab import joint_calibration as jc
+from clay_workflow.lab.calibration import Param
+from clay_workflow.lab.triaxial_cell import is_prime, seed_primes
+from clay_checks import check, finish, work_dir
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+SOIL = os.path.join(ROOT, "input", "soils", "hard-dry.liggghts")
+OPTIONS = os.path.join(ROOT, "input", "soils", "options", "shear-calibration.liggghts")
+
+v, props = read_fragment(SOIL)
+t = jc.targets(SOIL)
+check(abs(t["q_u_kPa"] / v["clayUcsUpperKPa"] - 1) < 1e-6 and t["c_kPa"] == 163 and abs(t["E_MPa"] - 119.82) < 1e-6,
+      f"targets of hard-dry: q_u {t['q_u_kPa']:.2f} kPa (fragment {v['clayUcsUpperKPa']}), c {t['c_kPa']}, E {t['E_MPa']}")
+
+
+def summary(peak, c, phi, e50_mpa):
+    return {"ucs_peak_kPa": peak, "fit": {"c_kPa": c, "phi_deg": phi, "c_se_kPa": 1, "phi_se_deg": 1},
+            "runs": [{"sigma3_target_kPa": 0, "e50_kPa": e50_mpa * 1000, "failed": True},
+                     {"sigma3_target_kPa": 50, "e50_kPa": 1.0, "failed": False}],
+            "mohr_coulomb_over_ucs": 1.0}
+
+
+# each target off by exactly its tolerance counts 1 (times its weight)
+terms = jc.misfit_terms(jc.numbers(summary(1.1 * t["q_u_kPa"], 0.8 * t["c_kPa"], t["phi_deg"] + 4, 2 * t["E_MPa"])),
+                        t, 0.5, 0.1)
+check(all(abs(terms[k] - w) < 1e-9 for k, w in (("peak", 1), ("c", 1), ("phi", 0.5), ("e50", 0.1))),
+      f"misfit terms in units of the tolerances: {terms}")
+n = jc.numbers(summary(300, 100, 25, 12))
+check(n["e50_MPa"] == 12 and n["peaked"] == 1 and n["tests"] == 2, f"numbers of a summary: {n}")
+
+# a cached result is scored with the call's weights; a failed one counts FAILED_MISFIT
+cands0 = jc.Candidates(types.SimpleNamespace(soil=SOIL, options=None, run_dir="x", phi_weight=0.0, e50_weight=0.0), [])
+cached = {"params": {}, "numbers": jc.numbers(summary(t["q_u_kPa"], t["c_kPa"], t["phi_deg"] + 20, 1))}
+check(cands0.scored(cached)["misfit"] < 1e-12 and cands0.scored({"error": "x"})["misfit"] == jc.FAILED_MISFIT,
+      "a cached result scored with the call's weights (phi weight 0: a 20 deg miss does not count)")
+
+# the params fragment
+work = work_dir("joint")
+args = types.SimpleNamespace(soil=SOIL, options=OPTIONS, run_dir=work, phi_weight=1.0, e50_weight=0.1)
+params = [Param("clayCohesionK3=0.0004:0.0008:log", jc.TOOL), Param("clayBondShearRatio=0.5:1", jc.TOOL),
+          Param("clayPlasticStiffnessRatio=0.5:1", jc.TOOL)]
+cands = jc.Candidates(args, params)
+text = cands.fragment_text({"clayCohesionK3": 0.0005, "clayBondShearRatio": 0.8, "clayPlasticStiffnessRatio": 0.9})
+wall_k3 = props["clayCohesionK3"][2][2]
+check("unfix clay_clayCohesionK3\n" in text and f"0.0005 0.0005 {wall_k3:.8g} &" in text,
+      "k3 replaces the soil fragment's fix, soil pairs only")
+check("fix joint_clayBondShearRatio all property/global clayBondShearRatio peratomtypepair 3 &\n   "
+      "0.8 0.8 0.8 &\n   0.8 0.8 0.8 &\n   0.8 0.8 0.8\n" in text and "unfix" not in text.split("BondShearRatio")[0][-40:],
+      "an option neither fragment sets: every pair, nothing unfixed")
+check("unfix opt_clayPlasticStiffnessRatio\n" in text and text.index("fix opt_clayFrictionOnNetForce") < text.index("joint_"),
+      "a fitted property the options fragment sets replaces the options' fix, after the options")
+
+# the packings' seeds: primes above LIGGGHTS' 10,000, distinct between packings
+s1, s2 = seed_primes(1), seed_primes(2)
+check(len(s1) == 20 and all(is_prime(p) and p > 50_000_000 for p in s1 + s2) and not set(s1) & set(s2),
+      f"packing seeds: {s1[:3]} ..., {s2[:3]} ...")
+check(not is_prime(49979687 * 3) and is_prime(49979687), "is_prime")
+
+# the search on a known misfit (its minimum at 0.3, 0.7 of the unit cube), then replayed
+runs = []
+
+
+def fake_evaluate(values, seed=0):
+    u = [p.to_unit(values[p.name]) for p in cands.params]
+    key = (jc.candidate_key(values), seed)
+    if key not in cache:
+        runs.append(key)
+        cache[key] = {"params": values, "seed": seed, "misfit": 10 * (u[0] - 0.3) ** 2 + 10 * (u[1] - 0.7) ** 2,
+                      "numbers": {"ucs_peak_kPa": 1, "c_kPa": 1, "phi_deg": 1, "e50_MPa": 1, "mohr_coulomb_over_ucs": 1},
+                      "terms": {}}
+    return cache[key]
+
+
+cache = {}
+cands = jc.Candidates(args, params[:2])
+cands.evaluate = fake_evaluate
+best = jc.search(cands, [0.5, 0.5], 30, 0.25)
+u = [p.to_unit(best["params"][p.name]) for p in cands.params]
+check(math.hypot(u[0] - 0.3, u[1] - 0.7) < 0.05, f"COBYLA finds the known minimum: {u} after {len(runs)} candidates")
+first = len(runs)
+cands2 = jc.Candidates(args, params[:2])
+cands2.evaluate = fake_evaluate
+best2 = jc.search(cands2, [0.5, 0.5], 30, 0.25)
+check(len(runs) == first and best2["params"] == best["params"] and len(cands2.history) == len(cands.history),
+      f"a search over the same cache replays it: {len(runs) - first} new candidates")
+r, stats = jc.repeats(cands2, best2, 2)
+check(len(r) == 3 and stats["c_kPa"]["sd"] == 0 and len(runs) == first + 2, "the best on two more packings")
+finish()
