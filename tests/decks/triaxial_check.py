@@ -15,6 +15,7 @@ import sys
 from clay_workflow.io.liggghts import ENV
 from clay_workflow.io.paths import ROOT
 from clay_workflow.lab.triaxial import read_curve, summarize
+from clay_workflow.lab.triaxial_cell import seed_primes
 from clay_checks import check, finish, work_dir
 
 exe = os.path.abspath(sys.argv[1])
@@ -25,8 +26,8 @@ COARSE = {"r": 0.004, "B": 0.08, "aspect": 1, "soil": soil, "strainEnd": 0.03, "
 
 def deck(variables, np=1):
     cmd = [exe, "-in", "input/triaxial/triaxial.liggghts", "-echo", "none", "-log", "none"]
-    for k, v in variables.items():
-        cmd += ["-var", k, str(v)]
+    for k, v in variables.items():  # a list: an index variable of several values
+        cmd += ["-var", k] + ([str(x) for x in v] if isinstance(v, list) else [str(v)])
     if np > 1:
         cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(np)] + cmd
     return subprocess.run(cmd, cwd=ROOT, env=ENV, capture_output=True, text=True, errors="replace")
@@ -112,6 +113,17 @@ if p.returncode == 0:
         peak1 = runs[100]["peak_deviator_kPa"]
         check(abs(peak2 / peak1 - 1) < 0.15,
               f"2 ranks: the same peak within 15 % ({peak2:.0f} against {peak1:.0f} kPa on one rank)")
+    # another packing of the same preparation (triaxial.py --seed 1): the pours' seeds on the
+    # command line replace the deck's list, the specimen reaches the same density another way
+    other = os.path.join(tmp, "seed1")
+    os.makedirs(other)
+    p4 = deck(dict(COARSE, out=other, test=0, seed=seed_primes(1)))
+    words0 = open(os.path.join(out, "specimen", "packing.txt")).read().split()
+    words1 = open(os.path.join(other, "packing.txt")).read().split() if p4.returncode == 0 else []
+    por = [float(w[w.index("porosity") + 1]) for w in (words0, words1) if "porosity" in w]
+    check(p4.returncode == 0 and "51000041" in open(os.path.join(other, "log.lammps")).read() and len(por) == 2
+          and por[0] != por[1] and abs(por[1] - por[0]) < 0.02,
+          f"--seed 1: another packing ({por}) of the same preparation, its seeds in the log")
     # a servo that cannot reach its stress in the chunks it has
     stuck = os.path.join(tmp, "stuck")
     os.makedirs(stuck)
