@@ -309,6 +309,48 @@ def check_inputs(run_dir, inputs, files, deck_folders):
             json.dump(inputs, f, indent=1)
 
 
+def plot_search(cands, best, path):
+    """RUN_DIR/search.png: the candidates in the plane of the first two parameters (each labelled
+    with its unconfined peak and c), and each candidate's peak / q_u, c / c_T and phi against
+    the search's order, beside the targets."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    t, hist = cands.target, cands.history
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(12, 4.5))
+    names = [p.name for p in cands.params]
+    ok = [r for r in hist if "numbers" in r]
+    xs = [r["params"][names[0]] for r in ok]
+    ys = [r["params"][names[1]] if len(names) > 1 else 0 for r in ok]
+    sc = a1.scatter(xs, ys, c=[math.log10(max(r["misfit"], 1e-3)) for r in ok], cmap="viridis_r", s=60)
+    fig.colorbar(sc, ax=a1, label="log10 misfit")
+    for r, x, y in zip(ok, xs, ys):
+        n = r["numbers"]
+        a1.annotate(f"{n['ucs_peak_kPa']:.0f} / {n['c_kPa']:.0f} kPa", (x, y), fontsize=7,
+                    xytext=(4, 4), textcoords="offset points")
+    a1.plot([best["params"][names[0]]], [best["params"][names[1]] if len(names) > 1 else 0], "r+", ms=16)
+    a1.set_xlabel(names[0])
+    a1.set_ylabel(names[1] if len(names) > 1 else "")
+    a1.set_title(f"candidates: unconfined peak / c (q_u {t['q_u_kPa']:.0f}, c {t['c_kPa']:g} kPa)")
+    k = list(range(1, len(hist) + 1))
+    num = [r.get("numbers") for r in hist]
+    a2.plot(k, [n["ucs_peak_kPa"] / t["q_u_kPa"] if n else float("nan") for n in num], "o-", label="peak / q_u")
+    a2.plot(k, [n["c_kPa"] / t["c_kPa"] if n else float("nan") for n in num], "s-", label="c / c (Table 2)")
+    a2.axhspan(0.9, 1.1, color="tab:blue", alpha=0.12, label="peak within 10 %")
+    a2.axhline(1, color="k", lw=0.8)
+    a2.set_xlabel("candidate")
+    a2.set_ylabel("ratio to the target")
+    a3 = a2.twinx()
+    a3.plot(k, [n["phi_deg"] if n else float("nan") for n in num], "^--", color="tab:green", label="φ, °")
+    a3.axhline(t["phi_deg"], color="tab:green", lw=0.8, ls=":")
+    a3.set_ylabel("φ, ° (dotted: Table 2)")
+    a2.legend(fontsize=8, loc="upper left")
+    a3.legend(fontsize=8, loc="lower right")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def write_outputs(cands, best, runs, stats):
     run_dir = cands.run_dir
     with open(os.path.join(run_dir, "best.liggghts"), "w") as f:
@@ -322,6 +364,7 @@ def write_outputs(cands, best, runs, stats):
                             "error": r.get("error")} for r in cands.history]}
     with open(os.path.join(run_dir, "best.json"), "w") as f:
         json.dump(summary, f, indent=1)
+    plot_search(cands, best, os.path.join(run_dir, "search.png"))
     return write_calibrated(run_dir, cands.args.soil, os.path.join(cands.folder(best["params"]), "specimen"))
 
 
@@ -351,6 +394,6 @@ def main(argv=None):
               f"peak {stats['ucs_peak_kPa']['mean']:.0f} ± {stats['ucs_peak_kPa']['sd']:.0f} kPa (q_u {t['q_u_kPa']:.0f}), "
               f"c {stats['c_kPa']['mean']:.0f} ± {stats['c_kPa']['sd']:.0f} kPa ({t['c_kPa']:g}), "
               f"phi {stats['phi_deg']['mean']:.1f} ± {stats['phi_deg']['sd']:.1f} deg ({t['phi_deg']:g})")
-        print(f"{TOOL}: wrote {cands.run_dir}/best.liggghts, best.json, {os.path.basename(calibrated)}")
+        print(f"{TOOL}: wrote {cands.run_dir}/best.liggghts, best.json, search.png, {os.path.basename(calibrated)}")
         return 0
     return run_main(TOOL, body, argv)
