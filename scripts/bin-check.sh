@@ -7,7 +7,7 @@
 # FRAGMENT: the calibrated hard-dry soil fragment (calibrate_joint.py's calibrated.liggghts).
 # Writes OUT/bin-check.md and OUT/bin-check.json: per bin its draft over McKyes-Ali (Table 2's
 # c and phi, the tool at that scale), the far-field displacement over the path's, and the
-# bin's dry density over the specimen's (packing.txt beside FRAGMENT's calibration, if given
+# bin's dry density over the specimen's, both of the core (the specimen's packing.txt, if given
 # as SPECIMEN_PACKING). About 35 min on 2 cores.
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -19,14 +19,16 @@ cp "$2" "$out/soils/hard-dry.liggghts"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 /usr/bin/python3 "$here/postprocess/tillage_runner.py" --scale 0.5 --travel 0.5 --mass-scale 9 \
   --cases chisel:hard-dry:0,chisel:hard-dry:1 --soils "$out/soils" --np-per-case 1 --jobs 2 \
-  --no-report --dx-dump 0 --out "$out" --exe "${EXE:-$here/build/liggghts-clay}"
+  --no-report --dx-dump 0.1 --out "$out" --exe "${EXE:-$here/build/liggghts-clay}"
 PYTHONPATH="$here/postprocess" /usr/bin/python3 - "$out" "${SPECIMEN_PACKING:-}" <<'PY'
 import glob, json, os, re, sys
 out, packing = sys.argv[1], sys.argv[2]
 specimen = None
 if packing:
     w = open(packing).read().split()
-    specimen = float(w[w.index("pressed_dry_density_kg_m3") + 1]) / 1000
+    # the core's dry bulk density, as the bin's is measured (the density under the platen
+    # while pressing counts the looser layers along the mould's walls: lower by up to 7 %)
+    specimen = float(w[w.index("bulk_density_dry_g_cm3") + 1])
 rows, result = [], []
 for path in sorted(glob.glob(os.path.join(out, "cases", "chisel-hard-dry*", "summary.json"))):
     s = json.load(open(path))
@@ -45,7 +47,7 @@ for path in sorted(glob.glob(os.path.join(out, "cases", "chisel-hard-dry*", "sum
     result.append(r)
     rows.append(f"| {r['seed']} | {r['draft_mean_N']:.0f} | {ma:.0f} | {r['draft_over_mckyes_ali']:.2f} | "
                 f"{1000 * r['far_field_m']:.1f} / {1000 * r['path_m']:.1f} = {100 * r['far_over_path']:.0f} % | "
-                f"{dry} g/cm³" + (f" ({100 * (r['bin_over_specimen_density'] - 1):+.1f} %)" if specimen else "")
+                f"{dry:.3f} g/cm³" + (f" ({100 * (r['bin_over_specimen_density'] - 1):+.1f} %)" if specimen else "")
                 + f" | {r['particles']} | {r['bin_wall_s'] / 60:.0f} + {r['wall_s'] / 60:.0f} |")
 json.dump({"cases": result, "specimen_dry_density_g_cm3": specimen}, open(os.path.join(out, "bin-check.json"), "w"), indent=1)
 table = ("| bin seed | draft, N | McKyes-Ali, N | ratio (aim 0.5-1.5) | far field / path (aim < 20 %) | "

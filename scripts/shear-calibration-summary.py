@@ -4,12 +4,12 @@ the joint calibration's best candidate over its packings, the shear box on its c
 fragment (not fitted on), the bin check, and every check of the calibration's targets with its
 number; copies the plots beside it.
 
-  scripts/shear-calibration-summary.py STATE RUN_DIR BOX_DIR BIN_CHECK_DIR OUT
+  scripts/shear-calibration-summary.py STATE RUN_DIR BOX_DIR BIN_CHECK_DIR OUT FRAGMENTS
 
 RUN_DIR: postprocess/calibrate_joint.py's --run-dir; BOX_DIR: postprocess/shear_box.py's --out
 on RUN_DIR/calibrated.liggghts; BIN_CHECK_DIR: scripts/bin-check.sh's OUT (or '-': not run).
 Writes OUT/summary.json ({STATE: {...}}, merged into an existing one), OUT/STATE/*.png and
-OUT/STATE/STATE.liggghts (the calibrated fragment headed by its checks)."""
+FRAGMENTS/STATE.liggghts (the calibrated fragment headed by its checks)."""
 import json
 import os
 import shutil
@@ -17,7 +17,7 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
-def main(state, run_dir, box_dir, bin_dir, out):
+def main(state, run_dir, box_dir, bin_dir, out, fragments):
     for what, path in (("RUN_DIR", os.path.join(run_dir, "best.json")),
                        ("BOX_DIR", os.path.join(box_dir, "summary.json"))):
         if not os.path.exists(path):
@@ -78,7 +78,8 @@ def main(state, run_dir, box_dir, bin_dir, out):
             shutil.copy(src, os.path.join(out, state, name))
     for k, v in checks.items():
         print(f"{state}: {k}: {'met' if v else 'NOT met'}")
-    write_fragment(state, run_dir, s, os.path.join(out, state, f"{state}.liggghts"))
+    os.makedirs(fragments, exist_ok=True)
+    write_fragment(state, run_dir, s, os.path.join(fragments, f"{state}.liggghts"))
 
 
 def write_fragment(state, run_dir, s, dest):
@@ -136,6 +137,6 @@ def best_key(run_dir, best):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 6:
+    if len(sys.argv) != 7:
         sys.exit(__doc__.split("\n\n")[1].strip())
     main(*sys.argv[1:])
