@@ -6,6 +6,9 @@
 # the bin is reused and the pull goes on from its last checkpoint.
 #   bench/fullscale.sh [OUT]     (default out/fullscale; keep it out of git)
 #   RANKS=2 MASS_SCALE=9 PULL_VARS="skin=0.002 px=2" bench/fullscale.sh
+#   SOILS=input/soils/calibrated-in-shear bench/fullscale.sh OUT
+# SOILS: the folder of the soil fragments (the runner's --soils; default its own,
+# input/soils/calibrated).
 # MASS_SCALE: the pull's density scaling (docs/tillage.md, density scaling;
 # the runner's default when unset); a resumed case keeps its own.
 # Last line:
@@ -17,9 +20,11 @@ ranks=${RANKS:-2}
 pullvars=""
 if [ -n "${MASS_SCALE:-}" ]; then pullvars="--mass-scale $MASS_SCALE"; fi
 for v in ${PULL_VARS:-}; do pullvars="$pullvars --pull-var $v"; done
+soils=""
+if [ -n "${SOILS:-}" ]; then soils="--soils $(cd "$SOILS" && pwd)"; fi
 # checkpoints every 25 mm (about 17 min on 2 ranks): a working session loses at most that
 runner="/usr/bin/python3 $here/postprocess/tillage_runner.py --scale 1 --travel 0.5
-  --cases chisel:hard-dry --np-per-case $ranks --jobs 1 --out $out --dx-checkpoint 0.025"
+  --cases chisel:hard-dry --np-per-case $ranks --jobs 1 --out $out --dx-checkpoint 0.025 $soils"
 bin=$out/bins/hard-dry-s1
 # the runner times the bin's build (bins/.../build_wall_s.txt: s, ranks, load average)
 $runner --bins-only
