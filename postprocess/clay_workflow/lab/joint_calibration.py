@@ -142,7 +142,11 @@ class Candidates:
               + (f" (packing {seed})" if seed else "") + f" in {folder}", flush=True)
         try:
             result["numbers"] = numbers(triaxial_cell.run(self.triaxial_args(values, folder, seed)))
-        except (RunFailed, ValueError) as e:  # the law refuses the set, or no envelope
+        except RunFailed as e:
+            if "ERROR" not in str(e):  # killed, out of time: not the parameters' doing, nothing cached
+                raise SystemExit(f"{TOOL}: {e}; run the calibration again to resume") from None
+            result["error"] = str(e)[-2000:]  # the law or the deck refuses the set
+        except ValueError as e:  # the circles give no envelope
             result["error"] = str(e)[-2000:]
         with open(result_path, "w") as f:
             json.dump(result, f, indent=1)
