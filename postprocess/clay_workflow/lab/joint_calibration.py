@@ -364,6 +364,7 @@ def write_outputs(cands, best, runs, stats):
     summary = {"params": best["params"], "misfit": best["misfit"], "terms": best["terms"],
                "numbers": best["numbers"], "repeats": stats, "targets": cands.target,
                "options": cands.args.options, "evaluations": len(cands.history),
+               "folder": os.path.relpath(cands.folder(best["params"]), run_dir),
                "history": [{"params": r["params"], "misfit": r["misfit"], "numbers": r.get("numbers"),
                             "error": r.get("error")} for r in cands.history]}
     with open(os.path.join(run_dir, "best.json"), "w") as f:

@@ -1,0 +1,48 @@
+#!/bin/sh
+# One soil state calibrated in shear, end to end (docs/calibration.md, calibrating in shear):
+# the calibration on the unconfined and the triaxial test (postprocess/calibrate_joint.py),
+# the shear box on its fragment without refitting, for hard-dry the bin check at half scale
+# (scripts/bin-check.sh), then the summary into docs/results/calibration-shear/ and the
+# fragment into input/soils/calibrated-in-shear/. Every step is resumable: run it again after
+# an interruption.
+#   scripts/calibrate-in-shear.sh STATE OUT      (STATE: hard-dry, friable, hardpan-upper)
+# The search starts from the state's unconfined-only fit (input/soils/calibrated/STATE) scaled
+# as hard-dry's was: k3 0.441 times it, in 0.84 to 1.6 times the start, the bond shear ratio
+# 0.8 in 0.6 to 1.0. BUDGET (default 5) candidates, REPEATS (default 1) more packings of the
+# best. About 13 min a candidate, 20 for the box, 35 for the bin check, on 2 cores.
+set -eu
+here=$(cd "$(dirname "$0")/.." && pwd)
+[ $# -eq 2 ] || { echo "usage: scripts/calibrate-in-shear.sh STATE OUT" >&2; exit 2; }
+state=$1
+soil=$here/input/soils/$state.liggghts
+ucs_fit=$here/input/soils/calibrated/$state.liggghts
+for f in "$soil" "$ucs_fit"; do
+  [ -f "$f" ] || { echo "calibrate-in-shear.sh: STATE = $state: no $f" >&2; exit 2; }
+done
+mkdir -p "$2"
+out=$(cd "$2" && pwd)
+py=/usr/bin/python3
+# the soil-soil k3 of the unconfined-only fit: the first row after 'fix cal_clayCohesionK3'
+k3=$(awk '/^fix cal_clayCohesionK3/ {getline; print $1; exit}' "$ucs_fit")
+[ -n "$k3" ] || { echo "calibrate-in-shear.sh: STATE = $state: $ucs_fit has no fitted clayCohesionK3" >&2; exit 2; }
+range=$(awk -v k="$k3" 'BEGIN {s = 0.441 * k; printf "%.4g %.4g:%.4g", s, 0.84 * s, 1.6 * s}')
+start=${range%% *}; bounds=${range#* }
+$py "$here/postprocess/calibrate_joint.py" --soil "$soil" \
+  --options "$here/input/soils/options/shear-calibration.liggghts" \
+  --param clayBondShearRatio=0.6:1.0 --param "clayCohesionK3=$bounds:log" \
+  --start clayBondShearRatio=0.8 --start "clayCohesionK3=$start" --phi-weight 0 \
+  --radius 0.00425 --mass-scale 9 --budget "${BUDGET:-5}" --repeats "${REPEATS:-1}" --jobs 2 \
+  --run-dir "$out/joint"
+$py "$here/postprocess/shear_box.py" --soil "$out/joint/calibrated.liggghts" --radius 0.00425 \
+  --sigma 50e3 100e3 200e3 --shear-end 0.15 --jobs 1 --out "$out/box"
+bin=-
+if [ "$state" = hard-dry ]; then
+  # the best candidate's folder (best.json), whose specimen the bin is compared with
+  best=$($py -c "import json, sys; print(json.load(open(sys.argv[1]))['folder'])" "$out/joint/best.json")
+  SPECIMEN_PACKING=$out/joint/$best/specimen/packing.txt \
+    sh "$here/scripts/bin-check.sh" "$out/bin" "$out/joint/calibrated.liggghts"
+  bin=$out/bin
+  cp "$out/bin/bin-check.md" "$here/docs/results/calibration-shear/"
+fi
+$py "$here/scripts/shear-calibration-summary.py" "$state" "$out/joint" "$out/box" "$bin" \
+  "$here/docs/results/calibration-shear" "$here/input/soils/calibrated-in-shear"
