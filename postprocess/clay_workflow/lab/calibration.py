@@ -586,12 +586,19 @@ def check_inputs(run_dir, args, exp):
               # every candidate prepares its own specimen (earlier folders shared one, prepared
               # with the soil fragment's parameters: their runs are not comparable)
               "preparation": "per candidate"}
+    keep_inputs(run_dir, inputs, TOOL)
+
+
+def keep_inputs(run_dir, inputs, tool):
+    """RUN_DIR/inputs.json: written on a folder's first use; a later call whose inputs differ
+    from it is refused, naming what changed (its cached runs would be silently reused)."""
+    inputs = json.loads(json.dumps(inputs))  # as it reads back (lists, floats)
     path = os.path.join(run_dir, "inputs.json")
     if os.path.exists(path):
         old = json.load(open(path))
         diff = {k: (old.get(k), v) for k, v in inputs.items() if old.get(k) != v}
         if diff:
-            raise SystemExit(f"calibrate: {run_dir} holds runs made with other inputs "
+            raise SystemExit(f"{tool}: {run_dir} holds runs made with other inputs "
                              f"(was, now: {diff}); use another --run-dir")
     else:
         with open(path, "w") as f:

@@ -45,7 +45,7 @@ from ..io.deck_io import property_line, read_fragment
 from ..io.liggghts import RunFailed
 from ..io.paths import DEFAULT_EXE, ROOT
 from . import triaxial_cell
-from .calibration import Param, candidate_key, rounded, start_values, write_calibrated
+from .calibration import Param, candidate_key, keep_inputs, rounded, start_values, write_calibrated
 from .lab_inputs import check_fragment
 from .triaxial import mohr_coulomb_ucs
 
@@ -299,18 +299,7 @@ def check_inputs(run_dir, inputs, files, deck_folders):
     for folder in deck_folders:
         for name in sorted(os.listdir(os.path.join(ROOT, "input", folder))):
             h.update(name.encode() + open(os.path.join(ROOT, "input", folder, name), "rb").read())
-    inputs = dict(inputs, inputs_sha256=h.hexdigest()[:16])
-    inputs = json.loads(json.dumps(inputs))  # as it reads back (lists, floats)
-    path = os.path.join(run_dir, "inputs.json")
-    if os.path.exists(path):
-        old = json.load(open(path))
-        diff = {k: (old.get(k), v) for k, v in inputs.items() if old.get(k) != v}
-        if diff:
-            raise SystemExit(f"{TOOL}: {run_dir} holds candidates run with other inputs "
-                             f"(was, now: {diff}); use another --run-dir")
-    else:
-        with open(path, "w") as f:
-            json.dump(inputs, f, indent=1)
+    keep_inputs(run_dir, dict(inputs, inputs_sha256=h.hexdigest()[:16]), TOOL)
 
 
 def plot_search(cands, best, path):
