@@ -72,7 +72,7 @@ def main(state, run_dir, box_dir, bin_dir, out, fragments):
     with open(path, "w") as f:
         json.dump(allstates, f, indent=1)
     for src, name in ((os.path.join(run_dir, "search.png"), "search.png"),
-                      (os.path.join(run_dir, "runs", best_key(run_dir, best), "triaxial.png"), "triaxial.png"),
+                      (os.path.join(run_dir, best["folder"], "triaxial.png"), "triaxial.png"),
                       (os.path.join(box_dir, "shear.png"), "shear-box.png")):
         if os.path.exists(src):
             shutil.copy(src, os.path.join(out, state, name))
@@ -121,19 +121,6 @@ def mckyes_ali_model(fragment, c_kpa, phi_deg, tool="chisel", scale=0.5):
     h, _ = mckyes(t["parameters"]["rake_angle"], width, depth, soil["gamma_kNm3"], c_kpa, phi_deg,
                   soil["delta_deg"], soil["ca_kPa"], crescent=True)
     return h * 1000
-
-
-def best_key(run_dir, best):
-    """The folder of the best candidate's first packing (its params.json-free key: the folder
-    whose result.json has its parameters and packing 0)."""
-    runs = os.path.join(run_dir, "runs")
-    for key in sorted(os.listdir(runs)):
-        p = os.path.join(runs, key, "result.json")
-        if os.path.exists(p):
-            r = json.load(open(p))
-            if r["params"] == best["params"] and r.get("seed", 0) == 0:
-                return key
-    return ""
 
 
 if __name__ == "__main__":

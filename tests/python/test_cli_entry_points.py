@@ -61,6 +61,8 @@ def main():
               "--run-dir", out] + common, ["--sigma3", "must include 0"]),
             (["--soil", SOIL, "--param", "clayBondShearRatio=1:0.5", "--radius", "0.004", "--run-dir", out] + common,
              ["--param", "LO < HI"]),
+            (["--soil", SOIL, "--param", "clayBondShearRatoi=0.5:1", "--radius", "0.004", "--run-dir", out] + common,
+             ["--param = clayBondShearRatoi", "peratomtypepair parameter of model clay"]),
             (["--soil", SOIL, "--param", "clayBondShearRatio=0.5:1", "--radius", "0.004", "--budget", "2",
               "--run-dir", out] + common, ["--budget = 2", ">= the number of --param + 2"]),
             (["--soil", SOIL, "--param", "clayBondShearRatio=0.5:1", "--radius", "0.004", "--strain-end", "0.5",

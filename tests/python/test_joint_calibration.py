@@ -45,6 +45,11 @@ cached = {"params": {}, "numbers": jc.numbers(summary(t["q_u_kPa"], t["c_kPa"], 
 check(cands0.scored(cached)["misfit"] < 1e-12 and cands0.scored({"error": "x"})["misfit"] == jc.FAILED_MISFIT,
       "a cached result scored with the call's weights (phi weight 0: a 20 deg miss does not count)")
 
+# the parameters a search may move: the law's peratomtypepair table, not its scalars
+names = jc.clay_pair_parameters()
+check({"clayBondShearRatio", "clayCohesionK3", "clayFrictionOnNetForce"} <= names and "clayStiffnessAlpha" not in names
+      and len(names) >= 10, f"model clay's peratomtypepair parameters from src/law/clay_parameters.h: {sorted(names)}")
+
 # the params fragment
 work = work_dir("joint")
 args = types.SimpleNamespace(soil=SOIL, options=OPTIONS, run_dir=work, phi_weight=1.0, e50_weight=0.1)

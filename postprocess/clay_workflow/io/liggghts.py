@@ -6,7 +6,6 @@ import subprocess
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 
 
-
 class RunFailed(RuntimeError):
     """A LIGGGHTS run that ended in an error: the message names the run, its folder and the
     deck's error line (the command-line tools print it as one line, exit status 1)."""
@@ -70,4 +69,4 @@ def run_deck(exe, deck, ranks, folder, variables, cwd, what):
                            stderr=subprocess.STDOUT)
     if p.returncode != 0:
         raise RunFailed(f"{what} in {folder} failed (exit {p.returncode}): "
-                           f"{error_line(open(screen, errors='replace').read())}")
+                        f"{error_line(open(screen, errors='replace').read())}")

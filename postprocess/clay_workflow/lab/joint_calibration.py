@@ -36,6 +36,7 @@ import hashlib
 import json
 import math
 import os
+import re
 import shlex
 import subprocess
 import sys
@@ -248,6 +249,13 @@ def parse(argv):
     return args, params
 
 
+def clay_pair_parameters():
+    """The names of model clay's peratomtypepair parameters, from the law's own table
+    (src/law/clay_parameters.h, which docs/reference/model_clay.md mirrors)."""
+    text = open(os.path.join(ROOT, "src", "law", "clay_parameters.h")).read()
+    return set(re.findall(r'\{"(clay\w+)",\s*"[^"]*",\s*"[^"]*",\s*Layout::PerTypePair', text))
+
+
 def check(a, params):
     """Every argument and input file before anything runs (UserError)."""
     _, props = check_fragment(TOOL, "--soil", a.soil)
@@ -256,10 +264,11 @@ def check(a, params):
     names = [p.name for p in params]
     if len(set(names)) != len(names):
         refuse(TOOL, "--param", ",".join(names), "names a parameter twice")
+    pair_names = clay_pair_parameters()
     for p in params:
-        if not p.name.startswith("clay") and p.name not in props:
-            refuse(TOOL, "--param", p.name, "must be a clay parameter (docs/reference/model_clay.md) or a "
-                                            "property/global of the --soil fragment")
+        if p.name not in pair_names and not isinstance(props.get(p.name), list):
+            refuse(TOOL, "--param", p.name, "must be a peratomtypepair parameter of model clay "
+                                            f"({', '.join(sorted(pair_names))}) or of the --soil fragment")
     start_values(a.start, params, TOOL)
     if 0 not in a.sigma3:
         refuse(TOOL, "--sigma3", " ".join(f"{s:g}" for s in a.sigma3), "must include 0: the unconfined test")
@@ -344,7 +353,7 @@ def plot_search(cands, best, path):
     plt.close(fig)
 
 
-def write_outputs(cands, best, runs, stats):
+def write_outputs(cands, best, stats):
     run_dir = cands.run_dir
     with open(os.path.join(run_dir, "best.liggghts"), "w") as f:
         f.write(f"# best of postprocess/calibrate_joint.py (misfit {best['misfit']:.4g}): "
@@ -364,7 +373,6 @@ def write_outputs(cands, best, runs, stats):
 
 def main(argv=None):
     def body(argv):
-        argv = sys.argv[1:] if argv is None else argv
         args, params = parse(argv)
         if args.slurm:
             return slurm(args, argv)
@@ -381,7 +389,7 @@ def main(argv=None):
         if "numbers" not in best:
             raise SystemExit(f"{TOOL}: every one of the {len(cands.history)} candidates failed: no fit")
         runs, stats = repeats(cands, best, args.repeats)
-        calibrated = write_outputs(cands, best, runs, stats)
+        calibrated = write_outputs(cands, best, stats)
         t = cands.target
         print(f"{TOOL}: best " + " ".join(f"{k}={v:.4g}" for k, v in best["params"].items())
               + f" misfit {best['misfit']:.4g} after {len(cands.history)} candidates; over {len(runs)} packings "
