@@ -103,6 +103,17 @@ def main():
     check(s["analytical"]["mckyes_ali_N"] > 0, "the McKyes-Ali draft is computed")
     for png in ("forces.png", "loosening.png"):
         check(os.path.exists(os.path.join(case, png)), f"{png} is drawn")
+    # every segment's timing and neighbour statistics, read off its log before the next one's
+    # replaces it: one row per segment, the pulls' steps adding up to the travel's
+    with open(os.path.join(case, "segments.csv")) as f:
+        rows = list(csv.DictReader(f))
+    walls = open(os.path.join(case, "wall_s.txt")).read().split("\n")[:-1]
+    start = open(os.path.join(case, "pull_start.liggghts")).read()
+    pull_steps = round(0.036 / 0.1 / float(start.split("pullDt equal")[1].split()[0]))
+    check(len(rows) == len(walls) >= 2 and sum(int(r["steps"]) for r in rows) == pull_steps
+          and all(float(r["pair_s"]) > 0 and int(r["neighbors"]) > 0 for r in rows),
+          f"segments.csv has a row per segment ({len(rows)} rows, {len(walls)} segments), "
+          f"steps {sum(int(r['steps']) for r in rows)} of the pull's {pull_steps}")
 
     # physical sense: draft rises with depth and with cohesion (same bin)
     bin_dir = os.path.join(a, "bins", "hard-dry-s0.3")

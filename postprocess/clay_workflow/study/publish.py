@@ -11,7 +11,8 @@ import re
 import shutil
 
 # per kind of folder, the files that are published (glob patterns)
-CASE_FILES = ("summary.json", "forces.csv", "*.png", "wall_s.txt", "pull_start.liggghts", "bin.txt")
+CASE_FILES = ("summary.json", "forces.csv", "*.png", "wall_s.txt", "segments.csv", "pull_start.liggghts",
+              "bin.txt")
 # a targeted experiment's case: the same without its ParaView picture (a third of a megabyte
 # each, twenty-odd cases; the report shows the study's cases' pictures, not the experiments')
 EXPERIMENT_CASE_FILES = tuple(p for p in CASE_FILES if p != "*.png") + ("forces.png", "loosening.png")

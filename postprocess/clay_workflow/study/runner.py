@@ -32,6 +32,7 @@ from ..io.paths import ROOT
 from .matrix import (args_bin_dir, bin_fragment, by_bin, case_name, fragment,
                      parse_cases, tool_info, tool_mesh)
 from .runner_arguments import TOOL, check as check_arguments, check_run_executable, parser
+from .segment_cost import append_segment
 from .restore import check_restored, check_restored_in, is_restored, restore_case, source_of
 
 
@@ -205,14 +206,18 @@ def run_case(args, tool, soil, seed):
                 print(f"[case] {name}: pulling", flush=True)
             t0 = time.time()
             rc = mpirun(args.exe, args.np_per_case, segment, ROOT, os.path.join(folder, "screen.txt"))
+            wall = time.time() - t0
             # the pull's wall time, summed over its segments (kept across resumes),
             # with the machine's load average at the segment's end
             with open(os.path.join(folder, "wall_s.txt"), "a") as f:
-                f.write(wall_record(time.time() - t0, args.np_per_case))
+                f.write(wall_record(wall, args.np_per_case))
             now = checkpoints(folder)
             moved_on = os.path.exists(os.path.join(folder, "done")) or (now and step_of(now[-1]) > last)
             if rc != 0 or not moved_on:
                 raise RuntimeError(f"case {name} failed: see {folder}/log.lammps")
+            # the segment's timing and neighbour statistics, before the next segment's log
+            # replaces this one's (a pull whose cost grows is read off them, bench/README.md)
+            append_segment(folder, os.path.join(folder, "log.lammps"), wall)
             for old in now[:-1]:  # only the newest is needed to go on
                 os.remove(old)
         merge_parts(folder)
