@@ -20,7 +20,7 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 from clay_workflow.tillage import analytical
 from clay_workflow.lab import calibration
-from clay_workflow.study import runner
+from clay_workflow.study import runner, segment_cost
 from clay_workflow.lab import shear
 from clay_workflow.tillage import metrics as tillage
 from clay_workflow.lab import triaxial, triaxial_cell, ucs
@@ -314,8 +314,9 @@ class CaseBin(unittest.TestCase):
             self.assertIn("another --out", str(e.exception))
 
 
-def write_dump(path, points, radius):
-    """A legacy-VTK particle dump as LIGGGHTS' custom/vtk writes it (points, id, radius)."""
+def write_dump(path, points, radius, **scalars):
+    """A legacy-VTK particle dump as LIGGGHTS' custom/vtk writes it (points, id, radius, and
+    further per-particle scalars by name)."""
     n = len(points)
     with open(path, "w") as f:
         f.write("# vtk DataFile Version 2.0\nsynthetic\nASCII\nDATASET POLYDATA\n")
@@ -324,6 +325,81 @@ def write_dump(path, points, radius):
         f.write(f"POINT_DATA {n}\nSCALARS id float 1\nLOOKUP_TABLE default\n")
         f.write("".join(f"{i + 1}\n" for i in range(n)))
         f.write("SCALARS radius float 1\nLOOKUP_TABLE default\n" + f"{radius}\n" * n)
+        for name, values in scalars.items():
+            f.write(f"SCALARS {name} float 1\nLOOKUP_TABLE default\n" + "".join(f"{v}\n" for v in values))
+
+
+# a segment's log as LIGGGHTS 3.8 writes it on 2 ranks: a set-up run, the segment's pull, a short
+# closing run; the numbers are made up and tell the three apart
+SEGMENT_LOG = """Loop time of 0.01 on 2 procs for 0 steps with 100 atoms
+
+Pair  time (%) = 0.001 (10)
+Loop time of 123.5 on 2 procs for 1000 steps with 100 atoms, finish time Mon Dec 21 05:30:35 2026
+
+
+Pair  time (%) = 80.25 (65)
+Neigh time (%) = 2.5 (2)
+Comm  time (%) = 6.5 (5)
+Outpt time (%) = 0.25 (0.2)
+Modfy time (%) = 4 (3)
+Other time (%) = 30 (24)
+
+Nlocal:    50 ave 58 max 42 min
+Histogram: 1 0 0 0 0 0 0 0 0 1
+Nghost:    10 ave 10 max 10 min
+Histogram: 2 0 0 0 0 0 0 0 0 0
+Neighs:    200 ave 230 max 170 min
+Histogram: 1 0 0 0 0 0 0 0 0 1
+
+Total # of neighbors = 400
+Ave neighs/atom = 4
+Neighbor list builds = 12
+Dangerous builds = 0
+Loop time of 0.002 on 2 procs for 2 steps with 100 atoms
+
+Pair  time (%) = 0.0015 (75)
+"""
+
+
+class SegmentCost(unittest.TestCase):
+    def test_the_segments_pull_is_its_longest_run(self):
+        with tempfile.TemporaryDirectory() as d:
+            log = os.path.join(d, "log.lammps")
+            open(log, "w").write(SEGMENT_LOG)
+            for k in (1, 2):
+                segment_cost.append_segment(d, log, 130.0 + k)
+            self.assertIsNone(segment_cost.append_segment(d, os.path.join(d, "none.lammps"), 1.0))
+            rows = segment_cost.read_segments(d)
+        self.assertEqual([r["segment"] for r in rows], [1, 2])
+        r = rows[1]
+        self.assertEqual((r["steps"], r["wall_s"], r["loop_s"], r["pair_s"], r["modify_s"], r["other_s"]),
+                         (1000, 132.0, 123.5, 80.25, 4, 30))
+        self.assertEqual((r["nlocal_min"], r["nlocal_max"], r["neighs_min"], r["neighs_max"]), (42, 58, 170, 230))
+        self.assertEqual((r["neighbors"], r["list_builds"]), (400, 12))
+
+    def test_contacts_from_the_segments_last_dump(self):
+        """Two segments of 1000 steps from step 500; dumps at steps 800 (segment 1), 1800 and 1900
+        (segment 2: the later one counts). The 1900 dump: a chain of 5 spheres of 4 mm at 7.5 mm
+        (4 contacts, 8/5 per sphere), the last two 6 mm from where they began (the moved: 1 contact
+        each) and a sphere apart."""
+        with tempfile.TemporaryDirectory() as d:
+            log = os.path.join(d, "log.lammps")
+            open(log, "w").write(SEGMENT_LOG)
+            for _ in range(2):
+                segment_cost.append_segment(d, log, 1.0)
+            open(os.path.join(d, "pull_start.liggghts"), "w").write(
+                "variable pullStartStep equal 500\nvariable pullDt equal 1e-05\n")
+            chain = [(0.0075 * i, 0.0, 0.0) for i in range(5)] + [(1.0, 1.0, 1.0)]
+            write_dump(os.path.join(d, "particles_800.vtk"), chain, 0.004, dsp=[0.0] * 6)
+            write_dump(os.path.join(d, "particles_1800.vtk"), chain[:2], 0.004, dsp=[0.0] * 2)
+            write_dump(os.path.join(d, "particles_1900.vtk"), chain, 0.004, dsp=[0, 0, 0, 0.006, 0.006, 0])
+            rows = segment_cost.segment_table(d, moved_m=0.005)
+        self.assertEqual([r.get("dump_pull_step") for r in rows], [300, 1400])
+        self.assertAlmostEqual(rows[1]["contacts_per_sphere"], 8 / 6)
+        self.assertEqual(rows[1]["moved"], 2)
+        self.assertAlmostEqual(rows[1]["contacts_per_moved_sphere"], 1.5)
+        self.assertEqual(rows[0]["moved"], 0)
+        self.assertIsNone(rows[0]["contacts_per_moved_sphere"])
 
 
 class ReadDumpsFromThreads(unittest.TestCase):
