@@ -1,7 +1,8 @@
 include(GoogleTest)
 
 # --- tier 1: the pure law and the soil tool, without the engine
-add_executable(test_clay_law law/test_clay_law.cpp law/test_clay_parameters.cpp law/test_clay_timestep.cpp)
+add_executable(test_clay_law law/test_clay_law.cpp law/test_clay_parameters.cpp law/test_clay_timestep.cpp
+                             law/test_clay_bending.cpp)
 target_link_libraries(test_clay_law PRIVATE clay_law GTest::gtest_main)
 target_compile_options(test_clay_law PRIVATE ${CLAY_WARNINGS})
 # the parameter-table test reads docs/reference/model_clay.md
@@ -22,7 +23,7 @@ add_test(NAME soil.committed_states_are_current
 # --- tiers 2 and 3: liggghts-clay on tiny decks, compared with the pure law
 set(ENGINE ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/engine/engine_cases.py --exe $<TARGET_FILE:liggghts-clay>
     --replay $<TARGET_FILE:clay-law-replay>)
-foreach(case restitution rolling pull_apart shear wall wall_check_types restart bad_input timestep_limit defaults_only
+foreach(case restitution rolling bending pull_apart shear wall wall_check_types restart bad_input timestep_limit defaults_only
              unequal_spheres)
   add_test(NAME engine.${case} COMMAND ${ENGINE} ${case})
 endforeach()
@@ -107,7 +108,7 @@ set_tests_properties(soil.cli soil.committed_states_are_current calibration.stat
                      tillage.targeted_experiments tillage.study_status tillage.restore_published_cases
                      docs.links_resolve postprocess.package_layout postprocess.cli_input_checked_first
                      PROPERTIES LABELS unit)
-foreach(case restitution rolling pull_apart shear wall wall_check_types restart bad_input timestep_limit defaults_only
+foreach(case restitution rolling bending pull_apart shear wall wall_check_types restart bad_input timestep_limit defaults_only
              unequal_spheres)
   set_tests_properties(engine.${case} PROPERTIES LABELS engine)
 endforeach()

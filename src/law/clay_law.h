@@ -39,6 +39,9 @@ struct ClayParameters {
   double frictionOnNetForce = 0.0;  // 1: Coulomb friction on max(0, F_rep - F_coh) (clayFrictionOnNetForce)
   double bondShearRatio = 0.0;      // r_s > 0: bond shear strength r_s F_coh, then it breaks (clayBondShearRatio)
   double cohesionStrainLimit = 1.0; // eps_c: F_coh = kc min(delta_max, eps_c D_eq) (clayCohesionStrainLimit)
+  // a bond that resists bending (src/law/clay_bending.h; 'rolling_friction clay'): off at r_b 0
+  double bondBendingRatio = 0.0; // r_b: bending strength r_b F_rep a/4 (clayBondBendingRatio)
+  double bondRadiusRatio = 1.0;  // lambda_b: the bond's radius a = lambda_b R_min (clayBondRadiusRatio)
 };
 
 // Radius-independent coefficients of a type pair, computed once per run.
@@ -58,6 +61,8 @@ struct PairCoefficients {
   double bondShearRatio = 1.0;      // r of S = mu F_fric + r F_coh (1: the paper's, and brittle)
   bool breaksInShear = false;       // S exceeded breaks the bond (brittle, or clayBondShearRatio)
   double cohesionStrainLimit = 1.0; // eps_c
+  double bondBendingRatio = 0.0;    // r_b (0: bonds do not resist bending)
+  double bondRadiusRatio = 1.0;     // lambda_b
 };
 
 // Constants of one contact, from the pair coefficients and the geometry.
@@ -165,6 +170,8 @@ inline PairCoefficients pairCoefficients(const ClayParameters &p) {
   c.breaksInShear = c.brittleBond || p.bondShearRatio > 0.0;
   c.bondShearRatio = p.bondShearRatio > 0.0 ? p.bondShearRatio : 1.0;
   c.cohesionStrainLimit = p.cohesionStrainLimit;
+  c.bondBendingRatio = p.bondBendingRatio;
+  c.bondRadiusRatio = p.bondRadiusRatio;
   return c;
 }
 

@@ -22,12 +22,13 @@ struct NormalStepResult {
 };
 
 // The normal part of one step: starts a fresh contact (history and, when
-// spring is not null, the shear spring), evaluates the law (eqs. 1, 2, 5, 6)
-// and stores the history when updateHistory. vnEngine is LIGGGHTS' normal
-// relative velocity (< 0 when the bodies approach), m/s.
+// spring and moment are not null, the shear spring and the bond's bending
+// moment), evaluates the law (eqs. 1, 2, 5, 6) and stores the history when
+// updateHistory. vnEngine is LIGGGHTS' normal relative velocity (< 0 when the
+// bodies approach), m/s.
 inline NormalStepResult normalStep(const ContactConstants &k, double deltan, double vnEngine,
                                    double *hist, double *spring, long long step,
-                                   bool updateHistory) {
+                                   bool updateHistory, double *moment = nullptr) {
   bool fresh = false;
   NormalHistory h = continueOrStart(hist[0], hist[1], hist[2], step, fresh);
   if (fresh) { // stored as the law started it, also when this pass updates no history
@@ -35,6 +36,8 @@ inline NormalStepResult normalStep(const ContactConstants &k, double deltan, dou
     hist[1] = h.maxOverlap;
     if (spring)
       freshShearSpring(spring);
+    if (moment)
+      freshShearSpring(moment); // (the same three zeros: a relaxed spring)
   }
   // LIGGGHTS' vn < 0 when approaching; the law's deltaDot > 0 when approaching
   const NormalForce f = normalForce(k, deltan, -vnEngine, h, updateHistory);

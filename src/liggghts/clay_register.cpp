@@ -1,4 +1,4 @@
-// Registers 'model clay' and 'tangential clay' with the stock LIGGGHTS
+// Registers 'model clay', 'tangential clay' and 'rolling_friction clay' with the stock LIGGGHTS
 // library at load time: model keywords in ContactModels::Factory, concrete
 // pair styles and walls in the PairStyles/Walls factories (docs/contact-model.md,
 // engine facts). Runs before main(), so also before any
@@ -13,6 +13,7 @@
 #include "clay_pair_loop.h"
 #include "clay_styles.h"
 #include "normal_model_clay.h"
+#include "rolling_model_clay.h"
 #include "tangential_model_clay.h"
 
 using namespace LIGGGHTS;
@@ -50,6 +51,7 @@ struct ClayRegistration {
     ContactModels::Factory &models = ContactModels::Factory::instance();
     models.addNormalModel("clay", CLAY);
     models.addTangentialModel("clay", TANGENTIAL_CLAY);
+    models.addRollingModel("clay", ROLLING_CLAY);
 #define CLAY_REGISTER(M, T, C, R, S) registerStyle<M, T, C, R, S>();
     CLAY_FOR_EACH_STYLE(CLAY_REGISTER)
 #undef CLAY_REGISTER

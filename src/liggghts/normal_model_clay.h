@@ -59,6 +59,8 @@ public:
   inline void postSettings(IContactHistorySetup *, ContactModelBase *cmb) {
     // with 'tangential clay' a new contact also starts with a fresh shear spring
     shearOffset_ = cmb->get_history_offset("clay_shear");
+    // with 'rolling_friction clay' also with a relaxed bending spring (rolling_model_clay.h)
+    bendOffset_ = cmb->get_history_offset("clay_bend");
     // any other tangential model limits the shear force by coefficientFriction
     // times the net normal force, which is near zero for a bonded contact at
     // rest: the cohesive term of the Mohr-Coulomb strength is lost (the run
@@ -95,6 +97,7 @@ public:
       }
     }
     table_.read(lmp, registry.max_type(), "model clay", wallLo, wallHi);
+    checkBending();
     if (force->cg_active())
       error->cg(FLERR, "model clay");
   }
@@ -111,9 +114,10 @@ public:
 
     double *const hist = &sidata.contact_history[historyOffset_];
     double *const spring = shearOffset_ >= 0 ? &sidata.contact_history[shearOffset_] : nullptr;
+    double *const moment = bendOffset_ >= 0 ? &sidata.contact_history[bendOffset_] : nullptr;
     const bool updateHistory = sidata.computeflag && sidata.shearupdate;
     const clay::NormalStepResult f = clay::normalStep(k, sidata.deltan, sidata.vn, hist, spring,
-                                                      update->ntimestep, updateHistory);
+                                                      update->ntimestep, updateHistory, moment);
     // The Mohr-Coulomb shear strength goes to 'tangential clay' in sidata.Ft,
     // a field of LIGGGHTS' contact data that no stock model reads; keeping
     // it out of the history saves memory traffic per contact (bench/).
@@ -166,6 +170,34 @@ public:
   void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
 
 protected:
+  // clayBondBendingRatio acts through 'rolling_friction clay' only (rolling_model_clay.h): a
+  // pair style without it would run the bonds without their bending strength, a change of
+  // physics the deck did not ask for, so that is an error; a wall without it is allowed
+  // (its contacts' bonds then roll freely on the wall) and says so once per process.
+  void checkBending() {
+    if (bendOffset_ >= 0)
+      return;
+    const int n = table_.ntypes();
+    for (int i = 1; i <= n; ++i)
+      for (int j = 1; j <= n; ++j) {
+        if (!(table_.pair(i, j).bondBendingRatio > 0.0))
+          continue;
+        char msg[400];
+        std::snprintf(msg, sizeof msg,
+                      "model clay: clayBondBendingRatio (r_b, unit -) = %g for types %d-%d needs "
+                      "'rolling_friction clay' in this %s: without it the bonds carry no moment "
+                      "(docs/reference/rolling_clay.md)",
+                      table_.pair(i, j).bondBendingRatio, i, j,
+                      isWall_ ? "wall (fix wall/gran)" : "pair style (pair_style gran)");
+        if (!isWall_)
+          error->all(FLERR, msg);
+        static bool warned = false;
+        if (comm->me == 0 && !warned && (warned = true))
+          error->warning(FLERR, msg);
+        return;
+      }
+  }
+
   void checkTimeStep() {
     const int n = table_.ntypes();
     std::vector<double> local(n + 1, 0.0), radiusPerMass(n + 1, 0.0);
@@ -224,6 +256,7 @@ protected:
   bool isWall_ = false;
   int historyOffset_ = -1;
   int shearOffset_ = -1;
+  int bendOffset_ = -1;
   LAMMPS_NS::bigint checkedRun_ = -1;
   LAMMPS_NS::bigint checkedAtoms_ = -1;
   double checkedDt_ = -1.0;

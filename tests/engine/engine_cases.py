@@ -186,6 +186,74 @@ def case_shear(args, tmp):
           f"the strain limit 0.002 halves F_coh of a contact pressed to 0.004 ({capped:.4g} N of {paper:.4g} N)")
 
 
+def read_bending(path):
+    with open(path) as f:
+        return [tuple(float(w) for w in line.split()) for line in f]
+
+
+def bending_increments(rows):
+    """The per-step growth of the torque on sphere 1 while the bond holds (until it breaks:
+    the torque falls to 0), the step it broke at (an index of rows, or None) and the rows."""
+    broke = next((n for n in range(1, len(rows)) if rows[n - 1][0] > 0 and rows[n][0] == 0.0), None)
+    held = rows[:broke] if broke else rows
+    return [b[0] - a[0] for a, b in zip(held, held[1:])], broke
+
+
+def case_bending(args, tmp):
+    """rolling_friction clay: a bonded pair rolled on each other at a constant rate (no slip):
+    the bond's moment grows by kr * (relative rotation) each step, kr = kn a^2/4, a = lambda_b r,
+    and the bond breaks at M_b = r_b F_rep a/4, losing its attraction; the same on a wall against
+    the run without bending; a pair style whose pairs have r_b > 0 without rolling_friction
+    clay is an error naming the parameter (docs/contact-model.md, bond bending)."""
+    r, delta0, dt, period, E = 0.005, 4e-5, 1e-6, 0.5, 5e6
+    w = 2 * math.pi / period
+    kn = E * math.pi * r / 2                        # eq. 2 for equal spheres of one modulus, H = 1
+    for rb, lam in ((1.0, 1.0), (0.5, 0.5)):
+        out = f"bending_{rb}_{lam}.txt"
+        run_deck(args, tmp, "bending.liggghts", {"c": 1e4, "epsE": 0.001, "k3": 0.01, "rb": rb,
+                                                  "lambda": lam, "rolling": "clay", "out": out})
+        rows = read_bending(os.path.join(tmp, out))
+        inc, broke = bending_increments(rows)
+        kr = kn * (lam * r) ** 2 / 4
+        expect = kr * 2 * w * dt
+        worst = max(abs(d - expect) for d in inc)
+        check(len(inc) > 10 and worst < 1e-6 * expect and abs(rows[0][0]) <= 2 * expect,
+              f"r_b {rb}, lambda_b {lam}: the moment grows by kr 2w dt = {expect:.4g} N m a step "
+              f"(worst {worst:.2g}, {len(inc)} steps)")
+        check(broke is not None, f"r_b {rb}, lambda_b {lam}: the bond breaks in bending")
+        if broke is None:
+            continue
+        # the attraction acts in the step the bond breaks (the normal force comes first) and
+        # is gone from the next one on: F_n = F_rep - F_coh before, F_rep after
+        f_rep = -rows[broke + 1][1]
+        f_net = -rows[broke - 1][1]
+        strength = rb * f_rep * lam * r / 4
+        check(rows[broke - 1][0] <= strength < rows[broke - 1][0] + 1.000001 * expect,
+              f"r_b {rb}, lambda_b {lam}: it breaks at M_b = r_b F_rep a/4 = {strength:.4g} N m "
+              f"(last moment held {rows[broke - 1][0]:.4g} N m)")
+        check(f_net < f_rep - 0.1 * f_rep and all(abs(-row[1] - f_rep) < 1e-9 * f_rep for row in rows[broke + 1:]),
+              f"r_b {rb}: the attraction is gone with the bond (F_n {f_net:.4g} N before, {f_rep:.4g} N after)")
+    # on a wall: the bending part is the difference to the run without it (the shear spring
+    # of the slipping sphere is the same in both until the bond breaks)
+    runs = {}
+    for rb in (1.0, 0.0):
+        out = f"bending_wall_{rb}.txt"
+        run_deck(args, tmp, "bending.liggghts", {"c": 1e4, "epsE": 0.001, "k3": 0.01, "rb": rb,
+                                                  "rolling": "clay", "wall": 1, "out": out})
+        runs[rb] = read_bending(os.path.join(tmp, out))
+    kr_wall = E / 2 * math.pi * r * r ** 2 / 4     # kn = E_a E_b/(E_a+E_b) pi r on a wall
+    diff = [a[0] - b[0] for a, b in zip(runs[1.0], runs[0.0])]
+    steps = [b - a for a, b in zip(diff[:50], diff[1:51])]
+    worst = max(abs(d - kr_wall * w * dt) for d in steps)
+    check(worst < 1e-6 * kr_wall * w * dt,
+          f"on a wall: the bending moment grows by kr w dt = {kr_wall * w * dt:.4g} N m a step (worst {worst:.2g})")
+    code, out = run_deck(args, tmp, "bending.liggghts", {"c": 1e4, "epsE": 0.001, "k3": 0.01, "rb": 1.0,
+                                                         "rolling": "off", "steps": 10}, expect_fail=True)
+    err = [l for l in out.splitlines() if "ERROR" in l]
+    check(code != 0 and err and "clayBondBendingRatio" in err[0] and "rolling_friction clay" in err[0],
+          f"r_b > 0 without rolling_friction clay is an error naming it: {err[0] if err else out[-300:]!r}")
+
+
 def case_wall_check_types(args, tmp):
     """The attraction-against-plastic-stiffness check of a mesh wall applies to
     the pairs with the mesh's type (fix mesh/surface ... type 2), not to the
