@@ -97,7 +97,7 @@ public:
       }
     }
     table_.read(lmp, registry.max_type(), "model clay", wallLo, wallHi);
-    checkBending();
+    checkBending(wallLo, wallHi);
     if (force->cg_active())
       error->cg(FLERR, "model clay");
   }
@@ -173,13 +173,14 @@ protected:
   // clayBondBendingRatio acts through 'rolling_friction clay' only (rolling_model_clay.h): a
   // pair style without it would run the bonds without their bending strength, a change of
   // physics the deck did not ask for, so that is an error; a wall without it is allowed
-  // (its contacts' bonds then roll freely on the wall) and says so once per process.
-  void checkBending() {
+  // (its contacts' bonds then roll freely on the wall) and says so once per process. A wall
+  // makes only the pairs with its own types [wallLo, wallHi].
+  void checkBending(int wallLo, int wallHi) {
     if (bendOffset_ >= 0)
       return;
     const int n = table_.ntypes();
     for (int i = 1; i <= n; ++i)
-      for (int j = 1; j <= n; ++j) {
+      for (int j = isWall_ ? wallLo : 1; j <= (isWall_ ? wallHi : n); ++j) {
         if (!(table_.pair(i, j).bondBendingRatio > 0.0))
           continue;
         char msg[400];
