@@ -2,6 +2,7 @@
 // (docs/contact-model.md, bond bending).
 #include "clay_bending.h"
 #include "clay_law.h"
+#include "clay_test_soils.h"
 
 #include <gtest/gtest.h>
 
@@ -11,19 +12,11 @@ using namespace clay;
 
 namespace {
 
-// the Cohesive fixture's soil of test_clay_law.cpp: bonded once pressed past 5e-7 m, plastic
-// past 1e-5 m (eps_e 0.001 of D_eq = 10 mm)
+// the soil of the law's cohesive tests (bonded once pressed past 5e-7 m, plastic past 1e-5 m)
+// with damping, and the bond's bending
 ClayParameters bondedSoil(double bendingRatio, double radiusRatio = 1.0) {
-  ClayParameters p;
-  p.youngsA = p.youngsB = 50e6;
-  p.poissonA = p.poissonB = 0.3;
+  ClayParameters p = clay_test::cohesiveSoil();
   p.dampingRatio = 0.3;
-  p.friction = 0.5;
-  p.cohesion = 100e3;
-  p.cohesionK3 = 0.01;
-  p.elasticLimit = 0.001;
-  p.plasticStiffnessRatio = 0.5;
-  p.breakageLimit = 0.00005;
   p.bondBendingRatio = bendingRatio;
   p.bondRadiusRatio = radiusRatio;
   return p;

@@ -1,6 +1,7 @@
 // Tier 1: the pure clay law against analytic values (docs/contact-model.md).
 #include "clay_law.h"
 #include "clay_parameters.h"
+#include "clay_test_soils.h"
 
 #include <gtest/gtest.h>
 
@@ -10,16 +11,7 @@ using namespace clay;
 
 namespace {
 
-ClayParameters soil() {
-  ClayParameters p;
-  p.youngsA = p.youngsB = 50e6;
-  p.poissonA = p.poissonB = 0.3;
-  p.dampingRatio = 0.0;
-  p.friction = 0.5;
-  p.cohesion = 0.0;
-  p.elasticLimit = 0.5;
-  return p;
-}
+ClayParameters soil() { return clay_test::elasticSoil(); }
 
 // Drives the law along a list of overlaps (quasi-static: deltaDot = 0).
 NormalForce at(const ContactConstants &k, NormalHistory &h, double delta) {
@@ -202,13 +194,7 @@ TEST(Normal, ReducesToLinearSpringDashpotWithoutCohesion) {
 class Cohesive : public ::testing::Test {
 protected:
   void SetUp() override {
-    p = soil();
-    p.cohesion = 100e3;
-    p.cohesionK3 = 0.01;
-    p.cohesionK4 = 1.0;
-    p.elasticLimit = 0.001;
-    p.plasticStiffnessRatio = 0.5;
-    p.breakageLimit = 0.00005; // delta_b = 5e-7 m
+    p = clay_test::cohesiveSoil(); // delta_b = 5e-7 m
     k = contactConstants(pairCoefficients(p), 0.005, 0.005, 1e-3);
   }
   ClayParameters p;

@@ -225,13 +225,9 @@ def parse(argv):
                                       "(input/soils/options/...)")
     ap.add_argument("--param", action="append", required=True, help="NAME=LO:HI[:log], repeatable")
     ap.add_argument("--start", action="append", default=[], help="NAME=VALUE initial guess (default: middle)")
-    ap.add_argument("--radius", type=float, required=True, help="sphere radius, m")
-    ap.add_argument("--sigma3", type=float, nargs="+", default=[0.0, 50e3, 70e3, 100e3],
-                    help="confining stresses, Pa; must include 0 (the unconfined test; default 0, 50, 70, 100 kPa)")
-    ap.add_argument("--mass-scale", type=float, default=1, help="density scaling of the tests, - (1 to 100)")
-    ap.add_argument("--strain-end", type=float, default=0.1, help="axial strain at the end of a test, -")
-    ap.add_argument("--compaction-stress", type=float, default=0,
-                    help="Pa; 0: the shared preparation's (pressed to the state's density)")
+    # the specimen's and the tests' own arguments, as postprocess/triaxial.py takes them (--sigma3
+    # must include 0 here: the unconfined test is the calibration's first target)
+    triaxial_cell.add_specimen_arguments(ap)
     ap.add_argument("--phi-weight", type=float, default=1.0, help="weight of the friction angle's term, - (>= 0)")
     ap.add_argument("--e50-weight", type=float, default=0.1, help="weight of the E50 term, - (>= 0)")
     ap.add_argument("--budget", type=int, default=12, help="candidates the search may run (>= number of params + 2)")

@@ -225,6 +225,18 @@ def plot(args, folders, runs, fit, c_t, phi_t):
     plt.close(fig)
 
 
+def add_specimen_arguments(ap):
+    """The specimen's and its tests' arguments, which postprocess/calibrate_joint.py takes too and
+    hands on to this test (checked by check() below, in both tools)."""
+    ap.add_argument("--radius", type=float, required=True, help="sphere radius, m")
+    ap.add_argument("--sigma3", type=float, nargs="+", default=[0.0, 50e3, 70e3, 100e3],
+                    help="confining stresses, Pa (>= 0, 0: unconfined; default 0, 50, 70, 100 kPa, the paper's)")
+    ap.add_argument("--strain-end", type=float, default=0.1, help="axial strain at the end, - (default 0.1)")
+    ap.add_argument("--mass-scale", type=float, default=1, help="density scaling of the tests, - (1 to 100)")
+    ap.add_argument("--compaction-stress", type=float, default=0,
+                    help="Pa; 0: the shared preparation's (input/common/compaction.liggghts)")
+
+
 def parse(argv):
     ap = Parser(prog=TOOL, description=__doc__.split("\n")[0],
                 formatter_class=__import__("argparse").RawDescriptionHelpFormatter,
@@ -233,21 +245,15 @@ def parse(argv):
     ap.add_argument("--params", help="fragment included after the soil (calibrated values)")
     ap.add_argument("--test-params", help="fragment the test includes, not the preparation (a reference "
                                           "packing that is prepared otherwise, input/soils/reference/)")
-    ap.add_argument("--radius", type=float, required=True, help="sphere radius, m")
-    ap.add_argument("--sigma3", type=float, nargs="+", default=[0.0, 50e3, 70e3, 100e3],
-                    help="confining stresses, Pa (>= 0, 0: unconfined; default 0, 50, 70, 100 kPa, the paper's)")
+    add_specimen_arguments(ap)
     ap.add_argument("--side", type=float, default=0, help="side B of the square specimen, m (0: 24 r)")
     ap.add_argument("--aspect", type=float, default=2, help="height / side, - (1 to 3; the paper's 2)")
     ap.add_argument("--strain-rate", type=float, default=0,
                     help="axial strain rate, 1/s (0: the paper's 1 m/min over the specimen's height)")
-    ap.add_argument("--strain-end", type=float, default=0.1, help="axial strain at the end, - (default 0.1)")
-    ap.add_argument("--mass-scale", type=float, default=1, help="density scaling of the tests, - (1 to 100)")
     ap.add_argument("--servo-loop-gain", type=float, default=0.3,
                     help="fraction of the force error the cell's servo walls correct per step, - (0, 1]")
     ap.add_argument("--walls", choices=("smooth", "steel"), default="smooth",
                     help="the cell's walls: smooth and non-adhesive (default) or the fragment's soil-steel values")
-    ap.add_argument("--compaction-stress", type=float, default=0,
-                    help="Pa; 0: the shared preparation's (input/common/compaction.liggghts)")
     ap.add_argument("--seed", type=int, default=0,
                     help="packing: 0 the deck's pour seeds, K > 0 another random packing of the same "
                          "preparation (repeats that measure the packing's scatter; 0 to 1000)")
