@@ -8,7 +8,9 @@
 # Writes OUT/bin-check.md and OUT/bin-check.json: per bin its draft over McKyes-Ali (Table 2's
 # c and phi, the tool at that scale), the far-field displacement over the path's, and the
 # bin's dry density over the specimen's, both of the core (the specimen's packing.txt, if given
-# as SPECIMEN_PACKING). About 35 min on 2 cores.
+# as SPECIMEN_PACKING). About 35 min on 2 cores. PULL_VARS="NAME=VALUE ..." passes deck variables
+# to the pulls only (the runner's --pull-var), e.g. PULL_VARS="clayTestBondGrowth=0": the bonds as
+# the bin's preparation left them (input/common/test_bonds.liggghts).
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
 [ $# -eq 2 ] || { echo "usage: scripts/bin-check.sh OUT FRAGMENT" >&2; exit 2; }
@@ -17,9 +19,12 @@ mkdir -p "$1/soils"
 out=$(cd "$1" && pwd)
 cp "$2" "$out/soils/hard-dry.liggghts"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+pullvars=""
+for v in ${PULL_VARS:-}; do pullvars="$pullvars --pull-var $v"; done
+# shellcheck disable=SC2086
 /usr/bin/python3 "$here/postprocess/tillage_runner.py" --scale 0.5 --travel 0.5 --mass-scale 9 \
   --cases chisel:hard-dry:0,chisel:hard-dry:1 --soils "$out/soils" --np-per-case 1 --jobs 2 \
-  --no-report --dx-dump 0.1 --out "$out" --exe "${EXE:-$here/build/liggghts-clay}"
+  --no-report --dx-dump 0.1 --out "$out" --exe "${EXE:-$here/build/liggghts-clay}" $pullvars
 PYTHONPATH="$here/postprocess" /usr/bin/python3 - "$out" "${SPECIMEN_PACKING:-}" <<'PY'
 import glob, json, os, re, sys
 out, packing = sys.argv[1], sys.argv[2]

@@ -23,7 +23,7 @@ add_test(NAME soil.committed_states_are_current
 # --- tiers 2 and 3: liggghts-clay on tiny decks, compared with the pure law
 set(ENGINE ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/engine/engine_cases.py --exe $<TARGET_FILE:liggghts-clay>
     --replay $<TARGET_FILE:clay-law-replay>)
-foreach(case restitution rolling bending pull_apart shear wall wall_check_types restart bad_input timestep_limit defaults_only
+foreach(case restitution rolling bending growth pull_apart shear wall wall_check_types restart bad_input timestep_limit defaults_only
              unequal_spheres)
   add_test(NAME engine.${case} COMMAND ${ENGINE} ${case})
 endforeach()
@@ -108,7 +108,7 @@ set_tests_properties(soil.cli soil.committed_states_are_current calibration.stat
                      tillage.targeted_experiments tillage.study_status tillage.restore_published_cases
                      docs.links_resolve postprocess.package_layout postprocess.cli_input_checked_first
                      PROPERTIES LABELS unit)
-foreach(case restitution rolling bending pull_apart shear wall wall_check_types restart bad_input timestep_limit defaults_only
+foreach(case restitution rolling bending growth pull_apart shear wall wall_check_types restart bad_input timestep_limit defaults_only
              unequal_spheres)
   set_tests_properties(engine.${case} PROPERTIES LABELS engine)
 endforeach()

@@ -39,6 +39,7 @@ struct ClayParameters {
   double frictionOnNetForce = 0.0;  // 1: Coulomb friction on max(0, F_rep - F_coh) (clayFrictionOnNetForce)
   double bondShearRatio = 0.0;      // r_s > 0: bond shear strength r_s F_coh, then it breaks (clayBondShearRatio)
   double cohesionStrainLimit = 1.0; // eps_c: F_coh = kc min(delta_max, eps_c D_eq) (clayCohesionStrainLimit)
+  double bondGrowth = 1.0;          // 0: bonds keep the strength they have, none form (clayBondGrowth)
   // a bond that resists bending (src/law/clay_bending.h; 'rolling_friction clay'): off at r_b 0
   double bondBendingRatio = 0.0; // r_b: bending strength r_b F_rep a/4 (clayBondBendingRatio)
   double bondRadiusRatio = 1.0;  // lambda_b: the bond's radius a = lambda_b R_min (clayBondRadiusRatio)
@@ -61,6 +62,7 @@ struct PairCoefficients {
   double bondShearRatio = 1.0;      // r of S = mu F_fric + r F_coh (1: the paper's, and brittle)
   bool breaksInShear = false;       // S exceeded breaks the bond (brittle, or clayBondShearRatio)
   double cohesionStrainLimit = 1.0; // eps_c
+  bool bondGrowth = true;           // delta_max (and so F_coh) grows, new bonds form: the paper's law
   double bondBendingRatio = 0.0;    // r_b (0: bonds do not resist bending)
   double bondRadiusRatio = 1.0;     // lambda_b
 };
@@ -77,6 +79,7 @@ struct ContactConstants {
   double elasticOverlap = 0.0;  // delta_e = eps_e D_eq, m
   double breakageOverlap = 0.0; // delta_b = eps_b D_eq, m
   double cohesionOverlap = 0.0; // delta_c = eps_c D_eq: F_coh = kc min(delta_max, delta_c), m
+  bool bondGrowth = true;       // false: delta_max stays, no bond forms (clayBondGrowth 0)
   bool frictionOnNetForce = false;
   double bondShearRatio = 1.0; // r of S = mu F_fric + r F_coh while bonded, -
 };
@@ -170,6 +173,7 @@ inline PairCoefficients pairCoefficients(const ClayParameters &p) {
   c.breaksInShear = c.brittleBond || p.bondShearRatio > 0.0;
   c.bondShearRatio = p.bondShearRatio > 0.0 ? p.bondShearRatio : 1.0;
   c.cohesionStrainLimit = p.cohesionStrainLimit;
+  c.bondGrowth = p.bondGrowth != 0.0;
   c.bondBendingRatio = p.bondBendingRatio;
   c.bondRadiusRatio = p.bondRadiusRatio;
   return c;
@@ -217,6 +221,7 @@ inline ContactConstants contactConstants(const PairCoefficients &c, double ra, d
   k.elasticOverlap = c.elasticLimit * dEq;
   k.breakageOverlap = c.breakageLimit * dEq;
   k.cohesionOverlap = c.cohesionStrainLimit * dEq;
+  k.bondGrowth = c.bondGrowth;
   k.frictionOnNetForce = c.frictionOnNetForce;
   k.bondShearRatio = c.bondShearRatio;
   return k;
@@ -262,18 +267,22 @@ inline double bondOverlap(const ContactConstants &k, double deltaMax) {
 //     the overlap first exceeds delta_b and breaks, for good, when it falls
 //     below delta_b again (or, with brittle bonds, when the contact slides:
 //     bondedShearForce); after that the contact is repulsive only.
+//   Bonds that do not grow (an option, clayBondGrowth 0, for a test after its preparation):
+//     delta_max stays where it was, so every bond keeps the strength it had, and no new bond
+//     forms; the repulsion and its plastic overlap follow the law as before
+//     (docs/contact-model.md, bonds formed by the preparation only).
 //   Damping (eqs. 1 and 5): F_damp = eta_n deltaDot.
 inline NormalForce normalForce(const ContactConstants &k, double delta, double deltaDot,
                                NormalHistory &h, bool updateHistory = true) {
   double deltaP = h.plasticOverlap;
-  const double deltaMax = delta > h.maxOverlap ? delta : h.maxOverlap;
+  const double deltaMax = k.bondGrowth && delta > h.maxOverlap ? delta : h.maxOverlap;
   double state = h.bondState;
   if (delta > k.elasticOverlap) {
     const double yieldForce = k.kn * k.elasticOverlap + k.kp * (delta - k.elasticOverlap);
     if (k.kn * (delta - deltaP) > yieldForce)
       deltaP = delta - yieldForce / k.kn; // plastic loading moves the permanent overlap
   }
-  if (state == kUnbonded && k.kc > 0.0 && delta > k.breakageOverlap)
+  if (state == kUnbonded && k.kc > 0.0 && k.bondGrowth && delta > k.breakageOverlap)
     state = kBonded;
   else if (state == kBonded && delta < k.breakageOverlap)
     state = kBroken;

@@ -53,6 +53,7 @@ inline const ParameterSpec kParameterSpecs[] = {
   {"clayFrictionOnNetForce",    "friction on max(0, F_rep - F_coh), 0 or 1", "-", Layout::PerTypePair, false, 0.0, 0.0, 1.0, false, false, &ClayParameters::frictionOnNetForce, nullptr},
   {"clayBondShearRatio",        "r_s: bond shear strength r_s F_coh", "-", Layout::PerTypePair, false, 0.0, 0.0, HUGE_VAL, true, true, &ClayParameters::bondShearRatio, nullptr, "off"},
   {"clayCohesionStrainLimit",   "eps_c = delta_c/D_eq (eq. 6 cap)", "-", Layout::PerTypePair, false, 1.0, 0.0, 1.0, true, false, &ClayParameters::cohesionStrainLimit, nullptr},
+  {"clayBondGrowth",            "bond growth switch, 0 or 1 (0: bonds as the preparation left them)", "-", Layout::PerTypePair, false, 1.0, 0.0, 1.0, false, false, &ClayParameters::bondGrowth, nullptr},
   {"clayBondBendingRatio",      "r_b: bond bending strength r_b F_rep a/4 (rolling_friction clay)", "-", Layout::PerTypePair, false, 0.0, 0.0, HUGE_VAL, false, true, &ClayParameters::bondBendingRatio, nullptr, "off"},
   {"clayBondRadiusRatio",       "lambda_b: bond radius a = lambda_b R_min (rolling_friction clay)", "-", Layout::PerTypePair, false, 1.0, 0.0, 1.0, true, false, &ClayParameters::bondRadiusRatio, nullptr},
   {"clayStiffnessAlpha",        "alpha_k (eqs. 2, 4)",   "-",  Layout::Scalar,      false, 1.0, 0.0, HUGE_VAL, false, true, &ClayParameters::alphaK, nullptr},
@@ -179,6 +180,11 @@ inline std::string checkPair(const ClayParameters &p, const std::string &where, 
            formatNumber(p.frictionOnNetForce) + " for " + where +
            " must be 0 (friction on the repulsion F_rep, the paper's law) or 1 (on the net "
            "compression max(0, F_rep - F_coh))";
+  if (p.bondGrowth != 0.0 && p.bondGrowth != 1.0)
+    return "model clay: clayBondGrowth (bond growth switch, unit -) = " + formatNumber(p.bondGrowth) +
+           " for " + where +
+           " must be 1 (bonds grow with the largest overlap and form on contact, the paper's law) or 0 "
+           "(bonds keep the strength the preparation gave them, none form)";
   if (p.brittleBond != 0.0 && p.bondShearRatio > 0.0)
     return "model clay: clayBondShearRatio = " + formatNumber(p.bondShearRatio) +
            " with clayBrittleBond 1 for " + where +

@@ -254,6 +254,30 @@ def case_bending(args, tmp):
           f"r_b > 0 without rolling_friction clay is an error naming it: {err[0] if err else out[-300:]!r}")
 
 
+def case_growth(args, tmp):
+    """clayBondGrowth 0 after a first press: the bond keeps the strength of the first press
+    (its largest tension k_c delta1) while the paper's bond grows with the second press to
+    k_c delta2; the repulsion is the same in both (docs/contact-model.md, bonds formed by the
+    preparation only)."""
+    tension, pressed = {}, {}
+    for growth in (1, 0):
+        out = f"growth{growth}.txt"
+        run_deck(args, tmp, "growth.liggghts", {"c": 1e4, "epsE": 0.001, "k3": 0.01, "growth": growth,
+                                                 "out": out})
+        rows = read_bending(os.path.join(tmp, out))
+        tension[growth] = max(f for _, f in rows)
+        pressed[growth] = min(f for _, f in rows)
+    # overlaps 2e-5 and 4e-5 m of D_eq = 10 mm: the bond's tension in proportion to them
+    ratio = tension[0] / tension[1]
+    check(abs(ratio - 0.5) < 2e-3, f"the bond kept from the first press holds {ratio:.4f} of the grown "
+          f"bond's tension (k_c 2e-5 against k_c 4e-5: 0.5; {tension[0]:.4g} N, {tension[1]:.4g} N)")
+    # at the deepest press the repulsion is the same; the grown bond pulls back by k_c (delta2 - delta1) more
+    extra = (-pressed[0]) - (-pressed[1])
+    check(abs(extra - (tension[1] - tension[0])) < 1e-6 * tension[1],
+          f"the same repulsion at the deepest press, less the grown bond's extra attraction "
+          f"({-pressed[0]:.4g} N against {-pressed[1]:.4g} N of compression: {extra:.4g} N)")
+
+
 def case_wall_check_types(args, tmp):
     """The attraction-against-plastic-stiffness check of a mesh wall applies to
     the pairs with the mesh's type (fix mesh/surface ... type 2), not to the
@@ -452,6 +476,14 @@ BAD = [
                                       "peratomtypepair 2 0 0 0 0\nfix m_fn all property/global "
                                       "clayFrictionOnNetForce peratomtypepair 2 0.5 0.5 0.5 0.5")},
      "clayFrictionOnNetForce"),
+    ("bond growth switch 0.5", {"line": ("m_eb", "fix m_eb all property/global clayBreakageLimit "
+                                         "peratomtypepair 2 0 0 0 0\nfix m_bg all property/global "
+                                         "clayBondGrowth peratomtypepair 2 0.5 0.5 0.5 0.5")},
+     "clayBondGrowth"),
+    ("bending ratio -1", {"line": ("m_eb", "fix m_eb all property/global clayBreakageLimit "
+                                   "peratomtypepair 2 0 0 0 0\nfix m_rb all property/global "
+                                   "clayBondBendingRatio peratomtypepair 2 -1 -1 -1 -1")},
+     "clayBondBendingRatio"),
     ("cohesion strain limit 0", {"line": ("m_eb", "fix m_eb all property/global clayBreakageLimit "
                                           "peratomtypepair 2 0 0 0 0\nfix m_ec all property/global "
                                           "clayCohesionStrainLimit peratomtypepair 2 0 0 0 0")},

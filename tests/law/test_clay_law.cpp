@@ -505,6 +505,36 @@ TEST_F(ShearOptions, CohesionStopsGrowingAtItsStrainLimit) {
   EXPECT_NEAR(at(c, h, deq).total, 0.0, 1e-9);
 }
 
+TEST_F(ShearOptions, BondsThatDoNotGrowKeepThePreparationsStrength) {
+  // pressed to 4e-5 m with growth (the preparation), then on without it (the test)
+  NormalHistory h;
+  const NormalForce prepared = at(k, h, 4e-5);
+  ClayParameters q = p;
+  q.bondGrowth = 0.0;
+  const ContactConstants t = with(q);
+  EXPECT_FALSE(t.bondGrowth);
+  EXPECT_TRUE(with(p).bondGrowth); // the paper's law by default
+  // pressed harder: the repulsion yields on as before, the bond stays as it was
+  NormalHistory g = h;
+  const NormalForce grown = at(k, g, 8e-5);
+  const NormalForce kept = at(t, h, 8e-5);
+  EXPECT_EQ(h.maxOverlap, 4e-5);
+  EXPECT_EQ(kept.cohesive, prepared.cohesive);
+  EXPECT_GT(grown.cohesive, 1.9 * prepared.cohesive);
+  EXPECT_EQ(kept.repulsive, grown.repulsive);
+  EXPECT_EQ(h.plasticOverlap, g.plasticOverlap);
+  EXPECT_EQ(h.bondState, kBonded);
+  // a contact that starts in the test forms no bond: repulsion only
+  NormalHistory fresh;
+  const NormalForce f = at(t, fresh, 4e-5);
+  EXPECT_EQ(fresh.bondState, kUnbonded);
+  EXPECT_EQ(f.cohesive, 0.0);
+  EXPECT_EQ(f.total, f.repulsive);
+  EXPECT_EQ(checkPair(q, "types 1-1"), "");
+  q.bondGrowth = 0.5;
+  EXPECT_NE(checkPair(q, "types 1-1").find("clayBondGrowth"), std::string::npos);
+}
+
 TEST(Shear, SpringThenCoulombSliding) {
   const ContactConstants k = contactConstants(pairCoefficients(soil()), 0.005, 0.005, 1e-3);
   const double en[3] = {1, 0, 0};

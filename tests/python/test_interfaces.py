@@ -65,14 +65,16 @@ have = {os.path.basename(p)[:-len(".liggghts")] for p in calibrated}
 check(set(SOILS) <= have, f"input/soils/calibrated/ has a fragment for every soil of the runner's matrix "
                           f"(missing: {sorted(set(SOILS) - have)})")
 
-# 4. every fragment variable a deck uses is one clay-soil writes, or a calibrated fragment adds
+# 4. every fragment variable a deck uses is one clay-soil writes, or a calibrated or an option
+#    fragment adds, or the decks' contact model makes
 variables, _ = read_fragment(os.path.join(ROOT, "input", "soils", "hardpan.liggghts"))
-variables = dict(variables, **{v: 0 for v in interface.CALIBRATED_VARIABLES})
+variables = dict(variables, **{v: 0 for v in interface.CALIBRATED_VARIABLES + interface.OPTION_VARIABLES
+                                 + interface.DECK_VARIABLES})
 for deck in sorted(glob.glob(os.path.join(ROOT, "input", "**", "*.liggghts"), recursive=True)):
     if os.sep + "soils" + os.sep in deck:
         continue
     used = set(re.findall(r"(?:\$\{|v_)(clay[A-Z]\w*)", open(deck).read()))
     unknown = sorted(u for u in used if u not in variables)
-    check(not unknown, f"{os.path.relpath(deck, ROOT)} uses only fragment variables clay-soil writes "
+    check(not unknown, f"{os.path.relpath(deck, ROOT)} uses only fragment variables clay-soil, a calibration or an option writes "
                        f"(unknown: {unknown})")
 finish()

@@ -43,6 +43,12 @@ FRAGMENT_VARIABLES = ("clayDensityUpper", "clayDensityLower", "clayPackingPorosi
 # per layer, Pa, which input/common/compaction.liggghts presses every deck's soil to
 CALIBRATED_VARIABLES = ("clayCompactionStressUpper", "clayCompactionStressLower")
 CALIBRATED_WRITER = "postprocess/clay_workflow/lab/calibration_states.py"
+# what an option fragment (input/soils/options/) may set, each with its decks' default: bonds that
+# resist bending (clayBending, input/common/contact_model.liggghts) and the bonds of a test as
+# its preparation left them (clayTestBondGrowth, input/common/test_bonds.liggghts)
+OPTION_VARIABLES = ("clayBending", "clayTestBondGrowth")
+# what input/common/contact_model.liggghts makes of them for every deck: the contact model's words
+DECK_VARIABLES = ("clayContact",)
 # the first line of a stand-in in input/soils/calibrated/: a state that could not be calibrated
 # (docs/calibration.md), its uncalibrated fragment under this header with the reason, so that
 # the paper's matrix runs with every state; it carries no compaction stress (its bins are
