@@ -205,7 +205,7 @@ def case_bending(args, tmp):
     and the bond breaks at M_b = r_b F_rep a/4, losing its attraction; the same on a wall against
     the run without bending; a pair style whose pairs have r_b > 0 without rolling_friction
     clay is an error naming the parameter (docs/contact-model.md, bond bending)."""
-    r, delta0, dt, period, E = 0.005, 4e-5, 1e-6, 0.5, 5e6
+    r, dt, period, E = 0.005, 1e-6, 0.5, 5e6
     w = 2 * math.pi / period
     kn = E * math.pi * r / 2                        # eq. 2 for equal spheres of one modulus, H = 1
     for rb, lam in ((1.0, 1.0), (0.5, 0.5)):
