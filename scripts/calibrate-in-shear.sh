@@ -9,7 +9,9 @@
 # The search starts from the state's unconfined-only fit (input/soils/calibrated/STATE) scaled
 # as hard-dry's was: k3 0.441 times it, in 0.84 to 1.6 times the start, the bond shear ratio
 # 0.8 in 0.6 to 1.0. BUDGET (default 5) candidates, REPEATS (default 1) more packings of the
-# best. About 13 min a candidate, 20 for the box, 35 for the bin check, on 2 cores.
+# best. OPTIONS: the fixed law options (default input/soils/options/shear-calibration.liggghts);
+# K3_FACTOR (default 0.441): the start's k3 over the unconfined-only fit's. About 13 min a
+# candidate, 20 for the box, 35 for the bin check, on 2 cores.
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
 [ $# -eq 2 ] || { echo "usage: scripts/calibrate-in-shear.sh STATE OUT" >&2; exit 2; }
@@ -25,10 +27,12 @@ py=/usr/bin/python3
 # the soil-soil k3 of the unconfined-only fit: the first row after 'fix cal_clayCohesionK3'
 k3=$(awk '/^fix cal_clayCohesionK3/ {getline; print $1; exit}' "$ucs_fit")
 [ -n "$k3" ] || { echo "calibrate-in-shear.sh: STATE = $state: $ucs_fit has no fitted clayCohesionK3" >&2; exit 2; }
-range=$(awk -v k="$k3" 'BEGIN {s = 0.441 * k; printf "%.4g %.4g:%.4g", s, 0.84 * s, 1.6 * s}')
+options=${OPTIONS:-$here/input/soils/options/shear-calibration.liggghts}
+[ -f "$options" ] || { echo "calibrate-in-shear.sh: OPTIONS = $options: no such file" >&2; exit 2; }
+range=$(awk -v k="$k3" -v f="${K3_FACTOR:-0.441}" 'BEGIN {s = f * k; printf "%.4g %.4g:%.4g", s, 0.84 * s, 1.6 * s}')
 start=${range%% *}; bounds=${range#* }
 $py "$here/postprocess/calibrate_joint.py" --soil "$soil" \
-  --options "$here/input/soils/options/shear-calibration.liggghts" \
+  --options "$options" \
   --param clayBondShearRatio=0.6:1.0 --param "clayCohesionK3=$bounds:log" \
   --start clayBondShearRatio=0.8 --start "clayCohesionK3=$start" --phi-weight 0 \
   --radius 0.00425 --mass-scale 9 --budget "${BUDGET:-5}" --repeats "${REPEATS:-1}" --jobs 2 \
