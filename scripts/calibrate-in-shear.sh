@@ -8,9 +8,10 @@
 #   scripts/calibrate-in-shear.sh STATE OUT      (STATE: hard-dry, friable, hardpan-upper)
 # The search starts from the state's unconfined-only fit (input/soils/calibrated/STATE) scaled
 # as hard-dry's was: k3 0.441 times it, in 0.84 to 1.6 times the start, the bond shear ratio
-# 0.8 in 0.6 to 1.0. BUDGET (default 5) candidates, REPEATS (default 1) more packings of the
+# 0.8 in 0.6 to 1.0 (the defaults below). BUDGET (default 5) candidates, REPEATS (default 1) more packings of the
 # best. OPTIONS: the fixed law options (default input/soils/options/shear-calibration.liggghts);
-# K3_FACTOR (default 0.441): the start's k3 over the unconfined-only fit's. About 13 min a
+# K3_FACTOR (default 0.441): the start's k3 over the unconfined-only fit's; RS_START (default
+# 0.8) and RS_RANGE (default 0.6:1.0): the bond shear ratio's start and range. About 13 min a
 # candidate, 20 for the box, 35 for the bin check, on 2 cores.
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -33,8 +34,8 @@ range=$(awk -v k="$k3" -v f="${K3_FACTOR:-0.441}" 'BEGIN {s = f * k; printf "%.4
 start=${range%% *}; bounds=${range#* }
 $py "$here/postprocess/calibrate_joint.py" --soil "$soil" \
   --options "$options" \
-  --param clayBondShearRatio=0.6:1.0 --param "clayCohesionK3=$bounds:log" \
-  --start clayBondShearRatio=0.8 --start "clayCohesionK3=$start" --phi-weight 0 \
+  --param "clayBondShearRatio=${RS_RANGE:-0.6:1.0}" --param "clayCohesionK3=$bounds:log" \
+  --start "clayBondShearRatio=${RS_START:-0.8}" --start "clayCohesionK3=$start" --phi-weight 0 \
   --radius 0.00425 --mass-scale 9 --budget "${BUDGET:-5}" --repeats "${REPEATS:-1}" --jobs 2 \
   --run-dir "$out/joint"
 $py "$here/postprocess/shear_box.py" --soil "$out/joint/calibrated.liggghts" --radius 0.00425 \
