@@ -11,7 +11,8 @@
 # 0.8 in 0.6 to 1.0 (the defaults below). BUDGET (default 5) candidates, REPEATS (default 1) more packings of the
 # best. OPTIONS: the fixed law options (default input/soils/options/shear-calibration.liggghts);
 # K3_FACTOR (default 0.441): the start's k3 over the unconfined-only fit's; RS_START (default
-# 0.8) and RS_RANGE (default 0.6:1.0): the bond shear ratio's start and range. About 13 min a
+# 0.8) and RS_RANGE (default 0.6:1.0): the bond shear ratio's start and range; EXE (default
+# build/liggghts-clay): the executable every run uses. About 13 min a
 # candidate, 20 for the box, 35 for the bin check, on 2 cores.
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -25,6 +26,8 @@ done
 mkdir -p "$2"
 out=$(cd "$2" && pwd)
 py=/usr/bin/python3
+exe=${EXE:-$here/build/liggghts-clay}
+[ -x "$exe" ] || { echo "calibrate-in-shear.sh: EXE = $exe: no such executable (build first: scripts/build.sh)" >&2; exit 2; }
 # the soil-soil k3 of the unconfined-only fit: the first row after 'fix cal_clayCohesionK3'
 k3=$(awk '/^fix cal_clayCohesionK3/ {getline; print $1; exit}' "$ucs_fit")
 [ -n "$k3" ] || { echo "calibrate-in-shear.sh: STATE = $state: $ucs_fit has no fitted clayCohesionK3" >&2; exit 2; }
@@ -37,14 +40,14 @@ $py "$here/postprocess/calibrate_joint.py" --soil "$soil" \
   --param "clayBondShearRatio=${RS_RANGE:-0.6:1.0}" --param "clayCohesionK3=$bounds:log" \
   --start "clayBondShearRatio=${RS_START:-0.8}" --start "clayCohesionK3=$start" --phi-weight 0 \
   --radius 0.00425 --mass-scale 9 --budget "${BUDGET:-5}" --repeats "${REPEATS:-1}" --jobs 2 \
-  --run-dir "$out/joint"
+  --exe "$exe" --run-dir "$out/joint"
 $py "$here/postprocess/shear_box.py" --soil "$out/joint/calibrated.liggghts" --radius 0.00425 \
-  --sigma 50e3 100e3 200e3 --shear-end 0.15 --jobs 1 --out "$out/box"
+  --sigma 50e3 100e3 200e3 --shear-end 0.15 --jobs 1 --exe "$exe" --out "$out/box"
 bin=-
 if [ "$state" = hard-dry ]; then
   # the best candidate's folder (best.json), whose specimen the bin is compared with
   best=$($py -c "import json, sys; print(json.load(open(sys.argv[1]))['folder'])" "$out/joint/best.json")
-  SPECIMEN_PACKING=$out/joint/$best/specimen/packing.txt \
+  SPECIMEN_PACKING=$out/joint/$best/specimen/packing.txt EXE=$exe \
     sh "$here/scripts/bin-check.sh" "$out/bin" "$out/joint/calibrated.liggghts"
   bin=$out/bin
   cp "$out/bin/bin-check.md" "$here/docs/results/calibration-shear/"
