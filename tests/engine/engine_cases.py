@@ -443,6 +443,15 @@ def case_restart(args, tmp):
 
 
 # bad input: (what, deck edits) -> the error must name the parameter
+def with_pairs(*fixes):
+    """A deck edit that adds 2 x 2 peratomtypepair fixes (NAME, value for every pair) after the
+    materials' breakage line."""
+    lines = ["fix m_eb all property/global clayBreakageLimit peratomtypepair 2 0 0 0 0"]
+    lines += [f"fix m_{name} all property/global {name} peratomtypepair 2 " + " ".join([str(v)] * 4)
+              for name, v in fixes]
+    return {"line": ("m_eb", "\n".join(lines))}
+
+
 BAD = [
     ("missing youngsModulus", {"drop": "m_E"}, "youngsModulus"),
     ("missing clayCohesion", {"drop": "m_c"}, "clayCohesion"),
@@ -459,38 +468,15 @@ BAD = [
     ("elastic limit 0", {"var": {"epsE": 0.0}}, "clayElasticLimit"),
     ("k3 = 0", {"var": {"k3": 0.0, "c": 1e3}}, "clayCohesionK3"),
     ("breakage >= elastic", {"var": {"epsB": 0.6}}, "clayBreakageLimit"),
-    ("brittle bond switch 0.5", {"line": ("m_eb", "fix m_eb all property/global clayBreakageLimit "
-                                           "peratomtypepair 2 0 0 0 0\nfix m_br all property/global "
-                                           "clayBrittleBond peratomtypepair 2 0.5 0.5 0.5 0.5")},
-     "clayBrittleBond"),
-    ("bond shear ratio with brittle bonds", {"line": ("m_eb", "fix m_eb all property/global clayBreakageLimit "
-                                                      "peratomtypepair 2 0 0 0 0\nfix m_br all property/global "
-                                                      "clayBrittleBond peratomtypepair 2 1 1 1 1\nfix m_rs all "
-                                                      "property/global clayBondShearRatio peratomtypepair 2 "
-                                                      "0.5 0.5 0.5 0.5")},
+    ("brittle bond switch 0.5", with_pairs(("clayBrittleBond", 0.5)), "clayBrittleBond"),
+    ("bond shear ratio with brittle bonds", with_pairs(("clayBrittleBond", 1), ("clayBondShearRatio", 0.5)),
      "clayBondShearRatio = 0.5 with clayBrittleBond 1"),
-    ("bond shear ratio 0", {"line": ("m_eb", "fix m_eb all property/global clayBreakageLimit "
-                                     "peratomtypepair 2 0 0 0 0\nfix m_rs all property/global "
-                                     "clayBondShearRatio peratomtypepair 2 0 0 0 0")}, "clayBondShearRatio"),
-    ("friction switch 0.5", {"line": ("m_eb", "fix m_eb all property/global clayBreakageLimit "
-                                      "peratomtypepair 2 0 0 0 0\nfix m_fn all property/global "
-                                      "clayFrictionOnNetForce peratomtypepair 2 0.5 0.5 0.5 0.5")},
-     "clayFrictionOnNetForce"),
-    ("bond growth switch 0.5", {"line": ("m_eb", "fix m_eb all property/global clayBreakageLimit "
-                                         "peratomtypepair 2 0 0 0 0\nfix m_bg all property/global "
-                                         "clayBondGrowth peratomtypepair 2 0.5 0.5 0.5 0.5")},
-     "clayBondGrowth"),
-    ("bending ratio -1", {"line": ("m_eb", "fix m_eb all property/global clayBreakageLimit "
-                                   "peratomtypepair 2 0 0 0 0\nfix m_rb all property/global "
-                                   "clayBondBendingRatio peratomtypepair 2 -1 -1 -1 -1")},
-     "clayBondBendingRatio"),
-    ("cohesion strain limit 0", {"line": ("m_eb", "fix m_eb all property/global clayBreakageLimit "
-                                          "peratomtypepair 2 0 0 0 0\nfix m_ec all property/global "
-                                          "clayCohesionStrainLimit peratomtypepair 2 0 0 0 0")},
-     "clayCohesionStrainLimit"),
-    ("misspelt parameter", {"line": ("m_eb", "fix m_eb all property/global clayBreakageLimit "
-                                     "peratomtypepair 2 0 0 0 0\nfix m_k all property/global "
-                                     "clayCohesionk3 peratomtypepair 2 0.01 0.01 0.01 0.01")},
+    ("bond shear ratio 0", with_pairs(("clayBondShearRatio", 0)), "clayBondShearRatio"),
+    ("friction switch 0.5", with_pairs(("clayFrictionOnNetForce", 0.5)), "clayFrictionOnNetForce"),
+    ("bond growth switch 0.5", with_pairs(("clayBondGrowth", 0.5)), "clayBondGrowth"),
+    ("bending ratio -1", with_pairs(("clayBondBendingRatio", -1)), "clayBondBendingRatio"),
+    ("cohesion strain limit 0", with_pairs(("clayCohesionStrainLimit", 0)), "clayCohesionStrainLimit"),
+    ("misspelt parameter", with_pairs(("clayCohesionk3", 0.01)),
      "clayCohesionk3 is not a parameter of model clay (a name that starts with 'clay' is read as one); "
      "did you mean clayCohesionK3"),
     # the library's own parser rejects an unknown model keyword; its message
