@@ -6,14 +6,22 @@
 # run-to-run spread; the table gives each run's inertial number beside it. Single-rank jobs,
 # two at a time; resumable (the runner skips a finished case).
 #   bench/speed_study.sh [OUT]   (default out/speed; about 45 min on 2 cores)
+#   SOILS=input/soils/calibrated-in-shear bench/speed_study.sh OUT
+# SOILS: the folder of the soil fragments (the runner's --soils; default its own,
+# input/soils/calibrated). A folder OUT keeps the bins of one soil: use a new OUT for another.
 # Writes OUT/speed.md and OUT/speed.csv.
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
 out=$(mkdir -p "${1:-$here/out/speed}" && cd "${1:-$here/out/speed}" && pwd)
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 py=/usr/bin/python3
+soils=""
+if [ -n "${SOILS:-}" ]; then
+  [ -d "$SOILS" ] || { echo "speed_study.sh: SOILS = $SOILS: no such folder" >&2; exit 2; }
+  soils="--soils $(cd "$SOILS" && pwd)"
+fi
 runner="$py $here/postprocess/tillage_runner.py --scale 0.5 --travel 0.3 --cases chisel:hard-dry
-  --np-per-case 1 --jobs 1 --no-report --dx-dump 0.3"
+  --np-per-case 1 --jobs 1 --no-report --dx-dump 0.3 $soils"
 # the bins of seeds 0 and 1, each built once
 $runner --out "$out/bins-shared" --bins-only >"$out/bins.txt" 2>&1 &
 $runner --out "$out/bins-shared" --bins-only --seed 1 >"$out/bins-seed1.txt" 2>&1 &
