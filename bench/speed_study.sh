@@ -12,7 +12,6 @@
 # Writes OUT/speed.md and OUT/speed.csv.
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
-out=$(mkdir -p "${1:-$here/out/speed}" && cd "${1:-$here/out/speed}" && pwd)
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 py=/usr/bin/python3
 soils=""
@@ -20,6 +19,7 @@ if [ -n "${SOILS:-}" ]; then
   [ -d "$SOILS" ] || { echo "speed_study.sh: SOILS = $SOILS: no such folder" >&2; exit 2; }
   soils="--soils $(cd "$SOILS" && pwd)"
 fi
+out=$(mkdir -p "${1:-$here/out/speed}" && cd "${1:-$here/out/speed}" && pwd)
 runner="$py $here/postprocess/tillage_runner.py --scale 0.5 --travel 0.3 --cases chisel:hard-dry
   --np-per-case 1 --jobs 1 --no-report --dx-dump 0.3 $soils"
 # the bins of seeds 0 and 1, each built once

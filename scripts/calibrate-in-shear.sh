@@ -5,10 +5,12 @@
 # (scripts/bin-check.sh), then the summary into docs/results/calibration-shear/ and the
 # fragment into input/soils/calibrated-in-shear/. Every step is resumable: run it again after
 # an interruption.
-#   scripts/calibrate-in-shear.sh STATE OUT      (STATE: hard-dry, friable, hardpan-upper)
+#   scripts/calibrate-in-shear.sh STATE OUT      (STATE: hard-dry, friable, hardpan-upper, soft-wet)
 # The search starts from the state's unconfined-only fit (input/soils/calibrated/STATE) scaled
 # as hard-dry's was: k3 0.441 times it, in 0.84 to 1.6 times the start, the bond shear ratio
-# 0.8 in 0.6 to 1.0 (the defaults below). BUDGET (default 5) candidates, REPEATS (default 1) more packings of the
+# 0.8 in 0.6 to 1.0 (the defaults below). K3_START (an absolute k3, -) replaces that start, for
+# a state without an unconfined-only fit (soft-wet); K3_RANGE (default 0.84:1.6) is the range
+# as factors of the start. BUDGET (default 5) candidates, REPEATS (default 1) more packings of the
 # best. OPTIONS: the fixed law options (default input/soils/options/shear-calibration.liggghts);
 # K3_FACTOR (default 0.441): the start's k3 over the unconfined-only fit's; RS_START (default
 # 0.8) and RS_RANGE (default 0.6:1.0): the bond shear ratio's start and range; EXE (default
@@ -20,21 +22,35 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 state=$1
 soil=$here/input/soils/$state.liggghts
 ucs_fit=$here/input/soils/calibrated/$state.liggghts
-for f in "$soil" "$ucs_fit"; do
-  [ -f "$f" ] || { echo "calibrate-in-shear.sh: STATE = $state: no $f" >&2; exit 2; }
-done
-mkdir -p "$2"
-out=$(cd "$2" && pwd)
+[ -f "$soil" ] || { echo "calibrate-in-shear.sh: STATE = $state: no $soil" >&2; exit 2; }
 py=/usr/bin/python3
 exe=${EXE:-$here/build/liggghts-clay}
 [ -x "$exe" ] || { echo "calibrate-in-shear.sh: EXE = $exe: no such executable (build first: scripts/build.sh)" >&2; exit 2; }
-# the soil-soil k3 of the unconfined-only fit: the first row after 'fix cal_clayCohesionK3'
-k3=$(awk '/^fix cal_clayCohesionK3/ {getline; print $1; exit}' "$ucs_fit")
-[ -n "$k3" ] || { echo "calibrate-in-shear.sh: STATE = $state: $ucs_fit has no fitted clayCohesionK3" >&2; exit 2; }
+if [ -n "${K3_START:-}" ]; then
+  # the start as given (a positive number), used as it is
+  awk -v k="$K3_START" 'BEGIN {exit !(k ~ /^[0-9]*[.]?[0-9]+([eE][-+]?[0-9]+)?$/ && k + 0 > 0)}' ||
+    { echo "calibrate-in-shear.sh: K3_START = $K3_START: k3 (-) must be a number > 0" >&2; exit 2; }
+  k3=$K3_START; factor=1
+else
+  [ -f "$ucs_fit" ] || { echo "calibrate-in-shear.sh: STATE = $state: no $ucs_fit (no unconfined-only fit: give K3_START)" >&2; exit 2; }
+  # the soil-soil k3 of the unconfined-only fit: the first row after 'fix cal_clayCohesionK3'
+  k3=$(awk '/^fix cal_clayCohesionK3/ {getline; print $1; exit}' "$ucs_fit")
+  [ -n "$k3" ] || { echo "calibrate-in-shear.sh: STATE = $state: $ucs_fit has no fitted clayCohesionK3 (give K3_START)" >&2; exit 2; }
+  factor=${K3_FACTOR:-0.441}
+  awk -v f="$factor" 'BEGIN {exit !(f ~ /^[0-9]*[.]?[0-9]+([eE][-+]?[0-9]+)?$/ && f + 0 > 0)}' ||
+    { echo "calibrate-in-shear.sh: K3_FACTOR = $factor: the start's k3 over the unconfined-only fit's (-) must be a number > 0" >&2; exit 2; }
+fi
+k3range=${K3_RANGE:-0.84:1.6}
+lo=${k3range%%:*}; hi=${k3range#*:}
+awk -v a="$lo" -v b="$hi" 'BEGIN {exit !(a + 0 > 0 && b + 0 > a + 0 && a + 0 <= 1 && b + 0 >= 1)}' ||
+  { echo "calibrate-in-shear.sh: K3_RANGE = $k3range: LOW:HIGH factors of the start with 0 < LOW <= 1 <= HIGH, LOW < HIGH" >&2; exit 2; }
 options=${OPTIONS:-$here/input/soils/options/shear-calibration.liggghts}
 [ -f "$options" ] || { echo "calibrate-in-shear.sh: OPTIONS = $options: no such file" >&2; exit 2; }
-range=$(awk -v k="$k3" -v f="${K3_FACTOR:-0.441}" 'BEGIN {s = f * k; printf "%.4g %.4g:%.4g", s, 0.84 * s, 1.6 * s}')
+range=$(awk -v k="$k3" -v f="$factor" -v lo="$lo" -v hi="$hi" 'BEGIN {s = f * k; printf "%.4g %.4g:%.4g", s, lo * s, hi * s}')
 start=${range%% *}; bounds=${range#* }
+# every input checked: now the output folder
+mkdir -p "$2"
+out=$(cd "$2" && pwd)
 $py "$here/postprocess/calibrate_joint.py" --soil "$soil" \
   --options "$options" \
   --param "clayBondShearRatio=${RS_RANGE:-0.6:1.0}" --param "clayCohesionK3=$bounds:log" \

@@ -62,6 +62,8 @@ add_test(NAME postprocess.package_layout COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DI
 add_test(NAME postprocess.cli_input_checked_first
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_cli_entry_points.py $<TARGET_FILE:clay-soil>
                  $<TARGET_FILE:liggghts-clay>)
+add_test(NAME postprocess.scripts_check_settings_first
+         COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_script_inputs.py $<TARGET_FILE:liggghts-clay>)
 add_test(NAME calibration.slurm_dry_run COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/calibration_slurm_dry_run.py)
 
 # --- tillage: tool meshes; a tiny bin and short pulls (physical sense, resume)
@@ -107,6 +109,7 @@ set_tests_properties(soil.cli soil.committed_states_are_current calibration.stat
                      calibration.slurm_dry_run tillage.slurm_dry_run tillage.report_judges_against_the_seed_spread
                      tillage.targeted_experiments tillage.study_status tillage.restore_published_cases
                      docs.links_resolve postprocess.package_layout postprocess.cli_input_checked_first
+                     postprocess.scripts_check_settings_first
                      PROPERTIES LABELS unit)
 foreach(case restitution rolling bending growth pull_apart shear wall wall_check_types restart bad_input timestep_limit defaults_only
              unequal_spheres)

@@ -1,0 +1,52 @@
+#!/usr/bin/python3
+"""The long-run scripts that take their settings from the environment (the calibration in shear
+of a soil state, the speed study) refuse a bad setting the way the entry points do, before they
+run anything: exit status 2, one line on stderr that names the script, the setting and its
+value, and no output folder made.
+
+usage: test_script_inputs.py LIGGGHTS_CLAY
+"""
+import os
+import subprocess
+import sys
+
+from clay_checks import check, finish, work_dir
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+
+
+def main():
+    exe = sys.argv[1]
+    work = work_dir("scripts")
+    out = os.path.join(work, "never-made")
+    calibrate = os.path.join(ROOT, "scripts", "calibrate-in-shear.sh")
+    speed = os.path.join(ROOT, "bench", "speed_study.sh")
+    # (script, arguments, environment, the words the one line must hold)
+    cases = [
+        (calibrate, ["mud", out], {}, ["STATE = mud"]),
+        (calibrate, ["hard-dry", out], {"EXE": "/nonexistent"}, ["EXE = /nonexistent"]),
+        (calibrate, ["soft-wet", out], {}, ["STATE = soft-wet", "K3_START"]),
+        (calibrate, ["soft-wet", out], {"K3_START": "-0.005"}, ["K3_START = -0.005", "> 0"]),
+        (calibrate, ["soft-wet", out], {"K3_START": "abc"}, ["K3_START = abc"]),
+        (calibrate, ["hard-dry", out], {"K3_FACTOR": "0"}, ["K3_FACTOR = 0", "> 0"]),
+        (calibrate, ["hard-dry", out], {"K3_RANGE": "2:3"}, ["K3_RANGE = 2:3", "LOW <= 1 <= HIGH"]),
+        (calibrate, ["hard-dry", out], {"K3_RANGE": "0.5"}, ["K3_RANGE = 0.5"]),
+        (calibrate, ["hard-dry", out], {"OPTIONS": "/nonexistent.liggghts"}, ["OPTIONS = /nonexistent.liggghts"]),
+        (speed, [out], {"SOILS": "/nonexistent"}, ["SOILS = /nonexistent", "no such folder"]),
+    ]
+    for script, argv, env, words in cases:
+        e = dict(os.environ, EXE=exe)
+        e.update(env)
+        p = subprocess.run(["sh", script] + argv, capture_output=True, text=True, cwd=ROOT, env=e, timeout=60)
+        lines = p.stderr.strip().splitlines()
+        name = os.path.basename(script)
+        ok = (p.returncode == 2 and len(lines) == 1 and lines[0].startswith(name)
+              and all(w in lines[0] for w in words) and not os.path.exists(out))
+        setting = " ".join(f"{k}={v}" for k, v in env.items())
+        check(ok, f"{setting} {name} {' '.join(argv[:1])}: exit {p.returncode}, {lines[-1] if lines else ''!r}")
+
+
+if __name__ == "__main__":
+    main()
+    finish()
