@@ -10,6 +10,7 @@
 #include "granular_wall.h"
 #include "pair_gran_base.h"
 
+#include "clay_generic_loop.h"
 #include "clay_pair_loop.h"
 #include "clay_styles.h"
 #include "normal_model_clay.h"
@@ -33,9 +34,10 @@ Walls::IGranularWall *createWall(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::FixWallGran 
   return new T(lmp, parent, hash);
 }
 
-// The pair style of one combination: LIGGGHTS' generic loop, except for the
-// combination the plug-in's own loop covers (clay_pair_loop.h)
-template <typename Model> struct PairLoop { typedef PairStyles::Granular<Model> type; };
+// The pair style of one combination: LIGGGHTS' generic loop, which logs that it runs
+// (clay_generic_loop.h), except for the combination the plug-in's own loop covers
+// (clay_pair_loop.h)
+template <typename Model> struct PairLoop { typedef clay::GenericPairLoop<Model> type; };
 template <> struct PairLoop<clay::ClayContactModel> { typedef clay::OwnPairLoop type; };
 
 template <int M, int T, int C, int R, int S> void registerStyle() {

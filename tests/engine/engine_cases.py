@@ -204,7 +204,8 @@ def case_bending(args, tmp):
     the bond's moment grows by kr * (relative rotation) each step, kr = kn a^2/4, a = lambda_b r,
     and the bond breaks at M_b = r_b F_rep a/4, losing its attraction; the same on a wall against
     the run without bending; a pair style whose pairs have r_b > 0 without rolling_friction
-    clay is an error naming the parameter (docs/contact-model.md, bond bending)."""
+    clay is an error naming the parameter (docs/contact-model.md, bond bending); the log names
+    the generic loop it runs on, and clayLoop own is refused for it."""
     r, dt, period, E = 0.005, 1e-6, 0.5, 5e6
     w = 2 * math.pi / period
     kn = E * math.pi * r / 2                        # eq. 2 for equal spheres of one modulus, H = 1
@@ -247,6 +248,23 @@ def case_bending(args, tmp):
     worst = max(abs(d - kr_wall * w * dt) for d in steps)
     check(worst < 1e-6 * kr_wall * w * dt,
           f"on a wall: the bending moment grows by kr w dt = {kr_wall * w * dt:.4g} N m a step (worst {worst:.2g})")
+    # rolling_friction clay runs on LIGGGHTS' generic loop, and the log says so; asking it for
+    # the own loop is an error, not a silent fall-back
+    code, out = run_deck(args, tmp, "bending.liggghts", {"c": 1e4, "epsE": 0.001, "k3": 0.01, "rb": 1.0,
+                                                         "rolling": "clay", "steps": 10})
+    lines = loop_lines(out)
+    check(len(lines) == 1 and "generic LIGGGHTS loop" in lines[0],
+          f"rolling_friction clay: the log names the generic loop once: {lines!r}")
+    code, out = run_deck(args, tmp, "bending.liggghts", {"c": 1e4, "epsE": 0.001, "k3": 0.01, "rb": 1.0,
+                                                         "rolling": "clay", "steps": 10,
+                                                         "loopWords": "clayLoop own"}, expect_fail=True)
+    err = [l for l in out.splitlines() if "ERROR" in l]
+    check(code != 0 and err and "clayLoop own" in err[0] and "generic loop" in err[0],
+          f"clayLoop own with rolling_friction clay is an error naming the loop: {err[0] if err else out[-300:]!r}")
+    code, out = run_deck(args, tmp, "bending.liggghts", {"c": 1e4, "epsE": 0.001, "k3": 0.01, "rb": 1.0,
+                                                         "rolling": "clay", "steps": 10,
+                                                         "loopWords": "clayLoop generic"})
+    check(code == 0, "clayLoop generic with rolling_friction clay runs")
     code, out = run_deck(args, tmp, "bending.liggghts", {"c": 1e4, "epsE": 0.001, "k3": 0.01, "rb": 1.0,
                                                          "rolling": "off", "steps": 10}, expect_fail=True)
     err = [l for l in out.splitlines() if "ERROR" in l]
