@@ -12,6 +12,7 @@ Writes OUT/summary.json ({STATE: {...}}, merged into an existing one), OUT/STATE
 FRAGMENTS/STATE.liggghts (the calibrated fragment headed by its checks)."""
 import json
 import os
+import re
 import shutil
 import sys
 
@@ -87,6 +88,8 @@ def write_fragment(state, run_dir, s, dest):
     check with its number: the file to copy to a --soils folder."""
     cmd = open(os.path.join(run_dir, "best.liggghts")).readlines()[1].lstrip("# ").strip()
     cmd = cmd.replace(os.path.abspath(run_dir), "OUT").replace(ROOT + "/", "")
+    # the executable is the machine's, not the soil's: a reader runs their own build
+    cmd = re.sub(r" --exe \S+", "", cmd)
     bc = s.get("bin_check", {}).get("cases", [])
     lines = [f"# soil state {state} calibrated in shear (postprocess/calibrate_joint.py; docs/calibration.md)",
              f"# command: {cmd}",
