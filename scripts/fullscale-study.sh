@@ -18,9 +18,16 @@
 #   machine lost later loses only the case under way.
 # Pause: touch OUT/STOP (the case under way stops after its segment; nothing is lost), run
 # the script again to go on. EXE: the liggghts-clay to run (default build/liggghts-clay).
+# COMPARE_WITH: an earlier study's folder, which the report sets beside this one (the
+# runner's --compare-with), e.g. the published folder of the study before a change of the soil.
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
 [ $# -ge 1 ] || { echo "usage: scripts/fullscale-study.sh OUT [PUBLISHED]" >&2; exit 2; }
+compare=""
+if [ -n "${COMPARE_WITH:-}" ]; then
+  [ -d "$COMPARE_WITH" ] || { echo "fullscale-study.sh: COMPARE_WITH = $COMPARE_WITH: no such folder" >&2; exit 2; }
+  compare="--compare-with $(cd "$COMPARE_WITH" && pwd)"
+fi
 mkdir -p "$1"
 out=$(cd "$1" && pwd)
 published=$(cd "${2:-$here/docs/results/full-scale}" && pwd)
@@ -44,7 +51,8 @@ for c in $cases; do
   # shellcheck disable=SC2086
   $runner $study --cases "$c" --restore "$published" --pictures --no-report || rc=$?
   # a finished case is published at once (status 3: paused by OUT/STOP before its end)
-  if [ "$rc" -eq 0 ]; then $runner --scale 1 --publish "$published"; fi
+  # shellcheck disable=SC2086
+  if [ "$rc" -eq 0 ]; then $runner --scale 1 --publish "$published" $compare; fi
   if [ -e "$out/STOP" ]; then
     if [ "$rc" -eq 0 ]; then where="after $c (finished)"; else where="in $c, before its next segment"; fi
     echo "=== paused $where: remove $out/STOP and run again"; exit 0

@@ -53,6 +53,8 @@ add_test(NAME calibration.states_driver_unit COMMAND ${PY} ${CMAKE_CURRENT_SOURC
 add_test(NAME calibration.joint_unit COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_joint_calibration.py)
 add_test(NAME tillage.report_judges_against_the_seed_spread
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_report.py)
+add_test(NAME tillage.report_magnitudes_bed_and_before_after
+         COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_magnitudes.py)
 add_test(NAME tillage.targeted_experiments
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_experiments.py)
 add_test(NAME tillage.study_status COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_status.py)
@@ -107,6 +109,7 @@ add_test(NAME paraview.case_picture
 set_tests_properties(soil.cli soil.committed_states_are_current calibration.states_driver_unit calibration.joint_unit
                      postprocess.pure_functions postprocess.interfaces_agree_with_the_decks
                      calibration.slurm_dry_run tillage.slurm_dry_run tillage.report_judges_against_the_seed_spread
+                     tillage.report_magnitudes_bed_and_before_after
                      tillage.targeted_experiments tillage.study_status tillage.restore_published_cases
                      docs.links_resolve postprocess.package_layout postprocess.cli_input_checked_first
                      postprocess.scripts_check_settings_first

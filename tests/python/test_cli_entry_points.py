@@ -37,6 +37,7 @@ def main():
             (["--cases", "chisel:mud", "--out", out], ["--cases", "unknown soil 'mud'"]),
             (["--scale", "0", "--out", out], ["--scale = 0", "(0, 1]"]),
             (["--exe", "/nonexistent", "--cases", "chisel:hard-dry", "--out", out], ["--exe = /nonexistent"]),
+            (["--compare-with", work, "--out", out], ["--compare-with = " + work, "cases/*/summary.json"]),
         ],
         "calibrate.py": [
             (["--param", "clayCohesionK3=2:1", "--target-peak-kpa", "300", "--run-dir", out] + common,

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """The long-run scripts that take their settings from the environment (the calibration in shear
-of a soil state, the speed study) refuse a bad setting the way the entry points do, before they
+of a soil state, the speed study, the full-scale study) refuse a bad setting the way the entry points do, before they
 run anything: exit status 2, one line on stderr that names the script, the setting and its
 value, and no output folder made.
 
@@ -22,6 +22,7 @@ def main():
     out = os.path.join(work, "never-made")
     calibrate = os.path.join(ROOT, "scripts", "calibrate-in-shear.sh")
     speed = os.path.join(ROOT, "bench", "speed_study.sh")
+    study = os.path.join(ROOT, "scripts", "fullscale-study.sh")
     # (script, arguments, environment, the words the one line must hold)
     cases = [
         (calibrate, ["mud", out], {}, ["STATE = mud"]),
@@ -34,6 +35,7 @@ def main():
         (calibrate, ["hard-dry", out], {"K3_RANGE": "0.5"}, ["K3_RANGE = 0.5"]),
         (calibrate, ["hard-dry", out], {"OPTIONS": "/nonexistent.liggghts"}, ["OPTIONS = /nonexistent.liggghts"]),
         (speed, [out], {"SOILS": "/nonexistent"}, ["SOILS = /nonexistent", "no such folder"]),
+        (study, [out], {"COMPARE_WITH": "/nonexistent"}, ["COMPARE_WITH = /nonexistent", "no such folder"]),
     ]
     for script, argv, env, words in cases:
         e = dict(os.environ, EXE=exe)

@@ -45,6 +45,31 @@ def finished_cases(out_dir):
     return res
 
 
+def study_cases(folder):
+    """{case: summary} of every case of a study's folder that has a draft, a published one too
+    (published folders keep no 'done' markers): the earlier study a report compares with."""
+    res = {}
+    for path in sorted(glob.glob(os.path.join(folder, "cases", "*", "summary.json"))):
+        s = json.load(open(path))
+        if isinstance(s.get("draft_mean_N"), (int, float)):
+            res[os.path.basename(os.path.dirname(path))] = s
+    return res
+
+
+# a far field (the median displacement of the spheres beyond 2.5 tool widths) of more than this
+# share of the path's means the tool moved the bed as a whole (docs/tillage.md, metrics)
+PLATE = 0.20
+
+
+def plate_share(summary):
+    """The far field over the path's of a case whose bed moved as a plate (more than PLATE of
+    it), else None."""
+    far, path = summary.get("background_displacement_m"), summary.get("path_displacement_m")
+    if isinstance(far, (int, float)) and isinstance(path, (int, float)) and path > 0 and far / path > PLATE:
+        return far / path
+    return None
+
+
 def relative_difference(a, b):
     """(b - a) over their mean, -: symmetric, so a spread and a difference compare alike."""
     return (b - a) / (0.5 * (a + b))
@@ -119,10 +144,14 @@ def findings(res, scale, spreads=None):
     ssp = (f"its seed spread {fmt(100 * specific_spread, '{:.0f}')} %" if specific_spread is not None
            else "no seed spread measured")
     def soil_note(*cases):
-        """'; not calibrated: ...' for the cases whose soil fragment is not a calibrated one."""
+        """'; not calibrated: ...' for the cases whose soil fragment is not a calibrated one, and
+        '; bed moved as a plate: ...' for those whose far field is a sizeable part of the path's."""
         off = [f"{c} ({res[c].get('soil_calibration', 'not recorded')})" for c in cases
                if c in res and res[c].get("soil_calibration") != "calibrated"]
-        return f"; not calibrated: {', '.join(off)}" if off else ""
+        plates = [f"{c} (far field {100 * plate_share(res[c]):.0f} % of the path)" for c in cases
+                  if c in res and plate_share(res[c]) is not None]
+        return (f"; not calibrated: {', '.join(off)}" if off else "") + \
+            (f"; bed moved as a plate: {', '.join(plates)}" if plates else "")
     out = []
     # 1. cultivator: soft-wet < friable < hard-dry, about 0.25 kN per step (paper, 1:3 tools)
     d = [g(f"cultivator-{s}", "draft_mean_N") for s in ("soft-wet", "friable", "hard-dry")]
@@ -166,7 +195,8 @@ def findings(res, scale, spreads=None):
         v = combined([judge(relative_difference(a, b), spread, lambda x: 0 < x <= 0.25) for _, a, b in pairs3])
         parts = [(f"in the bin of seed {sfx[len('-seed'):]}: " if sfx else "")
                  + f"chisel {fmt(a)} N, knife {fmt(b)} N ({difference_text(a, b)})" for sfx, a, b in pairs3]
-        out.append((f3, v, "; ".join(parts) + f"; {sp}"))
+        out.append((f3, v, "; ".join(parts) + f"; {sp}"
+                    + soil_note(*[f"{t}-hard-dry{sfx}" for sfx, _, _ in pairs3 for t in ("chisel", "knife")])))
     else:
         out.append((f3, "not run", ""))
     # 4. combined: higher draft, lower specific draft
@@ -177,7 +207,8 @@ def findings(res, scale, spreads=None):
         x, y = relative_difference(c, cb), relative_difference(cs, cbs)
         v = combined([judge(x, spread, lambda x: x > 0), judge(y, specific_spread, lambda y: y < 0)])
         out.append((f4, v, f"draft {fmt(cb)} vs {fmt(c)} N ({difference_text(c, cb)}; {sp}); specific draft "
-                    f"{fmt(cbs)} vs {fmt(cs)} kPa ({difference_text(cs, cbs)}; {ssp})"))
+                    f"{fmt(cbs)} vs {fmt(cs)} kPa ({difference_text(cs, cbs)}; {ssp})"
+                    + soil_note("combined-hard-dry", "chisel-hard-dry")))
     else:
         out.append((f4, "not run", ""))
     # 5. hardpan about the same as fully hard soil: a finding of no difference
@@ -190,7 +221,8 @@ def findings(res, scale, spreads=None):
         # the criterion, said as one: 'about the same' is a difference within the seed spread
         within = "the " + sp if spread is not None else "20 % (no seed spread measured)"
         out.append((f5, v, f"hardpan {fmt(hp)} N, hard-dry {fmt(hd)} N ({difference_text(hd, hp)}); "
-                    f"'about the same' read as a difference within {within}"))
+                    f"'about the same' read as a difference within {within}"
+                    + soil_note("combined-hardpan", "combined-hard-dry")))
     else:
         out.append((f5, "not run", ""))
     return out

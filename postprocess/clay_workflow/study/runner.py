@@ -343,7 +343,7 @@ def _main(argv):
         from .publish import publish
         from .findings import finished_cases
         from .report import write_report
-        write_report(args.out, finished_cases(args.out), args.scale)
+        write_report(args.out, finished_cases(args.out), args.scale, args.compare_with)
         print(f"published {publish(args.out, os.path.abspath(args.publish))} files to {args.publish}")
         return 0
     args.exe = os.path.abspath(args.exe)
@@ -375,6 +375,6 @@ def _main(argv):
         from .findings import finished_cases
         from .report import write_report
         # every case finished in OUT so far (a study runs its cases over several sessions)
-        path = write_report(args.out, finished_cases(args.out), args.scale)
+        path = write_report(args.out, finished_cases(args.out), args.scale, args.compare_with)
         print(f"report: {path}")
     return 0

@@ -2,6 +2,7 @@
 error is one line naming the option, its value and what is allowed (io/cli.py), so that a
 travel longer than the bin, a tool speed of zero or a missing soil fragment is refused before a
 bin is built."""
+import glob
 import os
 import re
 import shutil
@@ -88,6 +89,9 @@ def parser(description, epilog):
                          "with --experiments, the experiments' cases in it) that OUT lacks back into OUT (an output "
                          "folder lost with its machine): they count as finished, with their published metrics; a bin "
                          "built again for a case still to pull is checked to be the one they were pulled through")
+    ap.add_argument("--compare-with", metavar="FOLDER",
+                    help="an earlier study's folder (its cases/*/summary.json, a published one too): the report "
+                         "sets it beside this one, case by case and finding by finding")
     ap.add_argument("--bins-only", action="store_true", help="build the cases' soil bins and stop")
     ap.add_argument("--slurm", action="store_true",
                     help="write SLURM job arrays (bins, pulls, report) to OUT/slurm/ and submit them")
@@ -136,6 +140,8 @@ def check(args):
         refuse(TOOL, "--dry-run", "set", "it applies to --slurm only")
     if args.experiments and args.slurm:
         refuse(TOOL, "--experiments", args.experiments, "runs on this machine only (not with --slurm)")
+    if args.compare_with is not None and not glob.glob(os.path.join(args.compare_with, "cases", "*", "summary.json")):
+        refuse(TOOL, "--compare-with", args.compare_with, "must be a study's folder with cases/*/summary.json")
     if args.restore and not os.path.isdir(args.restore):
         refuse(TOOL, "--restore", args.restore, "must be a folder (a study's published results)")
     if not os.path.isdir(args.soils):
