@@ -1,6 +1,6 @@
 #!/bin/sh
 # The paper's study at the paper's scale (docs/results/full-scale/README.md): the seven cases
-# and the two spread cases, 650 x 400 x 300 mm bins, 500 mm of travel at 2 m/min, density
+# and the spread cases (chisel and knife in two more hard-dry bins), 650 x 400 x 300 mm bins, 500 mm of travel at 2 m/min, density
 # scaling 9, on RANKS ranks a case, one case after another, through the resumable runner.
 # A case took 0.4-3.3 hours and a bin 23-76 minutes on 2 cores, so the study spans many working
 # sessions, and a machine that starts anew has lost OUT: this script picks it up from

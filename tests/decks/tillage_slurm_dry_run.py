@@ -22,12 +22,14 @@ text = {n: open(os.path.join(d, f"{n}.sh")).read() if os.path.exists(os.path.joi
         for n in ("bins", "cases", "report", "submit")}
 checks = [
     (p.returncode == 0, "exit status 0"),
-    ("#SBATCH --array=0-4" in text["bins"],
-     "one bin task per soil state (4) and one for the spread cases' bin of the next seed"),
-    (text["bins"].count("--bins-only") == 5, "the bin tasks only build bins"),
-    ("--cases chisel:hard-dry:3,knife:hard-dry:3 --bins-only" in text["bins"],
-     "the spread cases' bin: hard-dry, seed 3 (--seed 2 + 1)"),
-    ("#SBATCH --array=0-8" in text["cases"], "one pull task per case of the matrix (7) and the spread cases (2)"),
+    ("#SBATCH --array=0-5" in text["bins"],
+     "one bin task per soil state (4) and one for each of the spread cases' bins of the next two seeds"),
+    (text["bins"].count("--bins-only") == 6, "the bin tasks only build bins"),
+    ("--cases chisel:hard-dry:3,knife:hard-dry:3 --bins-only" in text["bins"]
+     and "--cases chisel:hard-dry:4,knife:hard-dry:4 --bins-only" in text["bins"],
+     "the spread cases' bins: hard-dry, seeds 3 and 4 (--seed 2 + 1, + 2)"),
+    ("#SBATCH --array=0-10" in text["cases"],
+     "one pull task per case of the matrix (7) and the spread cases in two more seeds (4)"),
     ("--cases combined:hardpan:2 --no-report" in text["cases"], "a task per case, e.g. combined:hardpan:2"),
     ("#SBATCH --ntasks=4" in text["cases"], "each case gets --np-per-case ranks"),
     (f"--speed {2.0 / 60.0!r}" in text["cases"], "the speed goes to the tasks unrounded"),

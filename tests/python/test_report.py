@@ -11,7 +11,8 @@ from clay_checks import check, finish, work_dir
 from synthetic_cases import write_case
 from clay_workflow.study.runner import processor_grids
 from clay_workflow.io.paths import ROOT
-from clay_workflow.study.findings import finished_cases, findings, judge, relative_difference, repo_relative, seed_spread
+from clay_workflow.study.findings import (SPREAD_SD_FACTOR, finished_cases, findings, judge, relative_difference,
+                                         repo_relative, seed_spread, spread_rule)
 from clay_workflow.study.report import count_of, soil_lines, wall_time_lines, write_report
 
 # mean drafts, N, and CVs: the chisel's two seeds are 10 % apart (the spread); the knife
@@ -137,4 +138,25 @@ check("--scale 1 --travel 0.5 --mass-scale 9 --np-per-case 2 --jobs 1 --dx-check
       and "density scaling F = 9 in every pull" in text and "`scripts/fullscale-study.sh OUT`" in text,
       "the report says how to rerun a case, the matrix, its SLURM arrays, the experiments and the full-scale "
       "study, on the grid of most cases, and which case ran on another")
+# three seeds: the spread is a standard deviation. The chisel in a third bin at 10,500 N and the
+# knife in two more: the pooled standard deviation of each pull over its case's mean, times 2 sqrt 2
+three_dir = work_dir("report-three")
+for name, (draft, cv) in CASES.items():
+    write_case(three_dir, name, draft, cv, rng)
+for name, draft in (("chisel-hard-dry-seed2", 10500.0), ("knife-hard-dry-seed1", 10200.0),
+                    ("knife-hard-dry-seed2", 11000.0)):
+    write_case(three_dir, name, draft, 0.4, rng)
+three = finished_cases(three_dir)
+groups = [[10000.0, 11053.0, 10500.0], [10500.0, 10200.0, 11000.0]]
+sq = sum(sum((x / (sum(g) / 3) - 1) ** 2 for x in g) for g in groups)
+want_spread = SPREAD_SD_FACTOR * (sq / 4) ** 0.5
+got, pairs3 = seed_spread(three)
+check(abs(got - want_spread) < 1e-12 and len(pairs3) == 4 and abs(SPREAD_SD_FACTOR - 2 * 2 ** 0.5) < 1e-15,
+      f"three seeds: 2 sqrt 2 times the pooled standard deviation, {100 * got:.2f} % (want {100 * want_spread:.2f} %)")
+check("pooled standard deviation" in spread_rule(three) and "chisel-hard-dry: 3 seeds" in spread_rule(three)
+      and "largest difference" in spread_rule(res),
+      f"the report says which rule made the spread: {spread_rule(three)!r}")
+text3 = open(write_report(three_dir, three, 1.0)).read()
+check("- chisel-hard-dry in bins of 3 seeds: mean draft 1.05e+04 N" in text3 and "The spread is 2.83 (2√2) times" in text3,
+      "the spread section gives each three-seed case's mean and standard deviation and the rule")
 finish()

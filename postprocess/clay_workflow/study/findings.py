@@ -81,11 +81,51 @@ def difference_text(a, b):
     return f"{fmt(100 * relative_difference(a, b), '{:+.0f}')} % of their mean, ×{fmt(b / a, '{:.2f}')}"
 
 
+def seed_groups(res, key="draft_mean_N", relative=True):
+    """{TOOL-SOIL: [value in the bin of each seed]} of every case run in bins of more than one
+    seed (TOOL-SOIL and TOOL-SOIL-seedN), finite values only; relative: each over its group's
+    mean."""
+    groups = {}
+    for n in res:
+        if "-seed" in n:
+            base = n.split("-seed")[0]
+            if base in res:
+                groups.setdefault(base, [res[base].get(key)]).append(res[n].get(key))
+    out = {}
+    for base, vals in groups.items():
+        vals = [v for v in vals if isinstance(v, (int, float)) and math.isfinite(v)]
+        if len(vals) >= 2:
+            mean = sum(vals) / len(vals)
+            out[base] = [v / mean for v in vals] if relative else vals
+    return out
+
+
+# with three seeds or more the spread is a standard deviation: a difference between two single
+# pulls is significant beyond 2 sqrt(2) times a pull's pooled standard deviation (two standard
+# deviations of the difference of two pulls, about 95 % of it)
+SPREAD_SD_FACTOR = 2 * math.sqrt(2)
+
+
+def spread_rule(res):
+    """How the seed spread is taken, in words: from the largest difference between two seeds, or
+    from the pooled standard deviation where a case ran in bins of three seeds or more."""
+    groups = seed_groups(res)
+    many = {b: len(v) for b, v in groups.items() if len(v) >= 3}
+    if many:
+        return (f"{SPREAD_SD_FACTOR:.2f} (2√2) times the pooled standard deviation of a pull over the bins' "
+                f"seeds ({', '.join(f'{b}: {n} seeds' for b, n in sorted(many.items()))}): two standard "
+                "deviations of the difference between two pulls")
+    return "the largest difference between the same case's pulls in bins of two seeds"
+
+
 def seed_spread(res, key="draft_mean_N", relative=True):
-    """The largest difference of `key` between a case and the same case in a bin of another
-    seed (TOOL-SOIL and TOOL-SOIL-seedN), relative (for drafts) or absolute (for CVs), and
-    the pairs it was taken from; (None, []) when no case was run twice. A pair whose value
-    is not a finite number (a specific draft without a disturbed area) gives no spread."""
+    """The spread a difference of `key` between two cases is judged against, relative (for
+    drafts) or absolute (for CVs), and the pairs (TOOL-SOIL, TOOL-SOIL-seedN, their
+    difference) it is read from; (None, []) when no case was run twice. Where a case ran in bins
+    of three seeds or more, SPREAD_SD_FACTOR times the pooled standard deviation over those
+    cases (relative: of each value over its case's mean); else the largest difference between
+    two seeds (over their mean). A value that is not a finite number (a specific draft without
+    a disturbed area) counts in neither."""
     pairs = []
     for n in res:
         if "-seed" in n:
@@ -94,7 +134,14 @@ def seed_spread(res, key="draft_mean_N", relative=True):
                 a, b = res[base].get(key), res[n].get(key)
                 if all(isinstance(v, (int, float)) and math.isfinite(v) for v in (a, b)):
                     pairs.append((base, n, abs(relative_difference(a, b)) if relative else abs(b - a)))
-    return (max(p[2] for p in pairs), pairs) if pairs else (None, [])
+    if not pairs:
+        return None, []
+    many = [v for v in seed_groups(res, key, relative).values() if len(v) >= 3]
+    if many:
+        squares = sum(sum((x - sum(v) / len(v)) ** 2 for x in v) for v in many)
+        dof = sum(len(v) - 1 for v in many)
+        return SPREAD_SD_FACTOR * math.sqrt(squares / dof), pairs
+    return max(p[2] for p in pairs), pairs
 
 
 def seed_suffixes(res):

@@ -14,9 +14,11 @@ TOOLS = ("cultivator", "chisel", "knife", "combined")
 MATRIX = [("cultivator", "soft-wet"), ("cultivator", "friable"), ("cultivator", "hard-dry"),
           ("chisel", "hard-dry"), ("knife", "hard-dry"),
           ("combined", "hard-dry"), ("combined", "hardpan")]
-# and two of them again in a bin of the next seed (insertion and radius assignment): the
-# run-to-run spread against which the report judges the findings' differences
+# and two of them again in bins of the next SPREAD_SEEDS seeds (insertion and radius
+# assignment): the run-to-run spread against which the report judges the findings'
+# differences; with three seeds in all it is a standard deviation (findings.seed_spread)
 SPREAD = [("chisel", "hard-dry"), ("knife", "hard-dry")]
+SPREAD_SEEDS = 2
 
 
 def tool_info():
@@ -84,9 +86,10 @@ def case_name(args, tool, soil, seed):
 
 def parse_cases(spec, seed=0):
     """(tool, soil, bin seed) of every case: 'all' (default) is the paper's matrix in a bin of
-    the run's seed and the spread cases in a bin of the next one; TOOL:SOIL[:SEED]."""
+    the run's seed and the spread cases in bins of the next SPREAD_SEEDS; TOOL:SOIL[:SEED]."""
     if spec in (None, "all"):
-        return [(t, s, seed) for t, s in MATRIX] + [(t, s, seed + 1) for t, s in SPREAD]
+        return [(t, s, seed) for t, s in MATRIX] + [(t, s, seed + k) for k in range(1, SPREAD_SEEDS + 1)
+                                                     for t, s in SPREAD]
     cases = []
     for item in spec.split(","):
         parts = item.split(":")

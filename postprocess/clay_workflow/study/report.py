@@ -13,7 +13,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 from .experiments import report_lines
-from .findings import findings, fmt, mm, repo_relative, seed_spread, spreads_of, study_cases
+from .findings import findings, fmt, mm, repo_relative, seed_groups, seed_spread, spread_rule, spreads_of, study_cases
 from .magnitudes import bed_lines, comparison_lines, magnitude_lines, magnitude_plot
 from .report_plots import study_figures
 from .restore import RECORD as RESTORED
@@ -187,7 +187,14 @@ def write_report(out_dir, res, scale, compare_with=None):
                   f"fluctuation {fmt(res[b].get('draft_cv_detrended'))} and {fmt(res[n].get('draft_cv_detrended'))}; "
                   f"specific draft {fmt(res[b]['specific_draft_kPa'])} and {fmt(res[n]['specific_draft_kPa'])} kPa)"
                   for b, n, x in pairs]
+        for base, vals in sorted(seed_groups(res, relative=False).items()):
+            if len(vals) >= 3:
+                mean = sum(vals) / len(vals)
+                sd = (sum((v - mean) ** 2 for v in vals) / (len(vals) - 1)) ** 0.5
+                lines.append(f"- {base} in bins of {len(vals)} seeds: mean draft {fmt(mean)} N, standard deviation "
+                             f"{fmt(sd)} N ({fmt(100 * sd / mean, '{:.1f}')} % of the mean)")
         sp = spreads_of(res)
+        lines += ["", f"The spread is {spread_rule(res)}."]
         lines += ["", f"A difference between cases smaller than {fmt(100 * spread, '{:.1f}')} % in draft, "
                   f"{fmt(100 * sp.specific, '{:.1f}') if sp.specific is not None else 'n/a'} % in specific draft "
                   f"or {fmt(sp.fluctuation) if sp.fluctuation is not None else 'n/a'} in fluctuation is not significant "

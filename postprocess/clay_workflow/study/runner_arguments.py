@@ -29,7 +29,7 @@ def parser(description, epilog):
     ap = Parser(prog=TOOL, description=description, epilog=epilog,
                 formatter_class=__import__("argparse").RawDescriptionHelpFormatter)
     ap.add_argument("--cases", help="TOOL:SOIL[:SEED][,...] (default: the paper's matrix in a bin of --seed, "
-                                    "and chisel and knife in hard-dry again in a bin of --seed + 1)")
+                                    "and chisel and knife in hard-dry again in bins of --seed + 1 and + 2)")
     ap.add_argument("--scale", type=float, default=1.0, help="bin and tool scale, in (0, 1] (1: 650 x 400 x 300 mm)")
     ap.add_argument("--travel", type=float, default=0.5,
                     help="travel at scale 1, m (scaled), in (0, the bin's length at scale 1 x --bin-length]")
