@@ -3,7 +3,7 @@ published. The published folder is a copy of the committed targeted experiments
 (docs/results/full-scale/experiments: their bins' fragment stamps are checked against the
 fragments the runner writes now) and made-up finished study cases (tests/support/
 synthetic_cases.py) with their bins' info. The script must restore all of them, pull nothing
-(its executable is /bin/false), publish the report of the nine cases, and stop early where
+(its executable is /bin/false), publish the report of the eleven cases, and stop early where
 OUT/STOP says so."""
 import argparse
 import hashlib
@@ -67,8 +67,8 @@ out = os.path.join(work, "out")
 r = study(out)
 check(r.returncode == 0 and "=== study done" in r.stdout, "the study runs to its end") or print(r.stdout, r.stderr)
 names = sorted(os.listdir(os.path.join(out, "cases"))) if os.path.isdir(os.path.join(out, "cases")) else []
-check(len(names) == 9 and all(os.path.exists(os.path.join(out, "cases", n, "restored.txt")) for n in names),
-      "all nine published cases are restored")
+check(len(names) == len(cases) == 11 and all(os.path.exists(os.path.join(out, "cases", n, "restored.txt")) for n in names),
+      "all eleven published cases (the matrix and the spread cases in two more seeds) are restored")
 check(not any(os.path.exists(os.path.join(out, "cases", n, "screen.txt")) for n in names)
       and not os.path.isdir(os.path.join(out, "bins")) and not os.path.isdir(os.path.join(out, "experiments", "baseline", "bins")),
       "nothing is pulled and no bin is built when everything is published")
