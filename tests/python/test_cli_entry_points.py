@@ -89,6 +89,10 @@ def main():
         "plot_contact_law.py": [(["--nope"], ["--nope"])],
         "mass_scale_table.py": [([work, "4"], ["must include 1"]), ([work, "1"], ["out = " + work])],
         "timestep_table.py": [([work, "10"], ["must include 15"]), ([work, "15"], ["out = " + work])],
+        "bin_phases.py": [
+            ([out], ["bin = " + out, "no such folder"]),
+            ([work], ["bin = " + work, "log.lammps"]),
+        ],
         "segment_cost.py": [
             ([out], ["CASE = " + out, "no such folder"]),
             ([work], ["CASE = " + work, "segments.csv"]),

@@ -20,7 +20,7 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 from clay_workflow.tillage import analytical
 from clay_workflow.lab import calibration
-from clay_workflow.study import runner, segment_cost
+from clay_workflow.study import bin_phases, runner, segment_cost
 from clay_workflow.lab import shear
 from clay_workflow.tillage import metrics as tillage
 from clay_workflow.lab import triaxial, triaxial_cell, ucs
@@ -400,6 +400,32 @@ class SegmentCost(unittest.TestCase):
         self.assertAlmostEqual(rows[1]["contacts_per_moved_sphere"], 1.5)
         self.assertEqual(rows[0]["moved"], 0)
         self.assertIsNone(rows[0]["contacts_per_moved_sphere"])
+
+
+# a bin's log as the bin deck writes it: settling chunks each followed by their print, a press
+# chunk, a single run (the lift-off) without a print, a last settling chunk
+BIN_LOG = """soil bin: layer soil_top, radii 0.004-0.0045 m
+Loop time of 10 on 2 procs for 100 steps with 50 atoms
+soil-bin:settling-soil: kinetic energy per particle 1e-5 J (limit 1e-9 J)
+Loop time of 12 on 2 procs for 100 steps with 50 atoms
+soil-bin:settling-soil: kinetic energy per particle 1e-10 J (limit 1e-9 J)
+Loop time of 30 on 2 procs for 100 steps with 50 atoms
+soil-bin:compacting-soil: platen force 1 N of 2 N (3 kPa), top 0.3 m
+soil-bin:compacting-soil: stopped at 3 kPa
+Loop time of 7 on 2 procs for 50 steps with 50 atoms
+Loop time of 4 on 2 procs for 100 steps with 50 atoms
+soil-bin:demoulded: kinetic energy per particle 1e-10 J (limit 1e-9 J)
+"""
+
+
+class BinPhases(unittest.TestCase):
+    def test_each_run_goes_to_the_phase_it_printed(self):
+        rows = bin_phases.phases(BIN_LOG)
+        self.assertEqual(rows, [("soil-bin:settling-soil", 2, 200, 22.0), ("soil-bin:compacting-soil", 2, 150, 37.0),
+                                ("soil-bin:demoulded", 1, 100, 4.0)])
+
+    def test_a_log_without_runs_has_no_phases(self):
+        self.assertEqual(bin_phases.phases("soil bin: layer soil_top\n"), [])
 
 
 class ReadDumpsFromThreads(unittest.TestCase):
