@@ -190,7 +190,7 @@ def findings(res, scale, spreads=None):
     sp = f"seed spread {fmt(100 * spread, '{:.0f}')} %" if spread is not None else "no seed spread measured"
     ssp = (f"its seed spread {fmt(100 * specific_spread, '{:.0f}')} %" if specific_spread is not None
            else "no seed spread measured")
-    def soil_note(*cases):
+    def case_note(*cases):
         """'; not calibrated: ...' for the cases whose soil fragment is not a calibrated one, and
         '; bed moved as a plate: ...' for those whose far field is a sizeable part of the path's."""
         off = [f"{c} ({res[c].get('soil_calibration', 'not recorded')})" for c in cases
@@ -210,7 +210,7 @@ def findings(res, scale, spreads=None):
         out.append((f1, v, f"drafts {fmt(d[0])}, {fmt(d[1])}, {fmt(d[2])} N; steps {difference_text(d[0], d[1])}, "
                     f"and {difference_text(d[1], d[2])} ({sp}); scaled to the paper's bin by 1/s^2: "
                     f"{fmt(kn[0])} and {fmt(kn[1])} kN"
-                    + soil_note(*(f"cultivator-{s}" for s in ("soft-wet", "friable", "hard-dry")))))
+                    + case_note(*(f"cultivator-{s}" for s in ("soft-wet", "friable", "hard-dry")))))
     else:
         out.append((f1, "not run", ""))
     # 2. larger fluctuation in hard-dry soil: the standard deviation about the draft's trend over
@@ -225,7 +225,7 @@ def findings(res, scale, spreads=None):
                     f"{fmt(fl[1])} (seed spread: {fmt(fluct_spread) if fluct_spread is not None else 'not measured'}); "
                     f"the CV about the mean {fmt(cv[0])} and {fmt(cv[1])}, the trend's drift across the window "
                     f"{fmt(100 * dr[0], '{:+.0f}')} and {fmt(100 * dr[1], '{:+.0f}')} %"
-                    + soil_note("cultivator-soft-wet", "cultivator-hard-dry")))
+                    + case_note("cultivator-soft-wet", "cultivator-hard-dry")))
     elif have(*cv):
         out.append((f2, "not judged", "the summaries have no fluctuation about the trend (written before "
                     "2026-12-17): recompute them (tillage_runner.py on OUT again)"))
@@ -243,7 +243,7 @@ def findings(res, scale, spreads=None):
         parts = [(f"in the bin of seed {sfx[len('-seed'):]}: " if sfx else "")
                  + f"chisel {fmt(a)} N, knife {fmt(b)} N ({difference_text(a, b)})" for sfx, a, b in pairs3]
         out.append((f3, v, "; ".join(parts) + f"; {sp}"
-                    + soil_note(*[f"{t}-hard-dry{sfx}" for sfx, _, _ in pairs3 for t in ("chisel", "knife")])))
+                    + case_note(*[f"{t}-hard-dry{sfx}" for sfx, _, _ in pairs3 for t in ("chisel", "knife")])))
     else:
         out.append((f3, "not run", ""))
     # 4. combined: higher draft, lower specific draft
@@ -255,7 +255,7 @@ def findings(res, scale, spreads=None):
         v = combined([judge(x, spread, lambda x: x > 0), judge(y, specific_spread, lambda y: y < 0)])
         out.append((f4, v, f"draft {fmt(cb)} vs {fmt(c)} N ({difference_text(c, cb)}; {sp}); specific draft "
                     f"{fmt(cbs)} vs {fmt(cs)} kPa ({difference_text(cs, cbs)}; {ssp})"
-                    + soil_note("combined-hard-dry", "chisel-hard-dry")))
+                    + case_note("combined-hard-dry", "chisel-hard-dry")))
     else:
         out.append((f4, "not run", ""))
     # 5. hardpan about the same as fully hard soil: a finding of no difference
@@ -269,7 +269,7 @@ def findings(res, scale, spreads=None):
         within = "the " + sp if spread is not None else "20 % (no seed spread measured)"
         out.append((f5, v, f"hardpan {fmt(hp)} N, hard-dry {fmt(hd)} N ({difference_text(hd, hp)}); "
                     f"'about the same' read as a difference within {within}"
-                    + soil_note("combined-hardpan", "combined-hard-dry")))
+                    + case_note("combined-hardpan", "combined-hard-dry")))
     else:
         out.append((f5, "not run", ""))
     return out
