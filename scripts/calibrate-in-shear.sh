@@ -26,9 +26,11 @@ ucs_fit=$here/input/soils/calibrated/$state.liggghts
 py=/usr/bin/python3
 exe=${EXE:-$here/build/liggghts-clay}
 [ -x "$exe" ] || { echo "calibrate-in-shear.sh: EXE = $exe: no such executable (build first: scripts/build.sh)" >&2; exit 2; }
+# a plain positive number (no sign, optional exponent)
+positive() { awk -v x="$1" 'BEGIN {exit !(x ~ /^[0-9]*[.]?[0-9]+([eE][-+]?[0-9]+)?$/ && x + 0 > 0)}'; }
 if [ -n "${K3_START:-}" ]; then
-  # the start as given (a positive number), used as it is
-  awk -v k="$K3_START" 'BEGIN {exit !(k ~ /^[0-9]*[.]?[0-9]+([eE][-+]?[0-9]+)?$/ && k + 0 > 0)}' ||
+  # the start as given, used as it is
+  positive "$K3_START" ||
     { echo "calibrate-in-shear.sh: K3_START = $K3_START: k3 (-) must be a number > 0" >&2; exit 2; }
   k3=$K3_START; factor=1
 else
@@ -37,12 +39,12 @@ else
   k3=$(awk '/^fix cal_clayCohesionK3/ {getline; print $1; exit}' "$ucs_fit")
   [ -n "$k3" ] || { echo "calibrate-in-shear.sh: STATE = $state: $ucs_fit has no fitted clayCohesionK3 (give K3_START)" >&2; exit 2; }
   factor=${K3_FACTOR:-0.441}
-  awk -v f="$factor" 'BEGIN {exit !(f ~ /^[0-9]*[.]?[0-9]+([eE][-+]?[0-9]+)?$/ && f + 0 > 0)}' ||
+  positive "$factor" ||
     { echo "calibrate-in-shear.sh: K3_FACTOR = $factor: the start's k3 over the unconfined-only fit's (-) must be a number > 0" >&2; exit 2; }
 fi
 k3range=${K3_RANGE:-0.84:1.6}
 lo=${k3range%%:*}; hi=${k3range#*:}
-awk -v a="$lo" -v b="$hi" 'BEGIN {exit !(a + 0 > 0 && b + 0 > a + 0 && a + 0 <= 1 && b + 0 >= 1)}' ||
+{ positive "$lo" && positive "$hi" && awk -v a="$lo" -v b="$hi" 'BEGIN {exit !(a + 0 < b + 0 && a + 0 <= 1 && b + 0 >= 1)}'; } ||
   { echo "calibrate-in-shear.sh: K3_RANGE = $k3range: LOW:HIGH factors of the start with 0 < LOW <= 1 <= HIGH, LOW < HIGH" >&2; exit 2; }
 options=${OPTIONS:-$here/input/soils/options/shear-calibration.liggghts}
 [ -f "$options" ] || { echo "calibrate-in-shear.sh: OPTIONS = $options: no such file" >&2; exit 2; }

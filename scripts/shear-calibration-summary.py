@@ -17,6 +17,10 @@ import shutil
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "postprocess"))
+# the bin check's band and plate rule are the study report's (one source)
+from clay_workflow.study.findings import PLATE  # noqa: E402
+from clay_workflow.study.magnitudes import BAND  # noqa: E402
 
 def main(state, run_dir, box_dir, bin_dir, out, fragments):
     for what, path in (("RUN_DIR", os.path.join(run_dir, "best.json")),
@@ -61,8 +65,9 @@ def main(state, run_dir, box_dir, bin_dir, out, fragments):
         "e50_within_factor_2": s["e50_MPa"] >= t["E_MPa"] / 2}
     if bin_dir != "-":
         cases = s["bin_check"]["cases"]
-        checks["bin_draft_within_0.5_1.5_mckyes_ali"] = all(0.5 <= c["draft_over_mckyes_ali"] <= 1.5 for c in cases)
-        checks["bin_far_field_under_20pct"] = all(c["far_over_path"] < 0.20 for c in cases)
+        checks["bin_draft_within_0.5_1.5_mckyes_ali"] = all(BAND[0] <= c["draft_over_mckyes_ali"] <= BAND[1]
+                                                            for c in cases)
+        checks["bin_far_field_under_20pct"] = all(c["far_over_path"] <= PLATE for c in cases)
         checks["bin_density_within_2pct"] = all(c["bin_over_specimen_density"] is not None
                                                 and abs(c["bin_over_specimen_density"] - 1) <= 0.02 for c in cases)
     s["checks"] = checks
@@ -116,7 +121,6 @@ def write_fragment(state, run_dir, s, dest):
 def mckyes_ali_model(fragment, c_kpa, phi_deg, tool="chisel", scale=0.5):
     """McKyes-Ali's draft (N) of the tool at the bin check's scale with the soil's c and phi
     replaced by the model's own (its unit weight, tool friction and adhesion the fragment's)."""
-    sys.path.insert(0, os.path.join(ROOT, "postprocess"))
     from clay_workflow.tillage.analytical import mckyes, soil_parameters
     t = json.load(open(os.path.join(ROOT, "meshes", "tools.json")))[tool]
     depth, width = t["working_depth_m"] * scale, t["working_width_m"] * scale

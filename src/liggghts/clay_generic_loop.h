@@ -10,7 +10,6 @@
 
 #include "clay_pair_loop.h"
 
-#include <string>
 #include <vector>
 
 namespace clay {
@@ -24,13 +23,9 @@ public:
       : Generic(lmp, parent, hash), lmp_(lmp) {}
 
   void settings(int nargs, char **args, LIGGGHTS::IContactHistorySetup *hsetup) override {
-    std::vector<char *> rest(args, args + nargs);
-    const int given = nargs;
-    bool own = false;
-    std::string message;
-    if (!stripLoopKeyword(nargs, rest.data(), own, message))
-      lmp_->error->all(FLERR, message.c_str());
-    if (nargs != given && own)
+    bool own = false, named = false;
+    std::vector<char *> rest = argumentsWithoutLoop(lmp_, nargs, args, own, named);
+    if (named && own)
       lmp_->error->all(FLERR, "pair_style gran: clayLoop own covers 'model clay tangential clay' without "
                               "rolling friction only; this pair style runs on LIGGGHTS' generic loop: "
                               "remove clayLoop own or write clayLoop generic");

@@ -90,6 +90,20 @@ inline bool stripLoopKeyword(int &nargs, char **args, bool &own, std::string &er
   return true;
 }
 
+// The pair style's arguments without its clayLoop keyword (nargs updated), the loop it named in
+// own (left as it was when it named none) and whether it named one; a bad value stops the deck.
+// Shared by the own loop and the generic loop's pair styles (clay_generic_loop.h).
+inline std::vector<char *> argumentsWithoutLoop(LAMMPS_NS::LAMMPS *lmp, int &nargs, char **args,
+                                                bool &own, bool &named) {
+  std::vector<char *> rest(args, args + nargs);
+  const int given = nargs;
+  std::string message;
+  if (!stripLoopKeyword(nargs, rest.data(), own, message))
+    lmp->error->all(FLERR, message.c_str());
+  named = nargs != given;
+  return rest;
+}
+
 class OwnPairLoop : public LIGGGHTS::PairStyles::Granular<ClayContactModel> {
   typedef LIGGGHTS::PairStyles::Granular<ClayContactModel> Generic;
 
@@ -98,10 +112,8 @@ public:
       : Generic(lmp, parent, hash), lmp_(lmp) {}
 
   void settings(int nargs, char **args, LIGGGHTS::IContactHistorySetup *hsetup) override {
-    std::vector<char *> rest(args, args + nargs);
-    std::string message;
-    if (!stripLoopKeyword(nargs, rest.data(), own_, message))
-      lmp_->error->all(FLERR, message.c_str());
+    bool named = false;
+    std::vector<char *> rest = argumentsWithoutLoop(lmp_, nargs, args, own_, named);
     Generic::settings(nargs, rest.data(), hsetup);
   }
 

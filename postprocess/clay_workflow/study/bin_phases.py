@@ -23,16 +23,13 @@ def phases(text):
     """[(phase, runs, steps, loop_s)] of a bin's log, in the order the phases first ran."""
     chunks = re.split(r"^(?=Loop time of )", text, flags=re.M)
     blocks = run_blocks(text)
-    names, current = [], "setup"
-    m = PHASE.search(chunks[0])
-    if m:
-        current = [x.group(1) for x in PHASE.finditer(chunks[0])][-1]
+    before = PHASE.findall(chunks[0])
+    names, current = [], before[-1] if before else "setup"
     for chunk in chunks[1:]:
         # the phase printed after this run (before the next one), or the one before it
-        after = [x.group(1) for x in PHASE.finditer(chunk)]
+        after = PHASE.findall(chunk)
         names.append(after[0] if after else current)
-        if after:
-            current = after[-1]
+        current = after[-1] if after else current
     order, table = [], {}
     for name, b in zip(names, blocks):
         if name not in table:

@@ -70,6 +70,19 @@ def plate_share(summary):
     return None
 
 
+CULTIVATOR = ("cultivator-soft-wet", "cultivator-friable", "cultivator-hard-dry")
+
+
+def cultivator_steps_kn(res, scale):
+    """The cultivator's two steps between the soil states, kN, scaled to the paper's bin by
+    1/scale^2 (a draft at bin and tool scale s is s^2 times the full bin's: forces scale with the
+    areas that carry them), or None when a case is missing."""
+    d = [res.get(n, {}).get("draft_mean_N") for n in CULTIVATOR]
+    if not all(isinstance(x, (int, float)) and math.isfinite(x) for x in d):
+        return None
+    return [(d[1] - d[0]) / scale ** 2 / 1000, (d[2] - d[1]) / scale ** 2 / 1000]
+
+
 def relative_difference(a, b):
     """(b - a) over their mean, -: symmetric, so a spread and a difference compare alike."""
     return (b - a) / (0.5 * (a + b))
@@ -206,7 +219,7 @@ def findings(res, scale, spreads=None):
     if have(*d):
         steps = [relative_difference(d[0], d[1]), relative_difference(d[1], d[2])]
         v = combined([judge(x, spread, lambda x: x > 0) for x in steps])
-        kn = [(d[1] - d[0]) / scale ** 2 / 1000, (d[2] - d[1]) / scale ** 2 / 1000]
+        kn = cultivator_steps_kn(res, scale)
         out.append((f1, v, f"drafts {fmt(d[0])}, {fmt(d[1])}, {fmt(d[2])} N; steps {difference_text(d[0], d[1])}, "
                     f"and {difference_text(d[1], d[2])} ({sp}); scaled to the paper's bin by 1/s^2: "
                     f"{fmt(kn[0])} and {fmt(kn[1])} kN"

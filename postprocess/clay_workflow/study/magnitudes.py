@@ -9,15 +9,15 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-from .findings import PLATE, fmt, relative_difference
+from .findings import PLATE, cultivator_steps_kn, fmt, plate_share, relative_difference
 
 # a DEM draft between half and one and a half times McKyes-Ali's (Table 2's c and phi) is of the
-# analytical model's magnitude: the band of the calibration's bin check (docs/calibration.md)
+# analytical model's magnitude: the study report's band and the calibration's bin check's
+# (scripts/shear-calibration-summary.py reads it here; docs/calibration.md)
 BAND = (0.5, 1.5)
 # the paper's cultivator: the draft rises by about 0.25 kN per soil state (section 3.2), on its
 # model tools in its bin, which the study's scale 1 is
 PAPER_CULTIVATOR_STEP_KN = 0.25
-CULTIVATOR = ("cultivator-soft-wet", "cultivator-friable", "cultivator-hard-dry")
 
 
 def _number(v):
@@ -61,18 +61,8 @@ def bed_rows(res):
 
 
 def plate_cases(res):
-    """{case: far field / path} of the cases whose bed moved as a plate."""
-    return {r[0]: r[3] for r in bed_rows(res) if r[6]}
-
-
-def cultivator_steps_kn(res, scale):
-    """The cultivator's two steps between the soil states, kN, scaled to the paper's bin by
-    1/scale^2 (a draft at bin and tool scale s is s^2 times the full bin's: forces scale with the
-    areas that carry them), or None when a case is missing."""
-    d = [res.get(n, {}).get("draft_mean_N") for n in CULTIVATOR]
-    if not all(_number(x) for x in d):
-        return None
-    return [(d[1] - d[0]) / scale ** 2 / 1000, (d[2] - d[1]) / scale ** 2 / 1000]
+    """{case: far field / path} of the cases whose bed moved as a plate (findings.plate_share)."""
+    return {n: plate_share(s) for n, s in sorted(res.items()) if plate_share(s) is not None}
 
 
 def magnitude_lines(res, scale):
