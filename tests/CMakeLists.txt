@@ -77,6 +77,8 @@ add_test(NAME decks.ucs_prepare_and_compress_in_one_run
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/ucs_one_run.py $<TARGET_FILE:liggghts-clay>)
 add_test(NAME decks.press_runs_out_is_an_error
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/press_runs_out.py $<TARGET_FILE:liggghts-clay>)
+add_test(NAME decks.press_options
+         COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/press_options.py $<TARGET_FILE:liggghts-clay>)
 add_test(NAME decks.soilbin_length_factor
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/decks/soilbin_length.py $<TARGET_FILE:liggghts-clay>)
 add_test(NAME decks.timestep_fragment
@@ -122,7 +124,7 @@ set_tests_properties(engine.pull_apart_2ranks engine.ranks_1_vs_2 engine.own_loo
 set_tests_properties(calibration.identifiability tillage.tool_meshes decks.timestep_fragment
                      tillage.fullscale_study_script
                      decks.soilbin_length_factor
-                     decks.press_runs_out_is_an_error paraview.case_picture
+                     decks.press_runs_out_is_an_error decks.press_options paraview.case_picture
                      PROPERTIES LABELS decks)
 set_tests_properties(decks.column_1_and_2_ranks decks.shear_box_1_and_2_ranks
                      tillage.small_bin_pulls_and_resume decks.ucs_prepare_and_compress_in_one_run
