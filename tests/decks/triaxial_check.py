@@ -4,8 +4,9 @@ specimen (r = 4 mm, side 20 r = 10 diameters, height one side, density scaling 2
 axial strain): the bad inputs of the deck and of the script stop before any step with an error
 naming them; unconfined and at 100 kPa on one rank, the servo walls hold sigma3, the deviator
 rises from the start and is larger under confinement, the script's fit and files are there;
-the 100 kPa test on 2 ranks gives the same peak within the spread of a granular test; a servo
-that cannot reach its stress in the chunks it is given stops the run.
+the 100 kPa test on 2 ranks gives the same peak within the spread of a granular test; undrained
+at 100 kPa the volume is held and the analysis fits the total stresses; a servo that cannot
+reach its stress in the chunks it is given stops the run.
 usage: triaxial_check.py LIGGGHTS-CLAY"""
 import json
 import os
@@ -15,7 +16,7 @@ import sys
 from clay_workflow.io.liggghts import ENV
 from clay_workflow.io.paths import ROOT
 from clay_workflow.lab.triaxial import read_curve, summarize
-from clay_workflow.lab.triaxial_cell import seed_primes
+from clay_workflow.lab.triaxial_cell import analyse, parse, seed_primes
 from clay_checks import check, finish, work_dir
 
 exe = os.path.abspath(sys.argv[1])
@@ -47,6 +48,9 @@ for what, var, name in (("sigma3 < 0", {"sigma3": -1}, "sigma3"),
                         ("a specimen narrower than 10 diameters", {"B": 0.05}, "B = 0.05"),
                         ("a strain rate <= 0", {"strainRate": -1}, "strainRate"),
                         ("an aspect outside [1, 3]", {"aspect": 0.5}, "aspect"),
+                        ("undrained neither 0 nor 1", {"undrained": 2}, "undrained = 2"),
+                        ("undrained without a cell pressure", {"undrained": 1, "sigma3": 0}, "undrained = 1 needs"),
+                        ("a volume loop gain out of range", {"volumeLoopGain": 0.5}, "volumeLoopGain"),
                         ("a bond shear strength with brittle bonds", {"params": both}, "clayBondShearRatio")):
     p = deck(dict(COARSE, out=tmp, **var))
     ok, err = refused(p, name)
@@ -56,7 +60,8 @@ for what, var, name in (("sigma3 < 0", {"sigma3": -1}, "sigma3"),
 script = [sys.executable, os.path.join(ROOT, "postprocess", "triaxial.py")]
 for args, name in ((["--sigma3", "-25e3", "50e3"], "--sigma3 = -25000"), (["--sigma3", "50e3"], "--sigma3"),
                    (["--side", "0.05"], "--side = 0.05"), (["--strain-end", "0"], "--strain-end"),
-                   (["--radius", "x"], "--radius")):
+                   (["--radius", "x"], "--radius"), (["--drainage", "wet"], "--drainage"),
+                   (["--volume-loop-gain", "0"], "--volume-loop-gain = 0")):
     base = {"--soil": soil, "--radius": "0.004", "--out": os.path.join(tmp, "never"), "--exe": exe}
     argv = [x for k, v in base.items() if k not in args for x in (k, v)] + args
     p = subprocess.run(script + argv, cwd=ROOT, env=ENV, capture_output=True, text=True)
@@ -113,6 +118,35 @@ if p.returncode == 0:
         peak1 = runs[100]["peak_deviator_kPa"]
         check(abs(peak2 / peak1 - 1) < 0.15,
               f"2 ranks: the same peak within 15 % ({peak2:.0f} against {peak1:.0f} kPa on one rank)")
+    # undrained at 100 kPa from the same specimen: the side walls hold the cell's volume, the
+    # lateral (effective) stress moves off sigma3, and the analysis fits the total stresses
+    undrained = os.path.join(tmp, "undrained")
+    os.makedirs(undrained)
+    p5 = deck(dict(COARSE, sigma3=100e3, undrained=1, out=undrained, prepare=0, specimen=spec,
+                   cell=os.path.join(out, "cell.liggghts")))
+    check(p5.returncode == 0 and "the side walls hold the volume" in p5.stdout, "undrained at 100 kPa runs" + (
+        "" if p5.returncode == 0 else f": {(p5.stdout + p5.stderr)[-600:]}"))
+    if p5.returncode == 0:
+        d = read_curve(undrained)
+        ev = d["volumetric_strain"]
+        lateral = [0.5 * (a + b) for a, b in zip(d["sigma_x_kPa"], d["sigma_y_kPa"])]
+        drained_ev = runs[100]["volumetric_strain_end"]
+        # the loop's lag, the strain per step / volumeLoopGain, is 4.7e-4 at density scaling 25
+        check(max(abs(x) for x in ev) < 1e-3 and abs(drained_ev) > 5 * max(abs(x) for x in ev),
+              f"undrained: the volume held within {max(abs(x) for x in ev):.1e} (drained: {drained_ev:.1e} at the end)")
+        check(max(abs(x / 100 - 1) for x in lateral) > 0.2,
+              f"undrained: the effective lateral stress moves off sigma3 (from {min(lateral):.0f} to {max(lateral):.0f} kPa)")
+        a = parse(["--soil", soil, "--radius", "0.004", "--sigma3", "0", "100e3", "--drainage", "undrained",
+                   "--out", undrained, "--exe", exe])
+        s = analyse(a, [os.path.join(out, "sigma3_0"), undrained])
+        r = s["runs"][1]
+        check(s["drainage"] == "undrained" and r["sigma3_at_peak_kPa"] == 100
+              and abs(r["sigma1_at_peak_kPa"] - 100 - r["peak_deviator_kPa"]) < 1e-9
+              and abs(r["pore_pressure_at_peak_kPa"] - (100 - r["sigma3_effective_at_peak_kPa"])) < 1e-9
+              and s["fit_effective"] is not None and s["fit_effective"]["phi_deg"] != s["fit"]["phi_deg"],
+              f"undrained analysis: total-stress circles on the cell pressure (phi {s['fit']['phi_deg']:.1f} deg), "
+              f"the effective ones beside them (phi' {s['fit_effective']['phi_deg']:.1f} deg), "
+              f"pore pressure {r['pore_pressure_at_peak_kPa']:.0f} kPa at the peak")
     # another packing of the same preparation (triaxial.py --seed 1): the pours' seeds on the
     # command line replace the deck's list, the specimen reaches the same density another way
     other = os.path.join(tmp, "seed1")

@@ -124,7 +124,8 @@ class Candidates:
         argv = ["--soil", a.soil, "--params", os.path.join(folder, "params.liggghts"), "--radius", str(a.radius),
                 "--sigma3"] + [f"{s:g}" for s in a.sigma3] + [
                 "--mass-scale", str(a.mass_scale), "--strain-end", str(a.strain_end), "--seed", str(seed),
-                "--out", folder, "--jobs", str(a.jobs), "--exe", a.exe]
+                "--out", folder, "--jobs", str(a.jobs), "--exe", a.exe,
+                "--drainage", a.drainage, "--volume-loop-gain", str(a.volume_loop_gain)]
         if a.compaction_stress:
             argv += ["--compaction-stress", str(a.compaction_stress)]
         return triaxial_cell.parse(argv)
@@ -286,7 +287,8 @@ def check(a, params):
         triaxial_cell.parse(["--soil", a.soil, "--radius", str(a.radius), "--sigma3"]
                             + [f"{s:g}" for s in a.sigma3]
                             + ["--mass-scale", str(a.mass_scale), "--strain-end", str(a.strain_end),
-                               "--compaction-stress", str(a.compaction_stress), "--out", a.run_dir]
+                               "--compaction-stress", str(a.compaction_stress), "--out", a.run_dir,
+                               "--drainage", a.drainage, "--volume-loop-gain", str(a.volume_loop_gain)]
                             + ([] if a.dry_run else ["--exe", a.exe]))
     except UserError as e:
         raise UserError(TOOL + str(e)[len(triaxial_cell.TOOL):]) from None
@@ -377,7 +379,9 @@ def main(argv=None):
         check_inputs(cands.run_dir, {
             "soil": os.path.abspath(args.soil), "options": args.options and os.path.abspath(args.options), "radius_m": args.radius, "sigma3_Pa": args.sigma3,
             "mass_scale": args.mass_scale, "strain_end": args.strain_end,
-            "compaction_stress_Pa": args.compaction_stress, "exe": os.path.abspath(args.exe)},
+            "compaction_stress_Pa": args.compaction_stress, "exe": os.path.abspath(args.exe),
+            **({"drainage": args.drainage, "volume_loop_gain": args.volume_loop_gain}
+               if args.drainage != "drained" else {})},
             files=[args.soil] + ([args.options] if args.options else []), deck_folders=("triaxial", "common"))
         starts = start_values(args.start, params, TOOL)
         start = [p.to_unit(starts[p.name]) if p.name in starts else 0.5 for p in params]

@@ -7,6 +7,11 @@ draws the curves and the circles beside the soil state's own envelope (Table 2).
   postprocess/triaxial.py --soil input/soils/hard-dry.liggghts --radius 0.00425 \\
       --sigma3 0 50e3 70e3 100e3 --out out/triaxial/hard-dry
 
+--drainage undrained shears every confined test at constant volume after its consolidation
+(a consolidated-undrained test: the cell pressure sigma3 is the total stress, the lateral stress
+the walls measure the effective one); the envelope of the total stresses is the one compared
+with Table 2, the effective one is written beside it (docs/triaxial.md).
+
 The cell's walls are smooth and non-adhesive by default (--walls smooth: friction and cohesion
 of the wall type set to 0, as lubricated platens and a membrane aim for); --walls steel keeps
 the fragment's soil-steel values. Resumable: a finished specimen or test (its log says
@@ -79,6 +84,8 @@ def liggghts(args, folder, variables):
 def common_variables(args):
     v = {"r": args.radius, "soil": os.path.abspath(args.soil), "strainEnd": args.strain_end,
          "massScale": args.mass_scale, "servoLoopGain": args.servo_loop_gain, "aspect": args.aspect}
+    if args.drainage == "undrained":
+        v["volumeLoopGain"] = args.volume_loop_gain
     if args.params:
         v["params"] = os.path.abspath(args.params)
     if args.test_params:
@@ -137,7 +144,8 @@ def run_all(args):
             return folder
         print(f"triaxial: testing at sigma3 = {sigma3 / 1000:g} kPa in {folder}", flush=True)
         liggghts(args, folder, dict(common_variables(args), out=os.path.abspath(folder), sigma3=sigma3,
-                                    prepare=0, specimen=restart))
+                                    prepare=0, specimen=restart,
+                                    undrained=int(args.drainage == "undrained" and sigma3 > 0)))
         return folder
 
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
@@ -151,20 +159,38 @@ def analyse(args, folders):
     for sigma3, folder in zip(args.sigma3, folders):
         s = summarize(read_curve(folder))
         s["sigma3_target_kPa"] = sigma3 / 1000
+        s["sigma3_effective_at_peak_kPa"] = s["sigma3_at_peak_kPa"]
+        s["pore_pressure_at_peak_kPa"] = 0.0
         if sigma3 == 0:  # no walls: the lateral stress is zero by construction, the volume not measured
             s["sigma3_at_peak_kPa"], s["sigma1_at_peak_kPa"] = 0.0, s["peak_deviator_kPa"]
+            s["sigma3_effective_at_peak_kPa"] = 0.0
             for k in ("volumetric_strain_at_peak", "volumetric_strain_end", "largest_compaction", "sigma3_deviation"):
                 s[k] = None
+        elif args.drainage == "undrained":
+            # the walls measure the effective lateral stress; the total one is the cell pressure,
+            # the difference the excess pore pressure a saturated specimen would carry
+            s["sigma3_at_peak_kPa"] = sigma3 / 1000
+            s["sigma1_at_peak_kPa"] = sigma3 / 1000 + s["peak_deviator_kPa"]
+            s["pore_pressure_at_peak_kPa"] = sigma3 / 1000 - s["sigma3_effective_at_peak_kPa"]
+            s["sigma3_deviation"] = None  # sigma3 is not what the walls hold
         runs.append(s)
     s3 = [r["sigma3_at_peak_kPa"] for r in runs]
     s1 = [r["sigma1_at_peak_kPa"] for r in runs]
     fit = fit_mohr_coulomb(s3, s1)
+    # the effective envelope (the same as the total one in a drained series); a series whose
+    # effective strength falls with the effective confinement has none
+    s3e = [r["sigma3_effective_at_peak_kPa"] for r in runs]
+    try:
+        fit_effective = fit_mohr_coulomb(s3e, [a + r["peak_deviator_kPa"] for a, r in zip(s3e, runs)])
+    except ValueError:
+        fit_effective = None
     confined = [(a, b) for a, b, r in zip(s3, s1, runs) if r["sigma3_target_kPa"] > 0]
     fit_confined = fit_mohr_coulomb(*zip(*confined)) if len(confined) >= 2 else None
     ucs = next((r["peak_deviator_kPa"] for r in runs if r["sigma3_target_kPa"] == 0), None)
     mc_ucs = mohr_coulomb_ucs(fit["c_kPa"], fit["phi_deg"])
     summary = {"soil": os.path.relpath(os.path.abspath(args.soil), ROOT), "radius_m": args.radius, "seed": args.seed,
-               "side_m": args.side or 24 * args.radius, "aspect": args.aspect, "walls": args.walls, "runs": runs, "fit": fit,
+               "side_m": args.side or 24 * args.radius, "aspect": args.aspect, "walls": args.walls,
+               "drainage": args.drainage, "runs": runs, "fit": fit, "fit_effective": fit_effective,
                "fit_confined": fit_confined, "c_target_kPa": c_t, "phi_target_deg": phi_t,
                "c_error": fit["c_kPa"] / c_t - 1, "phi_error_deg": fit["phi_deg"] - phi_t,
                "ucs_peak_kPa": ucs, "mohr_coulomb_ucs_kPa": mc_ucs,
@@ -173,7 +199,7 @@ def analyse(args, folders):
         json.dump(summary, f, indent=1)
     keys = ("sigma3_target_kPa", "sigma3_at_peak_kPa", "peak_deviator_kPa", "sigma1_at_peak_kPa",
             "strain_at_peak", "failed", "e50_kPa", "volumetric_strain_at_peak", "volumetric_strain_end",
-            "sigma3_deviation")
+            "sigma3_deviation", "sigma3_effective_at_peak_kPa", "pore_pressure_at_peak_kPa")
     with open(os.path.join(args.out, "triaxial.csv"), "w") as f:
         f.write(",".join(keys) + "\n")
         for r in runs:
@@ -198,6 +224,18 @@ def plot(args, folders, runs, fit, c_t, phi_t):
     a2.set_xlabel("axial strain, %")
     a2.set_ylabel("volumetric strain, % (> 0: compaction)")
     a2.set_title("volume change")
+    if args.drainage == "undrained":  # the volume is held: the lateral (effective) stress is what moves
+        a2.clear()
+        for folder, r in zip(folders, runs):
+            if r["sigma3_target_kPa"] > 0:
+                d = read_curve(folder)
+                a2.plot([100 * e for e in d["axial_strain"]],
+                        [0.5 * (x + y) for x, y in zip(d["sigma_x_kPa"], d["sigma_y_kPa"])],
+                        label=f"σ3 = {r['sigma3_target_kPa']:g} kPa")
+        a2.set_xlabel("axial strain, %")
+        a2.set_ylabel("effective lateral stress σ3', kPa")
+        a2.set_title("undrained: volume held")
+        a2.legend(fontsize=8)
     smax = 1.05 * max(r["sigma1_at_peak_kPa"] for r in runs)
     for r in runs:
         centre, radius = 0.5 * (r["sigma1_at_peak_kPa"] + r["sigma3_at_peak_kPa"]), 0.5 * r["peak_deviator_kPa"]
@@ -218,8 +256,9 @@ def plot(args, folders, runs, fit, c_t, phi_t):
     a3.set_ylim(0, None)
     a3.set_aspect("equal", adjustable="box")
     a3.legend(fontsize=7)
-    a3.set_title("Mohr circles at the peak" if all(r["failed"] for r in runs)
-                 else "Mohr circles (some tests did not fail: lower bounds)")
+    a3.set_title(("total-stress " if args.drainage == "undrained" else "")
+                 + ("Mohr circles at the peak" if all(r["failed"] for r in runs)
+                    else "Mohr circles (some tests did not fail: lower bounds)"))
     fig.tight_layout()
     fig.savefig(os.path.join(args.out, "triaxial.png"), dpi=120)
     plt.close(fig)
@@ -235,6 +274,13 @@ def add_specimen_arguments(ap):
     ap.add_argument("--mass-scale", type=float, default=1, help="density scaling of the tests, - (1 to 100)")
     ap.add_argument("--compaction-stress", type=float, default=0,
                     help="Pa; 0: the shared preparation's (input/common/compaction.liggghts)")
+    ap.add_argument("--drainage", choices=("drained", "undrained"), default="drained",
+                    help="drained: the side walls hold sigma3 (default); undrained: after the "
+                         "consolidation they hold the cell's volume, and c and phi are fitted to the "
+                         "total stresses (the cell pressure sigma3)")
+    ap.add_argument("--volume-loop-gain", type=float, default=0.01,
+                    help="undrained: the fraction of the volume error the side walls correct per step, "
+                         "- (0, 0.05]")
 
 
 def parse(argv):
@@ -296,6 +342,8 @@ def check(a):
         refuse(TOOL, "--seed", a.seed, "the packing's number must be in [0, 1000] (0: the deck's seeds)")
     if a.compaction_stress < 0:
         refuse(TOOL, "--compaction-stress", a.compaction_stress, "must be >= 0 Pa (0: the shared preparation's)")
+    if not 0 < a.volume_loop_gain <= 0.05:
+        refuse(TOOL, "--volume-loop-gain", a.volume_loop_gain, "must be in (0, 0.05]")
     check_run_inputs(TOOL, a)
 
 
