@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """The long-run scripts that take their settings from the environment (the calibration in shear
-of a soil state, the speed study, the full-scale study) refuse a bad setting the way the entry points do, before they
+of a soil state, the speed study, the bin levers, the full-scale study) refuse a bad setting the way the entry points do, before they
 run anything: exit status 2, one line on stderr that names the script, the setting and its
 value, and no output folder made.
 
@@ -22,6 +22,7 @@ def main():
     out = os.path.join(work, "never-made")
     calibrate = os.path.join(ROOT, "scripts", "calibrate-in-shear.sh")
     speed = os.path.join(ROOT, "bench", "speed_study.sh")
+    levers = os.path.join(ROOT, "bench", "bin_levers.sh")
     study = os.path.join(ROOT, "scripts", "fullscale-study.sh")
     # (script, arguments, environment, the words the one line must hold)
     cases = [
@@ -34,7 +35,12 @@ def main():
         (calibrate, ["hard-dry", out], {"K3_RANGE": "2:3"}, ["K3_RANGE = 2:3", "LOW <= 1 <= HIGH"]),
         (calibrate, ["hard-dry", out], {"K3_RANGE": "0.5"}, ["K3_RANGE = 0.5"]),
         (calibrate, ["hard-dry", out], {"OPTIONS": "/nonexistent.liggghts"}, ["OPTIONS = /nonexistent.liggghts"]),
+        (calibrate, ["hard-dry", out], {"DRAINAGE": "wet"}, ["DRAINAGE = wet", "drained or undrained"]),
         (speed, [out], {"SOILS": "/nonexistent"}, ["SOILS = /nonexistent", "no such folder"]),
+        (levers, [out], {"SOIL": "/nonexistent.liggghts"}, ["SOIL = /nonexistent.liggghts", "no such file"]),
+        (levers, [out], {"SEEDS": "0 x"}, ["SEEDS = 0 x", "whole numbers"]),
+        (levers, [out], {"VARIANTS": "steady"}, ["VARIANTS: steady", "NAME:VAR=VALUE"]),
+        (levers, [out], {"VARIANTS": "steady:pressSteadyTo"}, ["VARIANTS: steady:pressSteadyTo", "VAR=VALUE"]),
         (study, [out], {"COMPARE_WITH": "/nonexistent"}, ["COMPARE_WITH = /nonexistent", "no such folder"]),
     ]
     for script, argv, env, words in cases:
