@@ -185,7 +185,10 @@ def analyse(args, folders):
     except ValueError:
         fit_effective = None
     confined = [(a, b) for a, b, r in zip(s3, s1, runs) if r["sigma3_target_kPa"] > 0]
-    fit_confined = fit_mohr_coulomb(*zip(*confined)) if len(confined) >= 2 else None
+    try:  # (undrained, the confined strengths may not grow with sigma3 at all: no envelope)
+        fit_confined = fit_mohr_coulomb(*zip(*confined)) if len(confined) >= 2 else None
+    except ValueError:
+        fit_confined = None
     ucs = next((r["peak_deviator_kPa"] for r in runs if r["sigma3_target_kPa"] == 0), None)
     mc_ucs = mohr_coulomb_ucs(fit["c_kPa"], fit["phi_deg"])
     summary = {"soil": os.path.relpath(os.path.abspath(args.soil), ROOT), "radius_m": args.radius, "seed": args.seed,
