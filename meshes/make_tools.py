@@ -175,7 +175,7 @@ def main():
         info[name] = {"parameters": p, "triangles": len(tris), "bounding_box_m": [lo, hi],
                       "working_width_m": working_width, "working_depth_m": p["depth"]}
         print(f"{name}: {len(tris)} triangles, box {lo} .. {hi}")
-    with open(os.path.join(args.out, "tools.json"), "w") as f:
+    with open(os.path.join(args.out, "tools.json"), "w", encoding="utf-8") as f:
         json.dump(info, f, indent=1)
 
 

@@ -12,7 +12,7 @@ def normal(a, b, c):
 
 def write_stl(path, name, triangles):
     """triangles: list of (a, b, c) vertex triples, counter-clockwise seen from outside."""
-    with open(path, "w") as f:
+    with open(path, "w", encoding="utf-8") as f:
         f.write(f"solid {name}\n")
         for a, b, c in triangles:
             n = normal(a, b, c)
@@ -26,7 +26,7 @@ def write_stl(path, name, triangles):
 def read_stl(path):
     """Returns the triangles of an ASCII STL file."""
     tris, cur = [], []
-    for line in open(path):
+    for line in open(path, encoding="utf-8"):
         w = line.split()
         if w and w[0] == "vertex":
             cur.append(tuple(float(x) for x in w[1:4]))

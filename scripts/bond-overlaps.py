@@ -20,7 +20,7 @@ def fail(argument, value, allowed):
 
 
 def load(path):
-    lines = open(path).read().splitlines()
+    lines = open(path, encoding="utf-8").read().splitlines()
     if len(lines) < 9 or not lines[2].startswith("ITEM: NUMBER OF ENTRIES"):
         fail("DUMP", path, "is no local dump of scripts/bond-overlaps.liggghts")
     n = int(lines[3])

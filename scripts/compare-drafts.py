@@ -19,11 +19,11 @@ def fail(argument, value, allowed):
 
 
 def read_case(folder):
-    with open(os.path.join(folder, "forces.csv")) as f:
+    with open(os.path.join(folder, "forces.csv"), encoding="utf-8") as f:
         rows = list(csv.DictReader(f))
     x = [float(r["displacement_m"]) for r in rows]
     d = [float(r["draft_N"]) for r in rows]
-    summary = json.load(open(os.path.join(folder, "summary.json")))
+    summary = json.load(open(os.path.join(folder, "summary.json"), encoding="utf-8"))
     return x, d, summary
 
 

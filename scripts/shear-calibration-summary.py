@@ -27,8 +27,8 @@ def main(state, run_dir, box_dir, bin_dir, out, fragments):
                        ("BOX_DIR", os.path.join(box_dir, "summary.json"))):
         if not os.path.exists(path):
             sys.exit(f"shear-calibration-summary: {what} = {os.path.dirname(path)}: no {os.path.basename(path)}")
-    best = json.load(open(os.path.join(run_dir, "best.json")))
-    box = json.load(open(os.path.join(box_dir, "summary.json")))
+    best = json.load(open(os.path.join(run_dir, "best.json"), encoding="utf-8"))
+    box = json.load(open(os.path.join(box_dir, "summary.json"), encoding="utf-8"))
     t, r = best["targets"], best["repeats"]
     fit = box.get("peak_fit") or {}
     s = {"ucs_peak_kPa": r["ucs_peak_kPa"]["mean"], "ucs_peak_sd_kPa": r["ucs_peak_kPa"]["sd"],
@@ -47,7 +47,7 @@ def main(state, run_dir, box_dir, bin_dir, out, fragments):
          "options": best["options"] and os.path.relpath(best["options"], ROOT),
          "parameters": best["params"], "evaluations": best["evaluations"], "candidates": best["history"]}
     if bin_dir != "-":
-        bc = json.load(open(os.path.join(bin_dir, "bin-check.json")))
+        bc = json.load(open(os.path.join(bin_dir, "bin-check.json"), encoding="utf-8"))
         for c in bc["cases"]:  # McKyes-Ali also at the model's own c and phi (the triaxial's)
             c["mckyes_ali_model_N"] = mckyes_ali_model(os.path.join(bin_dir, "soils", "hard-dry.liggghts"),
                                                        s["triaxial_c_kPa"], s["triaxial_phi_deg"])
@@ -73,9 +73,9 @@ def main(state, run_dir, box_dir, bin_dir, out, fragments):
     s["checks"] = checks
     os.makedirs(os.path.join(out, state), exist_ok=True)
     path = os.path.join(out, "summary.json")
-    allstates = json.load(open(path)) if os.path.exists(path) else {}
+    allstates = json.load(open(path, encoding="utf-8")) if os.path.exists(path) else {}
     allstates[state] = s
-    with open(path, "w") as f:
+    with open(path, "w", encoding="utf-8") as f:
         json.dump(allstates, f, indent=1)
     for src, name in ((os.path.join(run_dir, "search.png"), "search.png"),
                       (os.path.join(run_dir, best["folder"], "triaxial.png"), "triaxial.png"),
@@ -91,7 +91,7 @@ def main(state, run_dir, box_dir, bin_dir, out, fragments):
 def write_fragment(state, run_dir, s, dest):
     """The calibrated fragment (RUN_DIR/calibrated.liggghts) headed by how it was made and every
     check with its number: the file to copy to a --soils folder."""
-    cmd = open(os.path.join(run_dir, "best.liggghts")).readlines()[1].lstrip("# ").strip()
+    cmd = open(os.path.join(run_dir, "best.liggghts"), encoding="utf-8").readlines()[1].lstrip("# ").strip()
     cmd = cmd.replace(os.path.abspath(run_dir), "OUT").replace(ROOT + "/", "")
     # the executable is the machine's, not the soil's: a reader runs their own build
     cmd = re.sub(r" --exe \S+", "", cmd)
@@ -114,15 +114,15 @@ def write_fragment(state, run_dir, s, dest):
                      "against the specimen)")
     failed = [k for k, v in s["checks"].items() if not v]
     lines.append("# checks failed: " + (", ".join(failed) if failed else "none"))
-    with open(dest, "w") as f:
-        f.write("\n".join(lines) + "\n" + open(os.path.join(run_dir, "calibrated.liggghts")).read())
+    with open(dest, "w", encoding="utf-8") as f:
+        f.write("\n".join(lines) + "\n" + open(os.path.join(run_dir, "calibrated.liggghts"), encoding="utf-8").read())
 
 
 def mckyes_ali_model(fragment, c_kpa, phi_deg, tool="chisel", scale=0.5):
     """McKyes-Ali's draft (N) of the tool at the bin check's scale with the soil's c and phi
     replaced by the model's own (its unit weight, tool friction and adhesion the fragment's)."""
     from clay_workflow.tillage.analytical import mckyes, soil_parameters
-    t = json.load(open(os.path.join(ROOT, "meshes", "tools.json")))[tool]
+    t = json.load(open(os.path.join(ROOT, "meshes", "tools.json"), encoding="utf-8"))[tool]
     depth, width = t["working_depth_m"] * scale, t["working_width_m"] * scale
     soil = soil_parameters(fragment, depth, scale)
     h, _ = mckyes(t["parameters"]["rake_angle"], width, depth, soil["gamma_kNm3"], c_kpa, phi_deg,

@@ -178,6 +178,29 @@ class TriaxialCellWalls(unittest.TestCase):
         shutil.rmtree(d)
 
 
+class FragmentsInTheCLocale(unittest.TestCase):
+    """VTK's import sets the process's LC_CTYPE to C (so a pull's metrics, which read the dumps,
+    ran in an ASCII locale): a fragment whose header holds non-ASCII text (a published one has
+    "337 \u00b1 30 kPa") is still read, because the package opens its text files as UTF-8."""
+
+    def test_read_fragment_after_setlocale_c(self):
+        import locale
+        from clay_workflow.io.deck_io import read_fragment
+        d = tempfile.mkdtemp()
+        path = os.path.join(d, "fragment.liggghts")
+        with open(path, "w", encoding="utf-8") as f:
+            f.write("# unconfined peak 337 \u00b1 30 kPa, phi 25.0 \u00b0\nvariable clayCohesionUpperKPa equal 163\n")
+        before = locale.setlocale(locale.LC_CTYPE)
+        try:
+            locale.setlocale(locale.LC_CTYPE, "C")
+            self.assertEqual(locale.getpreferredencoding(False).lower().replace("-", ""), "ansi_x3.41968")
+            variables, _ = read_fragment(path)
+        finally:
+            locale.setlocale(locale.LC_CTYPE, before)
+        self.assertEqual(variables["clayCohesionUpperKPa"], 163.0)
+        shutil.rmtree(d)
+
+
 class NegativeNumbersAreValues(unittest.TestCase):
     def test_shielded(self):
         self.assertEqual(cli.argv_with_negative_numbers(["--sigma3", "-25e3", "-1", "-.5", "--out", "-x"]),

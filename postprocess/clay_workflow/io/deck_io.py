@@ -16,7 +16,7 @@ def read_fragment(path):
     floats, the value of a 'string' variable is a str."""
     if not os.path.exists(path):
         raise FileNotFoundError(f"{path}: no such soil fragment (clay-soil --liggghts writes one)")
-    text = open(path).read().replace("&\n", " ")
+    text = open(path, encoding="utf-8").read().replace("&\n", " ")
     variables, props = {}, {}
     for line in text.splitlines():
         line = line.split("#")[0].strip()
@@ -43,7 +43,7 @@ def calibration_status(path):
     variables, _ = read_fragment(path)
     if all(name in variables for name in CALIBRATED_VARIABLES):
         return "calibrated"
-    with open(path) as f:
+    with open(path, encoding="utf-8") as f:
         return "stand-in" if f.readline().startswith(STANDIN_HEADER) else "uncalibrated"
 
 
@@ -73,7 +73,7 @@ def read_deck_variables(path, required=(), writer="the deck that ran before"):
     if not os.path.exists(path):
         raise FileNotFoundError(f"{path}: missing (written by {writer})")
     info = {}
-    for line in open(path):
+    for line in open(path, encoding="utf-8"):
         w = line.split()
         if len(w) == 4 and w[0] == "variable":
             info[w[1]] = float(w[3]) if w[2] == "equal" else w[3]
@@ -98,7 +98,7 @@ def read_csv(path, kind):
     a file whose header is not that kind's, or without rows, is an error that names it."""
     if not os.path.exists(path):
         raise FileNotFoundError(f"{path}: missing (written by {CSV_WRITERS[kind]})")
-    with open(path) as f:
+    with open(path, encoding="utf-8") as f:
         reader = csv.reader(f)
         header = tuple(next(reader, ()))
         rows = [r for r in reader if r]

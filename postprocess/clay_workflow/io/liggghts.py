@@ -38,7 +38,7 @@ def error_line(text):
 def run_logged(cmd, cwd, log):
     """Runs cmd in cwd, appending its output to log after the line that repeats it by hand;
     returns the exit code."""
-    with open(log, "a") as out:
+    with open(log, "a", encoding="utf-8") as out:
         out.write("# cd " + cwd + " && " + " ".join(cmd) + "\n")
         out.flush()
         return subprocess.run(cmd, cwd=cwd, env=ENV, stdout=out, stderr=subprocess.STDOUT).returncode
@@ -48,7 +48,7 @@ def finished(folder, marker):
     """Whether the run in folder got as far as the line `marker` of its log.lammps (how the
     resumable lab tests tell a finished run from one to do again)."""
     log = os.path.join(folder, "log.lammps")
-    return os.path.exists(log) and marker in open(log, errors="replace").read()
+    return os.path.exists(log) and marker in open(log, errors="replace", encoding="utf-8").read()
 
 
 def run_deck(exe, deck, ranks, folder, variables, cwd, what):
@@ -64,9 +64,9 @@ def run_deck(exe, deck, ranks, folder, variables, cwd, what):
     for k, v in variables.items():  # a list or tuple: an index variable of several values
         args += ["-var", k] + ([str(x) for x in v] if isinstance(v, (list, tuple)) else [str(v)])
     screen = os.path.join(folder, "screen.txt")
-    with open(screen, "w") as out:
+    with open(screen, "w", encoding="utf-8") as out:
         p = subprocess.run(mpirun_command(exe, ranks, args), cwd=cwd, env=ENV, stdout=out,
                            stderr=subprocess.STDOUT)
     if p.returncode != 0:
         raise RunFailed(f"{what} in {folder} failed (exit {p.returncode}): "
-                        f"{error_line(open(screen, errors='replace').read())}")
+                        f"{error_line(open(screen, errors='replace', encoding='utf-8').read())}")

@@ -108,7 +108,7 @@ def read_experiment(path):
     strain, stress = [], []
     if not os.path.isfile(path):
         refuse(TOOL, "--experiment", path, "no such file")
-    with open(path) as f:
+    with open(path, encoding="utf-8") as f:
         rows = list(csv.reader(f))
     for n, row in enumerate(rows[1:], start=2):
         if not row or not row[0].strip():
@@ -200,7 +200,7 @@ class Runner:
                              "run the calibration again to resume")
         if p.returncode != 0:
             log = os.path.join(folder, "log.lammps")
-            tail = open(log, errors="replace").read()[-1500:] if os.path.exists(log) else p.stdout[-1500:]
+            tail = open(log, errors="replace", encoding="utf-8").read()[-1500:] if os.path.exists(log) else p.stdout[-1500:]
             raise RuntimeError(f"LIGGGHTS failed in {folder}:\n{tail}")
 
     def params_fragment(self, values):
@@ -222,9 +222,9 @@ class Runner:
         compresses it (ucs_raw.csv)."""
         folder = self.candidate_dir(values)
         os.makedirs(folder, exist_ok=True)
-        with open(os.path.join(folder, "params.liggghts"), "w") as f:
+        with open(os.path.join(folder, "params.liggghts"), "w", encoding="utf-8") as f:
             f.write(self.params_fragment(values))
-        with open(os.path.join(folder, "params.json"), "w") as f:
+        with open(os.path.join(folder, "params.json"), "w", encoding="utf-8") as f:
             json.dump(values, f)
         return folder, self.common + ["-var", "prepare", "1", "-var", "compress", "1",
                                       "-var", "params", os.path.join(folder, "params.liggghts"),
@@ -234,19 +234,19 @@ class Runner:
         folder, variables = self.prepare_candidate(values)
         result = os.path.join(folder, "result.json")
         if os.path.exists(result):  # finished in an earlier (interrupted) calibration
-            return json.load(open(result))["objective"]
+            return json.load(open(result, encoding="utf-8"))["objective"]
         try:
             self.liggghts(folder, variables)
         except RuntimeError as e:  # e.g. a parameter set the model rejects: no fit
             print(f"calibrate: candidate {values} failed, misfit = inf\n{str(e)[-400:]}", flush=True)
-            with open(result, "w") as f:
+            with open(result, "w", encoding="utf-8") as f:
                 json.dump({"params": values, "objective": float("inf"), "error": str(e)[-2000:]}, f)
             return float("inf")
         return self.finish(folder, values, exp)
 
     def finish(self, folder, values, exp):
         obj = objective(exp, read_curve(folder))
-        with open(os.path.join(folder, "result.json"), "w") as f:
+        with open(os.path.join(folder, "result.json"), "w", encoding="utf-8") as f:
             json.dump({"params": values, "objective": obj}, f)
         return obj
 
@@ -277,19 +277,19 @@ def run_slurm(runner, batch, exp, dry_run):
     os.makedirs(os.path.join(runner.run_dir, "runs"), exist_ok=True)
     jobs_file = os.path.join(runner.run_dir, "runs", "slurm-jobs.txt")
     todo = []
-    with open(jobs_file, "w") as f:
+    with open(jobs_file, "w", encoding="utf-8") as f:
         for values in batch:
             folder, variables = runner.prepare_candidate(values)
             f.write(folder + " " + " ".join(variables) + "\n")
             todo.append((folder, values))
     script = slurm_script(runner, batch, jobs_file)
     path = os.path.join(runner.run_dir, "runs", "slurm-array.sh")
-    open(path, "w").write(script)
+    open(path, "w", encoding="utf-8").write(script)
     if dry_run:
         print(script, end="")
         return None
     subprocess.run(["sbatch", "--wait", path], check=True)
-    return [json.load(open(os.path.join(fo, "result.json")))["objective"]
+    return [json.load(open(os.path.join(fo, "result.json"), encoding="utf-8"))["objective"]
             if os.path.exists(os.path.join(fo, "result.json")) else runner.finish(fo, v, exp)
             for fo, v in todo]
 
@@ -453,12 +453,12 @@ def _main(argv):
     if not math.isfinite(best_f):
         raise SystemExit(f"calibrate: every one of the {len(history)} candidates failed: no fit")
     best = rounded({p.name: p.from_unit(u) for p, u in zip(params, best_u)})
-    with open(os.path.join(runner.run_dir, "best.liggghts"), "w") as f:
+    with open(os.path.join(runner.run_dir, "best.liggghts"), "w", encoding="utf-8") as f:
         f.write(f"# best fit of postprocess/calibrate.py to {exp_name} (misfit {best_f:.4g})\n")
         f.write("# " + " ".join(sys.argv) + "\n")
         f.write(f"# include after {args.soil}\n")
         f.write(runner.params_fragment(best))
-    with open(os.path.join(runner.run_dir, "best.json"), "w") as f:
+    with open(os.path.join(runner.run_dir, "best.json"), "w", encoding="utf-8") as f:
         json.dump({"params": best, "objective": best_f, "evaluations": len(history),
                    "failed": failed}, f, indent=1)
     plot_fit(runner, best, exp)
@@ -542,15 +542,15 @@ def write_calibrated(run_dir, soil, best_dir):
     density (the one preparation: every deck that includes the fragment presses its soil to
     it, the bin included) and the fitted values. The fragment to use in place of the soil's
     everywhere (tillage_runner.py --soils)."""
-    words = open(os.path.join(best_dir, "packing.txt")).read().split()
+    words = open(os.path.join(best_dir, "packing.txt"), encoding="utf-8").read().split()
     if "compaction_stress_Pa" not in words:
         raise SystemExit(f"calibrate: {best_dir}/packing.txt does not say how the specimen was pressed: "
                          "prepared by decks older than the density criterion; use another --run-dir")
     stress = float(words[words.index("compaction_stress_Pa") + 1])
     path = os.path.join(run_dir, "calibrated.liggghts")
     prepared_fragment(soil, path, stress)
-    fitted = "".join(line for line in open(os.path.join(run_dir, "best.liggghts")) if not line.startswith("#"))
-    with open(path, "a") as f:
+    fitted = "".join(line for line in open(os.path.join(run_dir, "best.liggghts"), encoding="utf-8") if not line.startswith("#"))
+    with open(path, "a", encoding="utf-8") as f:
         f.write("\n# fitted values (best.liggghts)\n" + fitted)
     return path
 
@@ -562,7 +562,7 @@ def failed_candidates(run_dir):
     for key in sorted(os.listdir(runs)) if os.path.isdir(runs) else []:
         path = os.path.join(runs, key, "result.json")
         if os.path.exists(path):
-            r = json.load(open(path))
+            r = json.load(open(path, encoding="utf-8"))
             if "error" in r:
                 out.append({"params": r["params"], "error": r["error"]})
     return out
@@ -595,13 +595,13 @@ def keep_inputs(run_dir, inputs, tool):
     inputs = json.loads(json.dumps(inputs))  # as it reads back (lists, floats)
     path = os.path.join(run_dir, "inputs.json")
     if os.path.exists(path):
-        old = json.load(open(path))
+        old = json.load(open(path, encoding="utf-8"))
         diff = {k: (old.get(k), v) for k, v in inputs.items() if old.get(k) != v}
         if diff:
             raise SystemExit(f"{tool}: {run_dir} holds runs made with other inputs "
                              f"(was, now: {diff}); use another --run-dir")
     else:
-        with open(path, "w") as f:
+        with open(path, "w", encoding="utf-8") as f:
             json.dump(inputs, f, indent=1)
 
 

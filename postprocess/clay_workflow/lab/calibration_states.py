@@ -76,7 +76,7 @@ def variant_fragment(soil, dest, clay_soil, extra):
     """The state's fragment written again by clay-soil with the options `extra` added
     (--brittle-bonds 1, --stiffness-factor F): the command is the one in the fragment's
     header, so nothing else can differ."""
-    head = open(soil).readline()
+    head = open(soil, encoding="utf-8").readline()
     marker = "written by: "
     if marker not in head:
         raise SystemExit(f"calibrate_states: {soil} has no 'written by:' header to regenerate it from")
@@ -100,10 +100,10 @@ def recorded_command(cmd, out):
 
 def run(cmd, log):
     print("  $ " + " ".join(cmd), flush=True)
-    with open(log, "a") as f:
+    with open(log, "a", encoding="utf-8") as f:
         rc = subprocess.run(cmd, cwd=ROOT, stdout=f, stderr=subprocess.STDOUT).returncode
     if rc != 0:
-        text = open(log, errors="replace").read()
+        text = open(log, errors="replace", encoding="utf-8").read()
         raise StateFailed(f"{os.path.basename(cmd[1])} failed ({rc}), see {log}: "
                           + (error_line(text) if "ERROR" in text or "error" in text else
                              text.strip().splitlines()[-1] if text.strip() else "no output"))
@@ -111,11 +111,11 @@ def run(cmd, log):
 
 def best_run(run_dir):
     """The calibration's best candidate: its parameters and its UCS curve's summary."""
-    best = json.load(open(os.path.join(run_dir, "best.json")))
+    best = json.load(open(os.path.join(run_dir, "best.json"), encoding="utf-8"))
     for key in os.listdir(os.path.join(run_dir, "runs")):
         folder = os.path.join(run_dir, "runs", key)
         p = os.path.join(folder, "params.json")
-        if os.path.exists(p) and json.load(open(p)) == best["params"]:
+        if os.path.exists(p) and json.load(open(p, encoding="utf-8")) == best["params"]:
             return best, summarize(*read_curve(folder)), folder
     raise SystemExit(f"calibrate_states: {run_dir}/best.json names no run of runs/")
 
@@ -125,7 +125,7 @@ def packing_state(packing_txt):
     mean coordination number (contacts per sphere) of the dump beside it, and for a lab
     specimen how it was pressed: the stress the press stopped at (Pa) and the dry bulk
     density under the platen then (kg/m^3), which the preparation decks append."""
-    words = open(packing_txt).read().split()
+    words = open(packing_txt, encoding="utf-8").read().split()
     _, radius, pos = read_dump(packing_txt + ".dump")
     state = {"bulk_density_dry_g_cm3": float(words[words.index("bulk_density_dry_g_cm3") + 1]),
              "porosity": float(words[words.index("porosity") + 1]),
@@ -143,14 +143,14 @@ def prepared_fragment(soil, dest, stress):
     fragment that carries its compaction stress already was pressed to it, and keeps it."""
     variables, _ = read_fragment(soil)
     if all(name in variables for name in CALIBRATED_VARIABLES):
-        text = open(soil).read()
+        text = open(soil, encoding="utf-8").read()
     else:
-        text = open(soil).read() + (
+        text = open(soil, encoding="utf-8").read() + (
             "\n# the state's compaction stress, Pa: its UCS specimen reached the state's dry bulk density\n"
             "# at it (postprocess/calibrate_states.py); every deck presses this soil to it\n"
             + "".join(f"variable {name} equal {stress:.10g}\n" for name in CALIBRATED_VARIABLES))
-    if not os.path.exists(dest) or open(dest).read() != text:
-        open(dest, "w").write(text)
+    if not os.path.exists(dest) or open(dest, encoding="utf-8").read() != text:
+        open(dest, "w", encoding="utf-8").write(text)
     return dest
 
 
@@ -165,7 +165,7 @@ def profile_fragment(profile, upper, lower):
     fitted = {}
     for layer, path in (("upper", upper), ("lower", lower)):
         v, props = read_fragment(path)
-        text = open(path).read()
+        text = open(path, encoding="utf-8").read()
         names = sorted(set(re.findall(r"^fix cal_(\w+) ", text, flags=re.M)))
         if names != ["clayCohesionK3"]:
             raise SystemExit(f"calibrate_states: {path} fits {names}; the profile composer carries only "
@@ -182,7 +182,7 @@ def profile_fragment(profile, upper, lower):
             f"# with the upper layer of {os.path.relpath(upper, ROOT)} and the lower layer of "
             f"{os.path.relpath(lower, ROOT)}\n"
             f"# (their headers give the fits and the checks they fail)\n\n"
-            + open(profile).read()
+            + open(profile, encoding="utf-8").read()
             + "\n# fitted values: soil-soil k3 of each layer (across the boundary: the upper's)\n"
             + property_line("clayCohesionK3", k3, fix_prefix(profile))
             + "# each layer's compaction stress, Pa (the one preparation, docs/calibration.md)\n"
@@ -192,7 +192,7 @@ def profile_fragment(profile, upper, lower):
 
 def calibrated_fragment(state, soil, best_liggghts, command, summary):
     """The soil fragment with the fitted entries put in its own fix lines."""
-    fitted = open(best_liggghts).read()
+    fitted = open(best_liggghts, encoding="utf-8").read()
     lines = [f"# calibrated soil state {state} (postprocess/calibrate_states.py)",
              f"# command: {command}",
              f"# UCS peak {summary['ucs_peak_kPa']:.1f} kPa against q_u {summary['q_u_target_kPa']:.1f} kPa; "
@@ -206,7 +206,7 @@ def calibrated_fragment(state, soil, best_liggghts, command, summary):
         failed = [k for k, ok in summary["checks"].items() if not ok]
         lines.append("# checks failed (docs/calibration.md): " + (", ".join(failed) if failed else "none"))
     lines.append("")
-    return "\n".join(lines) + open(soil).read() + "\n# fitted values\n" + \
+    return "\n".join(lines) + open(soil, encoding="utf-8").read() + "\n# fitted values\n" + \
         "".join(l + "\n" for l in fitted.splitlines() if not l.startswith("#"))
 
 
@@ -219,7 +219,7 @@ def standin_fragment(state, soil, reason):
             f"# why: {reason}\n"
             "# This is the uncalibrated fragment below, unchanged, so that the paper's matrix runs with\n"
             "# every state; results with it are marked 'stand-in' (docs/calibration.md).\n\n"
-            + open(soil).read())
+            + open(soil, encoding="utf-8").read())
 
 
 def publish_standins(summary, soils_dir, dest):
@@ -230,10 +230,10 @@ def publish_standins(summary, soils_dir, dest):
     for state, r in sorted(summary.items()):
         path = os.path.join(dest, f"{state}.liggghts")
         if r.get("calibrated") is False and state in STATES:
-            if os.path.exists(path) and not open(path).readline().startswith(STANDIN_HEADER):
+            if os.path.exists(path) and not open(path, encoding="utf-8").readline().startswith(STANDIN_HEADER):
                 raise SystemExit(f"calibrate_states: {path} is a calibrated fragment but the summary says "
                                  f"{state} is not calibrated: publish its calibration again")
-            with open(path, "w") as f:
+            with open(path, "w", encoding="utf-8") as f:
                 f.write(standin_fragment(state, os.path.join(soils_dir, f"{STATES[state]}.liggghts"), r["error"]))
             written.append(state)
     return written
@@ -375,10 +375,10 @@ def _main(argv):
         try:
             if not os.path.exists(os.path.join(ucs_dir, "best.json")):
                 # the command as it ran (a later call may build another one: the record says what ran)
-                open(os.path.join(folder, "command.txt"), "w").write(" ".join(cal) + "\n")
+                open(os.path.join(folder, "command.txt"), "w", encoding="utf-8").write(" ".join(cal) + "\n")
                 run(cal, os.path.join(folder, "calibrate.txt"))
             if os.path.exists(os.path.join(folder, "command.txt")):
-                cal = open(os.path.join(folder, "command.txt")).read().split()
+                cal = open(os.path.join(folder, "command.txt"), encoding="utf-8").read().split()
             # the best candidate's specimen, prepared with the fitted parameters
             best, ucs, best_dir = best_run(ucs_dir)
             specimen = pressed = packing_state(os.path.join(best_dir, "packing.txt"))
@@ -395,8 +395,8 @@ def _main(argv):
             fit_of_shear = os.path.join(shear_dir, "ucs_fit.json")
             if not os.path.exists(os.path.join(shear_dir, "summary.json")):
                 run(shear, os.path.join(folder, "shear.txt"))
-                json.dump(best["params"], open(fit_of_shear, "w"))
-            elif not os.path.exists(fit_of_shear) or json.load(open(fit_of_shear)) != best["params"]:
+                json.dump(best["params"], open(fit_of_shear, "w", encoding="utf-8"))
+            elif not os.path.exists(fit_of_shear) or json.load(open(fit_of_shear, encoding="utf-8")) != best["params"]:
                 raise StateFailed(f"{shear_dir} does not say it sheared the current UCS fit {best['params']} "
                                   f"(its {os.path.basename(fit_of_shear)}): delete it to shear the current fit")
         except StateFailed as e:
@@ -406,7 +406,7 @@ def _main(argv):
                               "phi_target_deg": t["phi_target_deg"], "command": recorded_command(cal, a.out)}
             continue
         bin_packing = packing_state(bins[state]) if state in bins else None
-        sh = json.load(open(os.path.join(shear_dir, "summary.json")))
+        sh = json.load(open(os.path.join(shear_dir, "summary.json"), encoding="utf-8"))
         fit = sh["peak_fit"]
         r = {"ucs_peak_kPa": ucs["peak_stress_kPa"], "q_u_target_kPa": t["q_u_target_kPa"],
              "e50_MPa": ucs["secant_modulus_MPa"], "E_target_MPa": t["E_target_MPa"],
@@ -447,7 +447,7 @@ def _main(argv):
         if a.publish:
             dest = os.path.join(ROOT, "input", "soils", "calibrated")
             os.makedirs(dest, exist_ok=True)
-            with open(os.path.join(dest, f"{state}.liggghts"), "w") as f:
+            with open(os.path.join(dest, f"{state}.liggghts"), "w", encoding="utf-8") as f:
                 f.write(calibrated_fragment(state, soil, os.path.join(ucs_dir, "best.liggghts"), r["command"], r))
             docs = os.path.join(ROOT, "docs", "results", "calibration", state)
             os.makedirs(docs, exist_ok=True)
@@ -460,15 +460,15 @@ def _main(argv):
         if same in results:
             results[other] = dict(results[same], same_state_as=same)
     path = os.path.join(a.out, "summary.json")
-    old = json.load(open(path)) if os.path.exists(path) else {}
+    old = json.load(open(path, encoding="utf-8")) if os.path.exists(path) else {}
     old.update(results)
-    json.dump(old, open(path, "w"), indent=1)
+    json.dump(old, open(path, "w", encoding="utf-8"), indent=1)
     if a.publish:
         # the published summary keeps the states published before (by other calls)
         docs_summary = os.path.join(ROOT, "docs", "results", "calibration", "summary.json")
-        published = json.load(open(docs_summary)) if os.path.exists(docs_summary) else {}
+        published = json.load(open(docs_summary, encoding="utf-8")) if os.path.exists(docs_summary) else {}
         published.update(results)
-        json.dump(published, open(docs_summary, "w"), indent=1)
+        json.dump(published, open(docs_summary, "w", encoding="utf-8"), indent=1)
         dest = os.path.join(ROOT, "input", "soils", "calibrated")
         os.makedirs(dest, exist_ok=True)
         for state in publish_standins(published, os.path.join(ROOT, "input", "soils"), dest):
@@ -476,7 +476,7 @@ def _main(argv):
         # the hardpan profile of the runner's combined-tool case, from its two calibrated layers
         layers = [os.path.join(dest, f"{s}.liggghts") for s in PROFILE_LAYERS]
         if all(os.path.exists(p) for p in layers):
-            with open(os.path.join(dest, "hardpan.liggghts"), "w") as f:
+            with open(os.path.join(dest, "hardpan.liggghts"), "w", encoding="utf-8") as f:
                 f.write(profile_fragment(os.path.join(ROOT, "input", "soils", "hardpan.liggghts"), *layers))
     print(f"calibrate_states: {path}")
     not_done = [k for k, v in results.items() if not v["calibrated"]]

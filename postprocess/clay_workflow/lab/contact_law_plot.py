@@ -53,7 +53,7 @@ def draw(build):
         cmd += ["-var", k, str(v)]
     subprocess.run(cmd, cwd=tmp, check=True, capture_output=True, env=ENV)
     rows = []
-    for line in open(os.path.join(tmp, "pull.txt")):
+    for line in open(os.path.join(tmp, "pull.txt"), encoding="utf-8"):
         x1, x2, vx2, fx1 = (float(w) for w in line.split())
         rows.append((0.01 - (x2 - x1), -vx2, -fx1))
     text = "".join(f"{d!r} {r!r}\n" for d, r, _ in rows)

@@ -100,7 +100,7 @@ class Candidates:
         """The params fragment of a candidate: the options fragment, then each free value."""
         text = "# candidate of postprocess/calibrate_joint.py\n"
         if self.args.options:
-            text += f"# the fixed options: {self.args.options}\n" + open(self.args.options).read().rstrip("\n") + "\n"
+            text += f"# the fixed options: {self.args.options}\n" + open(self.args.options, encoding="utf-8").read().rstrip("\n") + "\n"
         for name, v in values.items():
             if name in self.active:  # replace the soil-soil entries of the fix in effect
                 fix_id, matrix = self.active[name]
@@ -135,9 +135,9 @@ class Candidates:
         folder = self.folder(values, seed)
         result_path = os.path.join(folder, "result.json")
         if os.path.exists(result_path):  # the test's numbers; the misfit with today's weights
-            return self.scored(json.load(open(result_path)))
+            return self.scored(json.load(open(result_path, encoding="utf-8")))
         os.makedirs(folder, exist_ok=True)
-        with open(os.path.join(folder, "params.liggghts"), "w") as f:
+        with open(os.path.join(folder, "params.liggghts"), "w", encoding="utf-8") as f:
             f.write(self.fragment_text(values))
         result = {"params": values, "seed": seed}
         print(f"{TOOL}: candidate " + " ".join(f"{k}={x:.4g}" for k, x in values.items())
@@ -150,7 +150,7 @@ class Candidates:
             result["error"] = str(e)[-2000:]  # the law or the deck refuses the set
         except ValueError as e:  # the circles give no envelope
             result["error"] = str(e)[-2000:]
-        with open(result_path, "w") as f:
+        with open(result_path, "w", encoding="utf-8") as f:
             json.dump(result, f, indent=1)
         return self.scored(result)
 
@@ -210,9 +210,9 @@ def slurm(args, argv):
              "set -euo pipefail", f"cd {ROOT}", " ".join(shlex.quote(c) for c in cmd)]
     path = os.path.join(os.path.abspath(args.run_dir), "slurm-calibration.sh")
     os.makedirs(os.path.dirname(path), exist_ok=True)
-    open(path, "w").write("\n".join(lines) + "\n")
+    open(path, "w", encoding="utf-8").write("\n".join(lines) + "\n")
     if args.dry_run:
-        print(open(path).read(), end="")
+        print(open(path, encoding="utf-8").read(), end="")
     else:
         subprocess.run(["sbatch", path], check=True)
     return 0
@@ -249,7 +249,7 @@ def parse(argv):
 def clay_pair_parameters():
     """The names of model clay's peratomtypepair parameters, from the law's own table
     (src/law/clay_parameters.h, which docs/reference/model_clay.md mirrors)."""
-    text = open(os.path.join(ROOT, "src", "law", "clay_parameters.h")).read()
+    text = open(os.path.join(ROOT, "src", "law", "clay_parameters.h"), encoding="utf-8").read()
     return set(re.findall(r'\{"(clay\w+)",\s*"[^"]*",\s*"[^"]*",\s*Layout::PerTypePair', text))
 
 
@@ -353,7 +353,7 @@ def plot_search(cands, best, path):
 
 def write_outputs(cands, best, stats):
     run_dir = cands.run_dir
-    with open(os.path.join(run_dir, "best.liggghts"), "w") as f:
+    with open(os.path.join(run_dir, "best.liggghts"), "w", encoding="utf-8") as f:
         f.write(f"# best of postprocess/calibrate_joint.py (misfit {best['misfit']:.4g}): "
                 + json.dumps(best["params"]) + "\n# " + " ".join(sys.argv) + "\n")
         f.write(cands.fragment_text(best["params"]))
@@ -363,7 +363,7 @@ def write_outputs(cands, best, stats):
                "folder": os.path.relpath(cands.folder(best["params"]), run_dir),
                "history": [{"params": r["params"], "misfit": r["misfit"], "numbers": r.get("numbers"),
                             "error": r.get("error")} for r in cands.history]}
-    with open(os.path.join(run_dir, "best.json"), "w") as f:
+    with open(os.path.join(run_dir, "best.json"), "w", encoding="utf-8") as f:
         json.dump(summary, f, indent=1)
     plot_search(cands, best, os.path.join(run_dir, "search.png"))
     return write_calibrated(run_dir, cands.args.soil, os.path.join(cands.folder(best["params"]), "specimen"))

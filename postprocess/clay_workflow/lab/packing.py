@@ -20,7 +20,7 @@ def read_dump(path):
     """(ids, radii, positions) of a LIGGGHTS text dump with columns id radius x y z."""
     if not os.path.exists(path):
         raise FileNotFoundError(f"{path}: missing (written by input/common/packing.liggghts)")
-    with open(path) as f:
+    with open(path, encoding="utf-8") as f:
         lines = f.read().splitlines()
     start = next(i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS")) + 1
     cols = lines[start - 1].split()[2:]

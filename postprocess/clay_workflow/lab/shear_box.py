@@ -93,7 +93,7 @@ def analyse(args, folders):
                "runs": runs, "peak_fit": peak, "residual_fit": resid,
                "c_target_kPa": c_t, "phi_target_deg": phi_t,
                "c_error": peak["c_kPa"] / c_t - 1, "phi_error_deg": peak["phi_deg"] - phi_t}
-    with open(os.path.join(args.out, "summary.json"), "w") as f:
+    with open(os.path.join(args.out, "summary.json"), "w", encoding="utf-8") as f:
         json.dump(summary, f, indent=1)
     plot(args, folders, runs, peak, c_t, phi_t)
     return summary

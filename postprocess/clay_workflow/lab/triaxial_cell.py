@@ -48,7 +48,7 @@ def active_fixes(paths):
     fixes = {}
     for path in paths:
         _, props = read_fragment(path)
-        text = open(path).read().replace("&\n", " ")
+        text = open(path, encoding="utf-8").read().replace("&\n", " ")
         for line in text.splitlines():
             w = line.split("#")[0].split()
             if len(w) > 4 and w[0] == "fix" and w[3] == "property/global" and w[4] in props:
@@ -71,7 +71,7 @@ def cell_fragment(paths, out):
         prefix = fix_id[:-len(name)] if fix_id.endswith(name) else fix_id
         lines.append(property_line(name, m, prefix, new_id="cell").rstrip("\n"))
     path = os.path.join(out, "cell.liggghts")
-    with open(path, "w") as f:
+    with open(path, "w", encoding="utf-8") as f:
         f.write("\n".join(lines) + "\n")
     return path
 
@@ -198,12 +198,12 @@ def analyse(args, folders):
                "c_error": fit["c_kPa"] / c_t - 1, "phi_error_deg": fit["phi_deg"] - phi_t,
                "ucs_peak_kPa": ucs, "mohr_coulomb_ucs_kPa": mc_ucs,
                "mohr_coulomb_over_ucs": mc_ucs / ucs if ucs else None}
-    with open(os.path.join(args.out, "summary.json"), "w") as f:
+    with open(os.path.join(args.out, "summary.json"), "w", encoding="utf-8") as f:
         json.dump(summary, f, indent=1)
     keys = ("sigma3_target_kPa", "sigma3_at_peak_kPa", "peak_deviator_kPa", "sigma1_at_peak_kPa",
             "strain_at_peak", "failed", "e50_kPa", "volumetric_strain_at_peak", "volumetric_strain_end",
             "sigma3_deviation", "sigma3_effective_at_peak_kPa", "pore_pressure_at_peak_kPa")
-    with open(os.path.join(args.out, "triaxial.csv"), "w") as f:
+    with open(os.path.join(args.out, "triaxial.csv"), "w", encoding="utf-8") as f:
         f.write(",".join(keys) + "\n")
         for r in runs:
             f.write(",".join("" if r[k] is None else str(int(r[k])) if isinstance(r[k], bool) else f"{r[k]:.6g}"

@@ -29,7 +29,7 @@ def read_log(folder):
     path = os.path.join(folder, "log.lammps")
     if not os.path.exists(path):
         return info
-    for line in open(path, errors="replace"):
+    for line in open(path, errors="replace", encoding="utf-8"):
         m = re.search(r"UCS: specimen height H0 = (\S+) m, (\d+) particles, dt = (\S+) s", line)
         if m:
             info["H0_m"], info["particles"], info["dt_s"] = float(m.group(1)), int(m.group(2)), float(m.group(3))

@@ -60,7 +60,7 @@ def _main(argv):
         refuse(TOOL, "bin", a.bin, "has no log.lammps (not a bin folder, or its build has not started)")
     if a.csv and (not a.csv.endswith(".csv") or not os.path.isdir(os.path.dirname(os.path.abspath(a.csv)))):
         refuse(TOOL, "--csv", a.csv, "must be a .csv in an existing folder")
-    rows = phases(open(log, errors="replace").read())
+    rows = phases(open(log, errors="replace", encoding="utf-8").read())
     if not rows:
         raise UserError(f"{TOOL}: bin = {a.bin}: its log.lammps has no finished run yet")
     total = sum(r[3] for r in rows)
@@ -69,7 +69,7 @@ def _main(argv):
         print(f"{name:42s} {runs:5d} {steps:9d} {loop_s:9.1f} {100 * loop_s / total:5.1f}%")
     print(f"{'all':42s} {sum(r[1] for r in rows):5d} {sum(r[2] for r in rows):9d} {total:9.1f}")
     if a.csv:
-        with open(a.csv, "w", newline="") as f:
+        with open(a.csv, "w", newline="", encoding="utf-8") as f:
             w = csv.writer(f)
             w.writerow(["phase", "runs", "steps", "loop_s"])
             w.writerows(rows)

@@ -208,10 +208,10 @@ def write_soils(variant, folder, soils, write=True):
         src = os.path.join(v.soils, f"{soil}.liggghts")
         dest = os.path.join(folder, f"{soil}.liggghts")
         extra = v.extra(soil, src) if v.changes is None or soil in v.changes else ""
-        text = open(src).read() + (f"# targeted experiment '{variant}': {v.change}\n{extra}" if extra else "")
+        text = open(src, encoding="utf-8").read() + (f"# targeted experiment '{variant}': {v.change}\n{extra}" if extra else "")
         # rewritten only when it changes: the bins record their fragment's hash and are reused
-        if not os.path.exists(dest) or open(dest).read() != text:
-            with open(dest, "w") as f:
+        if not os.path.exists(dest) or open(dest, encoding="utf-8").read() != text:
+            with open(dest, "w", encoding="utf-8") as f:
                 f.write(text)
     return folder
 

@@ -39,7 +39,7 @@ def finished_cases(out_dir):
     for path in sorted(glob.glob(os.path.join(out_dir, "cases", "*", "summary.json"))):
         folder = os.path.dirname(path)
         if os.path.exists(os.path.join(folder, "done")):
-            res[os.path.basename(folder)] = json.load(open(path))
+            res[os.path.basename(folder)] = json.load(open(path, encoding="utf-8"))
             if is_restored(folder):  # its metrics are those it was published with
                 res[os.path.basename(folder)]["restored_from"] = source_of(folder)
     return res
@@ -50,7 +50,7 @@ def study_cases(folder):
     (published folders keep no 'done' markers): the earlier study a report compares with."""
     res = {}
     for path in sorted(glob.glob(os.path.join(folder, "cases", "*", "summary.json"))):
-        s = json.load(open(path))
+        s = json.load(open(path, encoding="utf-8"))
         if isinstance(s.get("draft_mean_N"), (int, float)):
             res[os.path.basename(os.path.dirname(path))] = s
     return res

@@ -82,7 +82,7 @@ def _main(argv):
         for k in ("draft_seed0_N", "draft_seed1_N", "ucs_peak_kPa", "ucs_e50_MPa"):
             r[k.replace("_N", "").replace("_kPa", "").replace("_MPa", "") + "_vs_1"] = r[k] / base[k] - 1
     keys = list(rows[0])
-    with open(os.path.join(a.out, "mass_scale.csv"), "w") as f:
+    with open(os.path.join(a.out, "mass_scale.csv"), "w", encoding="utf-8") as f:
         f.write(",".join(keys) + "\n")
         for r in rows:
             f.write(",".join(f"{r[k]:.6g}" for k in keys) + "\n")
@@ -106,7 +106,7 @@ def _main(argv):
                      f"({'within' if worst <= spread else 'beyond'} the spread), "
                      f"UCS peak {100 * r['ucs_peak_vs_1']:+.1f} %, E50 {100 * r['ucs_e50_vs_1']:+.1f} %.")
     text = "\n".join(lines) + "\n"
-    open(os.path.join(a.out, "mass_scale.md"), "w").write(text)
+    open(os.path.join(a.out, "mass_scale.md"), "w", encoding="utf-8").write(text)
     plot(a.out, a.factors)
     print(text)
     return 0

@@ -22,7 +22,7 @@ SPREAD_SEEDS = 2
 
 
 def tool_info():
-    with open(os.path.join(ROOT, "meshes", "tools.json")) as f:
+    with open(os.path.join(ROOT, "meshes", "tools.json"), encoding="utf-8") as f:
         return json.load(f)
 
 
@@ -34,7 +34,7 @@ def tool_mesh(args, tool):
 
 def deck_default(path, name):
     """The default of an 'index' variable of a deck: the decks own their defaults."""
-    for line in open(os.path.join(ROOT, path)):
+    for line in open(os.path.join(ROOT, path), encoding="utf-8"):
         m = re.match(rf"variable\s+{name}\s+index\s+(\S+)", line)
         if m:
             return float(m.group(1))

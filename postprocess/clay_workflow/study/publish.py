@@ -66,7 +66,7 @@ def publish(out, dest):
         n += copy_matching(os.path.join(root, "soils"), os.path.join(dest, rel, "soils"), ("*.liggghts",))
         if rel:  # a variant's own figures (the baseline's in the paper's form)
             n += copy_matching(root, os.path.join(dest, rel), ("*.png",))
-    text = open(os.path.join(dest, "report.md")).read()
+    text = open(os.path.join(dest, "report.md"), encoding="utf-8").read()
     broken = [link for link in re.findall(r"!\[[^\]]*\]\(([^)]+)\)", text)
               if not os.path.exists(os.path.join(dest, link))]
     if broken:

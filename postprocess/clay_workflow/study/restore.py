@@ -26,7 +26,7 @@ BIN_KEYS = ("binParticles", "soilSurface", "binSeed", "binScale")
 def bin_numbers(info_path):
     """{name: value} of BIN_KEYS in a soilbin_info.liggghts ('variable NAME equal VALUE')."""
     values = {}
-    for line in open(info_path):
+    for line in open(info_path, encoding="utf-8"):
         parts = line.split()
         if len(parts) == 4 and parts[0] == "variable" and parts[2] == "equal" and parts[1] in BIN_KEYS:
             values[parts[1]] = float(parts[3])
@@ -42,8 +42,8 @@ def restore_case(src, src_bin, folder, bin_folder, fragment_sha256, settings):
     another case, and that is an error."""
     if not os.path.exists(os.path.join(src, "summary.json")):
         return False
-    summary = json.load(open(os.path.join(src, "summary.json")))
-    pulled_in = os.path.basename(os.path.normpath(open(os.path.join(src, "bin.txt")).read().strip()))
+    summary = json.load(open(os.path.join(src, "summary.json"), encoding="utf-8"))
+    pulled_in = os.path.basename(os.path.normpath(open(os.path.join(src, "bin.txt"), encoding="utf-8").read().strip()))
     if pulled_in != os.path.basename(os.path.normpath(bin_folder)):
         raise SystemExit(f"tillage_runner: --restore: {src} was pulled through the bin {pulled_in}, this run's "
                          f"is {os.path.basename(bin_folder)}")
@@ -51,7 +51,7 @@ def restore_case(src, src_bin, folder, bin_folder, fragment_sha256, settings):
     if not os.path.exists(stamp) or not os.path.exists(os.path.join(src_bin, "soilbin_info.liggghts")):
         raise SystemExit(f"tillage_runner: --restore: {src_bin} has no fragment.sha256 or soilbin_info.liggghts: "
                          f"the bin {src} was pulled through cannot be checked")
-    if open(stamp).read().split()[0] != fragment_sha256:
+    if open(stamp, encoding="utf-8").read().split()[0] != fragment_sha256:
         raise SystemExit(f"tillage_runner: --restore: the bin of {src} was built from another soil fragment "
                          "than this run's")
     for key, value in settings.items():
@@ -61,27 +61,27 @@ def restore_case(src, src_bin, folder, bin_folder, fragment_sha256, settings):
     os.makedirs(folder, exist_ok=True)
     copy_matching(src, folder, CASE_FILES)
     shutil.copy2(os.path.join(src_bin, "soilbin_info.liggghts"), os.path.join(folder, BIN_INFO))
-    with open(os.path.join(folder, RECORD), "w") as f:
+    with open(os.path.join(folder, RECORD), "w", encoding="utf-8") as f:
         f.write(f"{os.path.abspath(src)}\n{os.path.abspath(bin_folder)}\n")
-    open(os.path.join(folder, "done"), "w").close()
+    open(os.path.join(folder, "done"), "w", encoding="utf-8").close()
     return True
 
 
 def source_of(folder):
     """The published case a restored case folder was copied from."""
-    return open(os.path.join(folder, RECORD)).read().splitlines()[0]
+    return open(os.path.join(folder, RECORD), encoding="utf-8").read().splitlines()[0]
 
 
 def check_restored(folder):
     """The restored case in FOLDER against its bin in OUT (restored.txt's second line): its
     summary when the bin is not built here (nothing is pulled through it in OUT) or agrees
     with the published one in BIN_KEYS; an error naming both otherwise."""
-    record = open(os.path.join(folder, RECORD)).read().splitlines()
+    record = open(os.path.join(folder, RECORD), encoding="utf-8").read().splitlines()
     if len(record) != 2:
         raise RuntimeError(f"{folder}/{RECORD} does not name the published case and the bin in OUT: "
                            f"delete {folder} and restore it again")
     bin_folder = record[1]
-    summary = json.load(open(os.path.join(folder, "summary.json")))
+    summary = json.load(open(os.path.join(folder, "summary.json"), encoding="utf-8"))
     info = os.path.join(bin_folder, "soilbin_info.liggghts")
     if not os.path.exists(os.path.join(bin_folder, "soilbin.restart")):
         return summary

@@ -47,7 +47,7 @@ def fragment_hash(path):
 def wall_record(seconds, ranks):
     """A line of wall_s.txt / build_wall_s.txt: the wall time (s), the ranks, and the machine's
     load averages at the end (1, 5, 15 min), so that a time is read with how busy the host was."""
-    load = open("/proc/loadavg").read().split()[:3] if os.path.exists("/proc/loadavg") else []
+    load = open("/proc/loadavg", encoding="utf-8").read().split()[:3] if os.path.exists("/proc/loadavg") else []
     return f"{seconds:.1f} {ranks} {' '.join(load)}\n"
 
 
@@ -58,7 +58,7 @@ def processor_grids(folder):
     path = os.path.join(folder, "screen.txt")
     if not os.path.exists(path):
         return None
-    grids = re.findall(r"^\s*(\d+) by (\d+) by (\d+) MPI processor grid", open(path).read(), re.M)
+    grids = re.findall(r"^\s*(\d+) by (\d+) by (\d+) MPI processor grid", open(path, encoding="utf-8").read(), re.M)
     return sorted({"x".join(g) for g in grids}) or None
 
 
@@ -67,19 +67,19 @@ def build_bin(args, soil, seed):
     # the fragment a bin was built from: a bin is reused only with the same one
     stamp = os.path.join(folder, "fragment.sha256")
     if os.path.exists(os.path.join(folder, "soilbin.restart")):
-        info = open(os.path.join(folder, "soilbin_info.liggghts")).read()
+        info = open(os.path.join(folder, "soilbin_info.liggghts"), encoding="utf-8").read()
         if "binDemoulded" not in info:
             raise RuntimeError(f"soil bin {folder} was built by an older preparation (not "
                                "demoulded, docs/calibration.md): delete it or use another --out")
         if not os.path.exists(stamp):
             raise RuntimeError(f"soil bin {folder} does not say which soil fragment it was built from "
                                "(built before the runner recorded it): delete it or use another --out")
-        if open(stamp).read().split()[0] != fragment_hash(bin_fragment(args, soil)):
+        if open(stamp, encoding="utf-8").read().split()[0] != fragment_hash(bin_fragment(args, soil)):
             raise RuntimeError(f"soil bin {folder} was built from another soil fragment than "
                                f"{bin_fragment(args, soil)}: delete it or use another --out")
         return folder
     os.makedirs(folder, exist_ok=True)
-    with open(stamp, "w") as f:
+    with open(stamp, "w", encoding="utf-8") as f:
         f.write(f"{fragment_hash(bin_fragment(args, soil))}  {bin_fragment(args, soil)}\n")
     t0 = time.time()
     status = calibration_status(bin_fragment(args, soil))
@@ -95,7 +95,7 @@ def build_bin(args, soil, seed):
                 ROOT, os.path.join(folder, "screen.txt"))
     if rc != 0 or not os.path.exists(os.path.join(folder, "soilbin.restart")):
         raise RuntimeError(f"soil bin {soil} failed: see {folder}/log.lammps")
-    with open(os.path.join(folder, "build_wall_s.txt"), "w") as f:
+    with open(os.path.join(folder, "build_wall_s.txt"), "w", encoding="utf-8") as f:
         f.write(wall_record(time.time() - t0, args.np_per_case))
     return folder
 
@@ -120,7 +120,7 @@ def merge_parts(folder):
     at a segment boundary is kept once)."""
     rows, header = {}, None
     for path in parts(folder):
-        with open(path) as f:
+        with open(path, encoding="utf-8") as f:
             lines = f.read().splitlines()
         if not lines:
             continue
@@ -128,7 +128,7 @@ def merge_parts(folder):
         for line in lines[1:]:
             if line.strip():
                 rows[int(line.split(",")[0])] = line
-    with open(os.path.join(folder, "forces.csv"), "w") as f:
+    with open(os.path.join(folder, "forces.csv"), "w", encoding="utf-8") as f:
         f.write((header or ",".join(CSV_COLUMNS["forces"])) + "\n")
         for s in sorted(rows):
             f.write(rows[s] + "\n")
@@ -143,7 +143,7 @@ def check_case_bin(folder, bfolder):
     record = os.path.join(folder, "bin.txt")
     if not os.path.exists(record):
         return
-    pulled_in = open(record).read().strip()
+    pulled_in = open(record, encoding="utf-8").read().strip()
     if os.path.basename(os.path.normpath(pulled_in)) != os.path.basename(os.path.normpath(bfolder)):
         raise SystemExit(f"tillage_runner: {folder} is the pull through the bin {pulled_in}; this run asks "
                          f"for the bin {bfolder} (another --seed, --scale, --compaction or --bin-length): give it "
@@ -209,7 +209,7 @@ def run_case(args, tool, soil, seed):
             wall = time.time() - t0
             # the pull's wall time, summed over its segments (kept across resumes),
             # with the machine's load average at the segment's end
-            with open(os.path.join(folder, "wall_s.txt"), "a") as f:
+            with open(os.path.join(folder, "wall_s.txt"), "a", encoding="utf-8") as f:
                 f.write(wall_record(wall, args.np_per_case))
             now = checkpoints(folder)
             moved_on = os.path.exists(os.path.join(folder, "done")) or (now and step_of(now[-1]) > last)
@@ -224,15 +224,15 @@ def run_case(args, tool, soil, seed):
     from ..tillage.metrics import case_metrics
     summary = case_metrics(folder, tool, soil, args.scale, args.travel, fragment(args, soil),
                            mesh=tool_mesh(args, tool))
-    segments = [line.split() for line in open(os.path.join(folder, "wall_s.txt"))] \
+    segments = [line.split() for line in open(os.path.join(folder, "wall_s.txt"), encoding="utf-8")] \
         if os.path.exists(os.path.join(folder, "wall_s.txt")) else []
     summary["wall_s"] = round(sum(float(w[0]) for w in segments), 1) if segments else None
     summary["ranks"] = sorted({int(w[1]) for w in segments}) if segments else None
     summary["processor_grids"] = processor_grids(folder)
     summary["seed"] = seed
     bwall = os.path.join(args_bin_dir(args, soil, seed), "build_wall_s.txt")
-    summary["bin_wall_s"] = float(open(bwall).read().split()[0]) if os.path.exists(bwall) else None
-    with open(os.path.join(folder, "summary.json"), "w") as f:
+    summary["bin_wall_s"] = float(open(bwall, encoding="utf-8").read().split()[0]) if os.path.exists(bwall) else None
+    with open(os.path.join(folder, "summary.json"), "w", encoding="utf-8") as f:
         json.dump(summary, f, indent=1)
     print(f"[case] {name}: mean draft {summary['draft_mean_N']:.3g} N", flush=True)
     picture = os.path.join(folder, "paraview.png")
@@ -365,7 +365,7 @@ def _main(argv):
         folder = os.path.dirname(submit)
         if args.dry_run:
             for name in ("bins", "cases", "report", "submit"):
-                print(f"==> {folder}/{name}.sh\n" + open(os.path.join(folder, f"{name}.sh")).read())
+                print(f"==> {folder}/{name}.sh\n" + open(os.path.join(folder, f"{name}.sh"), encoding="utf-8").read())
             return 0
         return subprocess.run(["sh", submit], check=False).returncode
     rc = run_cases(args, cases)

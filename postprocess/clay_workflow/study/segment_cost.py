@@ -57,7 +57,7 @@ def segment_row(log_path, segment, wall_s):
     segment that failed before its first step)."""
     if not os.path.exists(log_path):
         return None
-    blocks = run_blocks(open(log_path, errors="replace").read())
+    blocks = run_blocks(open(log_path, errors="replace", encoding="utf-8").read())
     if not blocks:
         return None
     row = dict(max(blocks, key=lambda b: b["steps"]))
@@ -69,12 +69,12 @@ def append_segment(folder, log_path, wall_s):
     """Appends the segment just run to folder/segments.csv (header on the first), numbered
     after the rows already there; nothing when the log has no run."""
     path = os.path.join(folder, "segments.csv")
-    done = sum(1 for _ in open(path)) - 1 if os.path.exists(path) else 0
+    done = sum(1 for _ in open(path, encoding="utf-8")) - 1 if os.path.exists(path) else 0
     row = segment_row(log_path, done + 1, wall_s)
     if row is None:
         return None
     new = not os.path.exists(path)
-    with open(path, "a", newline="") as f:
+    with open(path, "a", newline="", encoding="utf-8") as f:
         w = csv.DictWriter(f, fieldnames=COLUMNS, restval="")
         if new:
             w.writeheader()
@@ -87,7 +87,7 @@ def read_segments(folder):
     path = os.path.join(folder, "segments.csv")
     if not os.path.exists(path):
         return []
-    with open(path) as f:
+    with open(path, encoding="utf-8") as f:
         return [{k: float(v) if v not in ("", None) else None for k, v in r.items()}
                 for r in csv.DictReader(f)]
 
@@ -108,7 +108,7 @@ def segment_table(folder, moved_m=0.005):
     the tool and its wake), and how many those are."""
     from ..io.vtk_io import dump_files, read_particles
     start = {line.split()[1]: float(line.split()[3])
-             for line in open(os.path.join(folder, "pull_start.liggghts"))}
+             for line in open(os.path.join(folder, "pull_start.liggghts"), encoding="utf-8")}
     step0 = int(start["pullStartStep"])
     dumps = {int(re.findall(r"(\d+)\.vtk$", f)[0]) - step0: f for f in dump_files(folder, "particles")}
     rows, steps = [], 0

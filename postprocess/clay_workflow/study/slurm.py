@@ -61,10 +61,10 @@ def write_slurm(args, cases, bins):
         f"#SBATCH --output={d}/clay-report-%j.out", "set -eu",
         f"exec {sys.executable} {runner} --cases {all_cases} " + " ".join(shlex.quote(a) for a in fw), ""])
     for name, text in scripts.items():
-        with open(os.path.join(d, f"{name}.sh"), "w") as f:
+        with open(os.path.join(d, f"{name}.sh"), "w", encoding="utf-8") as f:
             f.write(text)
     submit = os.path.join(d, "submit.sh")
-    with open(submit, "w") as f:
+    with open(submit, "w", encoding="utf-8") as f:
         f.write("\n".join([
             "#!/bin/sh", "# submits the bins, then the pulls once every bin is built, then the report", "set -eu",
             f"bins=$(sbatch --parsable {d}/bins.sh)",

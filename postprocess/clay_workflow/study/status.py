@@ -36,7 +36,7 @@ def wall_seconds(path):
     """The summed first column of a wall_s.txt / build_wall_s.txt (0 when absent)."""
     if not os.path.exists(path):
         return 0.0
-    return sum(float(line.split()[0]) for line in open(path) if line.strip())
+    return sum(float(line.split()[0]) for line in open(path, encoding="utf-8") if line.strip())
 
 
 def first_segment(folder):
@@ -44,7 +44,7 @@ def first_segment(folder):
     path = os.path.join(folder, "wall_s.txt")
     if not os.path.exists(path):
         return None
-    lines = [line for line in open(path) if line.strip()]
+    lines = [line for line in open(path, encoding="utf-8") if line.strip()]
     return float(lines[0].split()[0]) if lines else None
 
 
@@ -67,7 +67,7 @@ def summary_number(folder, key):
     and mass_scale, and the bin_wall_s of its bin (which a case restored from a published folder
     on a machine that started anew brings, though not the bin)."""
     path = os.path.join(folder, "summary.json")
-    v = (json.load(open(path)) if os.path.exists(path) else {}).get(key)
+    v = (json.load(open(path, encoding="utf-8")) if os.path.exists(path) else {}).get(key)
     return v if isinstance(v, (int, float)) and v > 0 else None
 
 

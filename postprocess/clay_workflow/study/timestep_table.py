@@ -54,7 +54,7 @@ def _main(argv):
     base = next(r for r in rows if r["N"] == 15)
     spread = abs(seed["draft_mean_N"] / base["draft_mean_N"] - 1)
     keys = list(rows[0])
-    with open(os.path.join(a.out, "timestep.csv"), "w") as f:
+    with open(os.path.join(a.out, "timestep.csv"), "w", encoding="utf-8") as f:
         f.write(",".join(keys) + "\n")
         for r in rows:
             f.write(",".join(f"{r[k]:.6g}" for k in keys) + "\n")
@@ -76,6 +76,6 @@ def _main(argv):
         ok = [r["N"] for r in rows if within(r, key)]
         lines.append(f"Within 3 % of the finest (N = {finest['N']}) in {what}: N = {', '.join(map(str, ok)) or 'none'}.")
     text = "\n".join(lines) + "\n"
-    open(os.path.join(a.out, "timestep.md"), "w").write(text)
+    open(os.path.join(a.out, "timestep.md"), "w", encoding="utf-8").write(text)
     print(text)
     return 0

@@ -39,7 +39,7 @@ def bin_dump(case_folder):
     info = os.path.join(case_folder, "bin.txt")
     if not os.path.exists(info):
         raise FileNotFoundError(f"{info}: missing (the runner writes the bin folder of every case there)")
-    path = os.path.join(open(info).read().strip(), "packing.txt.dump")
+    path = os.path.join(open(info, encoding="utf-8").read().strip(), "packing.txt.dump")
     if not os.path.exists(path):
         raise FileNotFoundError(f"{path}: missing (the bin deck writes the bin as built there)")
     return path

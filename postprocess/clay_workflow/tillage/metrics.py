@@ -43,7 +43,7 @@ def read_case_summary(run_folder, case="chisel-hard-dry"):
     path = os.path.join(run_folder, "cases", case, "summary.json")
     if not os.path.exists(path):
         raise FileNotFoundError(f"{path}: missing (the pull did not finish)")
-    return json.load(open(path))
+    return json.load(open(path, encoding="utf-8"))
 
 
 def draft_trend(x, draft):
@@ -251,7 +251,7 @@ def case_metrics(folder, tool, soil, scale, travel, fragment=None, mesh=None):
     with when not the tool's own (meshes/tools.json: its geometry, the tool's name and class)."""
     fragment = fragment or os.path.join(ROOT, "input", "soils", f"{soil}.liggghts")
     d = read_forces(folder)
-    info = read_bin_info(open(os.path.join(folder, "bin.txt")).read().strip())  # bin.txt: from pull.liggghts
+    info = read_bin_info(open(os.path.join(folder, "bin.txt"), encoding="utf-8").read().strip())  # bin.txt: from pull.liggghts
     x = d["displacement_m"]
     travel_s = travel * scale
     window = (STEADY[0] * travel_s, STEADY[1] * travel_s)
@@ -259,7 +259,7 @@ def case_metrics(folder, tool, soil, scale, travel, fragment=None, mesh=None):
     draft = d["draft_N"]
     inside = x >= 0
     work = float(np.trapz(draft[inside], x[inside])) if inside.sum() > 1 else float("nan")
-    tools = json.load(open(os.path.join(ROOT, "meshes", "tools.json")))
+    tools = json.load(open(os.path.join(ROOT, "meshes", "tools.json"), encoding="utf-8"))
     t = tools[mesh or tool]
     depth = t["working_depth_m"] * scale
     width = t["working_width_m"] * scale
@@ -327,7 +327,7 @@ def _main(argv):
     ap.add_argument("--travel", type=float, default=0.5, help="travel at scale 1, m, > 0")
     ap.add_argument("--fragment", help="the soil fragment the pull ran with (default: input/soils/SOIL.liggghts)")
     a = ap.parse_args(argv)
-    tools = json.load(open(os.path.join(ROOT, "meshes", "tools.json")))
+    tools = json.load(open(os.path.join(ROOT, "meshes", "tools.json"), encoding="utf-8"))
     if a.tool not in tools:
         refuse(TOOL, "tool", a.tool, f"unknown tool (meshes/tools.json: {', '.join(tools)})")
     if not (0 < a.scale <= 1):
