@@ -25,7 +25,10 @@ if [ -z "$variants" ]; then
 fi
 seeds=${SEEDS:-${SEED:-0}}
 # every setting checked before a bin is built
-[ -f "$here/$soil" ] || [ -f "$soil" ] || { echo "bin_levers.sh: SOIL = $soil: no such file" >&2; exit 2; }
+[ -f "$soil" ] || [ -f "$here/$soil" ] || { echo "bin_levers.sh: SOIL = $soil: no such file" >&2; exit 2; }
+# (the deck runs from the repository root: a path relative to here is made absolute)
+[ -f "$soil" ] && soil=$(cd "$(dirname "$soil")" && pwd)/$(basename "$soil")
+export soil
 [ -x "$exe" ] || { echo "bin_levers.sh: EXE = $exe: not an executable" >&2; exit 2; }
 for s in $seeds; do
   case $s in ''|*[!0-9]*) echo "bin_levers.sh: SEEDS = $seeds: whole numbers >= 0 expected" >&2; exit 2;; esac
