@@ -10,6 +10,7 @@ coarse UCS specimen (4 mm spheres) pressed to its stress (the force criterion):
 
 usage: press_options.py build/liggghts-clay
 """
+import math
 import os
 import re
 import subprocess
@@ -18,6 +19,7 @@ import sys
 from clay_checks import check, finish, work_dir
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+SPECIMEN_DIAMETER_M = 0.05  # the UCS deck's D
 
 
 def prepare(name, extra):
@@ -50,8 +52,10 @@ else:
           "the steady approach reaches the same stress (2 %) in fewer than 0.8 times the servo's chunks")
     check(lift0 is None and "steady approach" not in default and "steady approach: servo ratio" in quick,
           "the default lifts by its fixed distance and leaves the servo's ratio alone; pressSteadyTo sets it")
-    check(lift1 is not None and lift1[0] < lift1[1] and lift1[2] < 1e-3 * 1e3 * s1 * 0.05 ** 2 * 3.14159 / 4,
-          "pressLiftFree lifts the platen by less than the fixed distance, until it carries (almost) no force")
+    press_force_n = s1 * 1e3 * math.pi * SPECIMEN_DIAMETER_M ** 2 / 4
+    check(lift1 is not None and lift1[0] < lift1[1] and lift1[2] < 1e-3 * press_force_n,
+          "pressLiftFree lifts the platen by less than the fixed distance, until it carries less than "
+          "0.1 % of the press force")
 for var, value, allowed in (("pressSteadyTo", "0.3", "must be 0 (off) or in [0.5, 0.95]"),
                             ("pressLiftFree", "2", "must be 0 (off) or 1")):
     rc, text = prepare("bad-" + var, ["-var", var, value])
