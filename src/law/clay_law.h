@@ -40,6 +40,7 @@ struct ClayParameters {
   double bondShearRatio = 0.0;      // r_s > 0: bond shear strength r_s F_coh, then it breaks (clayBondShearRatio)
   double cohesionStrainLimit = 1.0; // eps_c: F_coh = kc min(delta_max, eps_c D_eq) (clayCohesionStrainLimit)
   double bondGrowth = 1.0;          // 0: bonds keep the strength they have, none form (clayBondGrowth)
+  double bondTensileStrength = 0.0; // sigma_t, Pa: a bond's F_coh >= sigma_t A_int (clayBondTensileStrength)
   // a bond that resists bending (src/law/clay_bending.h; 'rolling_friction clay'): off at r_b 0
   double bondBendingRatio = 0.0; // r_b: bending strength r_b F_rep a/4 (clayBondBendingRatio)
   double bondRadiusRatio = 1.0;  // lambda_b: the bond's radius a = lambda_b R_min (clayBondRadiusRatio)
@@ -63,6 +64,7 @@ struct PairCoefficients {
   bool breaksInShear = false;       // S exceeded breaks the bond (brittle, or clayBondShearRatio)
   double cohesionStrainLimit = 1.0; // eps_c
   bool bondGrowth = true;           // delta_max (and so F_coh) grows, new bonds form: the paper's law
+  double bondTensileStrength = 0.0; // sigma_t, Pa (0: the paper's law, F_coh = kc delta_max)
   double bondBendingRatio = 0.0;    // r_b (0: bonds do not resist bending)
   double bondRadiusRatio = 1.0;     // lambda_b
 };
@@ -80,6 +82,7 @@ struct ContactConstants {
   double breakageOverlap = 0.0; // delta_b = eps_b D_eq, m
   double cohesionOverlap = 0.0; // delta_c = eps_c D_eq: F_coh = kc min(delta_max, delta_c), m
   bool bondGrowth = true;       // false: delta_max stays, no bond forms (clayBondGrowth 0)
+  double bondFloorForce = 0.0;  // sigma_t A_int: the least attraction of a bond, N
   bool frictionOnNetForce = false;
   double bondShearRatio = 1.0; // r of S = mu F_fric + r F_coh while bonded, -
 };
@@ -174,6 +177,7 @@ inline PairCoefficients pairCoefficients(const ClayParameters &p) {
   c.bondShearRatio = p.bondShearRatio > 0.0 ? p.bondShearRatio : 1.0;
   c.cohesionStrainLimit = p.cohesionStrainLimit;
   c.bondGrowth = p.bondGrowth != 0.0;
+  c.bondTensileStrength = p.bondTensileStrength;
   c.bondBendingRatio = p.bondBendingRatio;
   c.bondRadiusRatio = p.bondRadiusRatio;
   return c;
@@ -183,12 +187,13 @@ inline PairCoefficients pairCoefficients(const ClayParameters &p) {
 // on a flat wall when rb <= 0, with effective mass meff (kg).
 //   Sphere-sphere: D_eq = ra + rb, A_int = pi min(ra,rb)^2, R* = ra rb/(ra+rb),
 //                  kn = E_ab H A_int/D_eq (eq. 2, H its bracket),
-//                  kc = 2 s A_int/D_eq (eq. 6, s = cohesionStress).
+//                  kc = 2 s A_int/D_eq (eq. 6, s = cohesionStress),
+//                  F_t = sigma_t A_int (the bond's tensile strength of its own).
 //   Sphere-wall:   D_eq = ra,      A_int = pi ra^2,         R* = ra,
 //                  kn = H A_int/(ra/E_a + ra/E_b) = E_a E_b/(E_a+E_b) H pi ra:
 //                  the sphere's segment in series with the wall's; a rigid
 //                  wall gives the sphere's own E_a H pi ra (not 2 E_a H pi ra);
-//                  kc = 2 s A_int/D_eq = 2 pi ra s.
+//                  kc = 2 s A_int/D_eq = 2 pi ra s, F_t = sigma_t pi ra^2.
 // Called once per contact and step (the hot path): one division, one sqrt.
 inline ContactConstants contactConstants(const PairCoefficients &c, double ra, double rb,
                                          double meff) {
@@ -204,6 +209,7 @@ inline ContactConstants contactConstants(const PairCoefficients &c, double ra, d
     dEq = ra;
     k.kn = c.wallStiffnessModulus * kPi * ra; // pi ra^2 / ra, N/m
     k.kc = 2.0 * kPi * ra * c.cohesionStress;  // 2 (pi ra^2) s / ra, N/m
+    k.bondFloorForce = c.bondTensileStrength * kPi * ra * ra; // sigma_t A_int, N
   } else {
     dEq = ra + rb;
     const double inv = 1.0 / dEq;
@@ -211,6 +217,7 @@ inline ContactConstants contactConstants(const PairCoefficients &c, double ra, d
     const double areaPerLength = kPi * rMin * rMin * inv; // A_int/D_eq, m
     k.kn = c.stiffnessModulus * areaPerLength;             // eq. 2, N/m
     k.kc = 2.0 * c.cohesionStress * areaPerLength;         // eq. 6, N/m
+    k.bondFloorForce = c.bondTensileStrength * areaPerLength * dEq; // sigma_t A_int, N
   }
   k.ks = c.shearRatio * k.kn; // eq. 4, N/m
   k.kp = c.plasticStiffnessRatio * k.kn;
@@ -252,6 +259,18 @@ inline double bondOverlap(const ContactConstants &k, double deltaMax) {
   return deltaMax < k.cohesionOverlap ? deltaMax : k.cohesionOverlap;
 }
 
+// The attraction of a bond whose contact reached deltaMax, N: eq. 6's kc min(delta_max,
+// delta_c), and with a tensile strength of its own (clayBondTensileStrength sigma_t > 0) at
+// least F_t = sigma_t A_int, whatever load the contact carried. The paper's attraction is
+// also the bond's pull-off force, so it bounds a bond's tensile strength by its preload
+// (kc < kp < kn); the floor gives a bond that strength without that load, as the constant
+// pull-off force of an adhesive contact in Derjaguin, Muller & Toporov (1975)
+// (docs/contact-model.md, a bond's tensile strength of its own).
+inline double bondCohesion(const ContactConstants &k, double deltaMax) {
+  const double grown = k.kc * bondOverlap(k, deltaMax);
+  return grown > k.bondFloorForce ? grown : k.bondFloorForce;
+}
+
 // Normal force for overlap delta (m) and approach rate deltaDot (m/s, > 0 when
 // the bodies approach). Updates the history when updateHistory is true.
 //
@@ -261,8 +280,9 @@ inline double bondOverlap(const ContactConstants &k, double deltaMax) {
 //   Cohesion (eq. 6): the attraction grows with the overlap during compression,
 //     F_coh = kc min(delta_max, delta_c), and is kept when the contact unloads
 //     (delta_c = eps_c D_eq, clayCohesionStrainLimit, caps what confinement beyond
-//     the preparation adds to a bond; eps_c = 1, the default, is never reached): repulsion and
-//     attraction then balance at delta_eq = delta_p + kc delta_max / kn and the
+//     the preparation adds to a bond; eps_c = 1, the default, is never reached; a tensile
+//     strength of its own, clayBondTensileStrength, sets a floor F_t = sigma_t A_int under
+//     it: bondCohesion): repulsion and attraction then balance at delta_eq = delta_p + F_coh / kn and the
 //     contact carries tension below it (a bilateral bond). The bond forms when
 //     the overlap first exceeds delta_b and breaks, for good, when it falls
 //     below delta_b again (or, with brittle bonds, when the contact slides:
@@ -289,7 +309,7 @@ inline NormalForce normalForce(const ContactConstants &k, double delta, double d
 
   NormalForce f;
   f.repulsive = repulsiveForce(k, delta, deltaP);
-  f.cohesive = state == kBonded ? k.kc * bondOverlap(k, deltaMax) : 0.0;
+  f.cohesive = state == kBonded ? bondCohesion(k, deltaMax) : 0.0;
   f.damping = k.etaN * deltaDot;
   f.total = f.repulsive - f.cohesive + f.damping;
   if (updateHistory) {
@@ -412,7 +432,7 @@ inline double cohesionToPlasticStiffness(const PairCoefficients &c, bool wall) {
 
 // Overlap at which repulsion and attraction of a bonded contact balance, m.
 inline double equilibriumOverlap(const ContactConstants &k, const NormalHistory &h) {
-  return h.plasticOverlap + k.kc * bondOverlap(k, h.maxOverlap) / k.kn;
+  return h.plasticOverlap + bondCohesion(k, h.maxOverlap) / k.kn;
 }
 
 // Coefficient of restitution of the linear spring-dashpot with damping ratio beta.

@@ -53,6 +53,7 @@ inline const ParameterSpec kParameterSpecs[] = {
   {"clayFrictionOnNetForce",    "friction on max(0, F_rep - F_coh), 0 or 1", "-", Layout::PerTypePair, false, 0.0, 0.0, 1.0, false, false, &ClayParameters::frictionOnNetForce, nullptr},
   {"clayBondShearRatio",        "r_s: bond shear strength r_s F_coh", "-", Layout::PerTypePair, false, 0.0, 0.0, HUGE_VAL, true, true, &ClayParameters::bondShearRatio, nullptr, "off"},
   {"clayCohesionStrainLimit",   "eps_c = delta_c/D_eq (eq. 6 cap)", "-", Layout::PerTypePair, false, 1.0, 0.0, 1.0, true, false, &ClayParameters::cohesionStrainLimit, nullptr},
+  {"clayBondTensileStrength",   "sigma_t: a bond's F_coh >= sigma_t A_int (tensile strength of its own)", "Pa", Layout::PerTypePair, false, 0.0, 0.0, HUGE_VAL, false, true, &ClayParameters::bondTensileStrength, nullptr},
   {"clayBondGrowth",            "bond growth switch, 0 or 1 (0: bonds as the preparation left them)", "-", Layout::PerTypePair, false, 1.0, 0.0, 1.0, false, false, &ClayParameters::bondGrowth, nullptr},
   {"clayBondBendingRatio",      "r_b: bond bending strength r_b F_rep a/4 (rolling_friction clay)", "-", Layout::PerTypePair, false, 0.0, 0.0, HUGE_VAL, false, true, &ClayParameters::bondBendingRatio, nullptr, "off"},
   {"clayBondRadiusRatio",       "lambda_b: bond radius a = lambda_b R_min (rolling_friction clay)", "-", Layout::PerTypePair, false, 1.0, 0.0, 1.0, true, false, &ClayParameters::bondRadiusRatio, nullptr},

@@ -8,11 +8,12 @@
 // vt DT per line and a fifth column gives the shear force on body a (N);
 // --brittle 1 applies the brittle-bond rule (bondedShearForce); --bond-shear-ratio R
 // (> 0) a bond shear strength of its own, --friction-net 1 friction on the net
-// compression, --cohesion-strain-limit EPS the cap of eq. 6 (docs/contact-model.md).
+// compression, --cohesion-strain-limit EPS the cap of eq. 6, --bond-tensile-strength PA
+// a bond's tensile strength of its own (docs/contact-model.md).
 //   clay-law-replay --youngs 5e6 [--youngs-b E_b (body b or the wall; default --youngs)] --poisson 0.3 --friction 0.5 --damping 0
 //     --cohesion 1e5 --elastic-limit 0.002 [--k3 1 --k4 1 --plastic-ratio 0.5
 //     --breakage-limit 0 --alpha 1 --beta 1 --gamma 1 --brittle 0 --bond-shear-ratio 0
-//     --friction-net 0 --cohesion-strain-limit 1 --shear-dt DT] --ra R
+//     --friction-net 0 --cohesion-strain-limit 1 --bond-tensile-strength 0 --shear-dt DT] --ra R
 //     [--rb R] --meff M
 #include "clay_law.h"
 #include "clay_parameters.h"
@@ -31,7 +32,8 @@ int main(int argc, char **argv) {
       {"--breakage-limit", 0}, {"--alpha", 1.0},    {"--beta", 1.0},
       {"--gamma", 1.0},        {"--ra", -1},        {"--rb", 0.0},
       {"--meff", -1},          {"--brittle", 0.0},  {"--shear-dt", 0.0},
-      {"--bond-shear-ratio", 0.0}, {"--friction-net", 0.0}, {"--cohesion-strain-limit", 1.0}};
+      {"--bond-shear-ratio", 0.0}, {"--friction-net", 0.0}, {"--cohesion-strain-limit", 1.0},
+      {"--bond-tensile-strength", 0.0}};
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!v.count(argv[i])) {
       std::cerr << "clay-law-replay: unknown option " << argv[i] << "\n";
@@ -62,6 +64,7 @@ int main(int argc, char **argv) {
   p.bondShearRatio = v["--bond-shear-ratio"];
   p.frictionOnNetForce = v["--friction-net"];
   p.cohesionStrainLimit = v["--cohesion-strain-limit"];
+  p.bondTensileStrength = v["--bond-tensile-strength"];
   const std::string bad = clay::checkPair(p, "the replay");
   if (!bad.empty()) {
     std::cerr << "clay-law-replay: " << bad << "\n";

@@ -129,6 +129,21 @@ def case_pull_apart(args, tmp):
     first = rows.index(next(r for r in rows if r[0] < 0))
     recontact = [i for i in range(first, len(rows)) if rows[i][0] > 0]
     check(len(recontact) > 0, "the spheres re-contacted")
+    # the same cycle with a bond tensile strength of its own, twice the bond eq. 6 forms at
+    # this cycle's 4e-5 m: sigma_t 8 kPa on A_int = pi (5 mm)^2 is F_t 0.628 N against
+    # kc delta_max = 0.314 N; the engine follows the law and the bond pulls with F_t
+    sigt = 8e3
+    run_deck(args, tmp, "pull_apart.liggghts", dict(v, sigt=sigt, out="pull_sigt.txt"))
+    rows_t = read_pull(os.path.join(tmp, "pull_sigt.txt"))
+    law_t = compare_with_law(args, rows_t, dict(pull_params(1e4, 0.001, 0.01, 0.0005),
+                                                **{"--bond-tensile-strength": sigt}),
+                             f"bond tensile strength 8 kPa, {args.np} rank(s)")
+    ft = sigt * math.pi * 0.005 ** 2
+    tension_paper = -min(f for f, *_ in law)
+    tension = -min(f for f, *_ in law_t)
+    check(abs(tension - ft) < 1e-9 * ft and tension > 1.9 * tension_paper,
+          f"the bond's pull-off force is F_t = sigma_t A_int = {ft:.4g} N ({tension:.4g} N; "
+          f"eq. 6 alone {tension_paper:.4g} N)")
 
 
 # the shear variants of case_shear: (deck variables, clay-law-replay options, bond state after
@@ -494,6 +509,7 @@ BAD = [
     ("bond growth switch 0.5", with_pairs(("clayBondGrowth", 0.5)), "clayBondGrowth"),
     ("bending ratio -1", with_pairs(("clayBondBendingRatio", -1)), "clayBondBendingRatio"),
     ("cohesion strain limit 0", with_pairs(("clayCohesionStrainLimit", 0)), "clayCohesionStrainLimit"),
+    ("bond tensile strength < 0", with_pairs(("clayBondTensileStrength", -1)), "clayBondTensileStrength"),
     ("misspelt parameter", with_pairs(("clayCohesionk3", 0.01)),
      "clayCohesionk3 is not a parameter of model clay (a name that starts with 'clay' is read as one); "
      "did you mean clayCohesionK3"),

@@ -535,6 +535,74 @@ TEST_F(ShearOptions, BondsThatDoNotGrowKeepThePreparationsStrength) {
   EXPECT_NE(checkPair(q, "types 1-1").find("clayBondGrowth"), std::string::npos);
 }
 
+TEST_F(ShearOptions, BondTensileStrengthIsAFloorUnderEq6) {
+  // sigma_t 20 kPa on A_int = pi (5 mm)^2: F_t = 1.5708 N, eq. 6's kc delta_max reaches it at
+  // delta_max = 2e-5 m (kc = 78540 N/m)
+  ClayParameters q = p;
+  q.bondTensileStrength = 20e3;
+  const ContactConstants t = with(q);
+  const double ft = 20e3 * M_PI * 0.005 * 0.005;
+  EXPECT_NEAR(t.bondFloorForce, ft, 1e-12 * ft);
+  EXPECT_EQ(with(p).bondFloorForce, 0.0); // off by default: the paper's law
+  EXPECT_EQ(t.kc, with(p).kc);             // the floor adds no stiffness (kc < kp holds as before)
+  // a contact pressed a little past its elastic limit (delta_e 1e-5 m): the floor, not kc delta_max
+  NormalHistory h;
+  const NormalForce light = at(t, h, 1.5e-5);
+  EXPECT_EQ(h.bondState, kBonded);
+  ASSERT_GT(h.plasticOverlap, t.breakageOverlap);
+  EXPECT_EQ(light.cohesive, ft);
+  EXPECT_NEAR(light.total, light.repulsive - ft, 1e-12);
+  // pressed beyond the floor's overlap: eq. 6 as printed
+  NormalHistory g;
+  EXPECT_EQ(at(t, g, 4e-5).cohesive, t.kc * 4e-5);
+  // the light contact's pull-off force is F_t: below its plastic overlap the repulsion is gone
+  // and the net tension is the floor until the overlap falls below delta_b
+  const NormalForce stretched = at(t, h, 0.5 * (h.plasticOverlap + t.breakageOverlap) + 1e-9);
+  EXPECT_EQ(stretched.repulsive, 0.0);
+  EXPECT_EQ(stretched.total, -ft);
+  EXPECT_EQ(h.bondState, kBonded);
+  at(t, h, 0.5 * t.breakageOverlap);
+  EXPECT_EQ(h.bondState, kBroken);
+  EXPECT_EQ(at(t, h, 1e-5).cohesive, 0.0);
+  // the bonded equilibrium of a light contact sits at delta_p + F_t / kn
+  NormalHistory e;
+  at(t, e, 1.5e-5);
+  const double deq = equilibriumOverlap(t, e);
+  EXPECT_NEAR(deq, e.plasticOverlap + ft / t.kn, 1e-18);
+  EXPECT_NEAR(at(t, e, deq).total, 0.0, 1e-12);
+  // the shear strength takes the floor as its cohesive term: S = mu F_rep + F_t
+  NormalHistory s;
+  const NormalForce f = at(t, s, 1.5e-5);
+  EXPECT_EQ(shearStrength(t, f), t.friction * f.repulsive + ft);
+  // unequal spheres and a wall: A_int = pi R_min^2 and pi R_a^2
+  const ContactConstants u = contactConstants(pairCoefficients(q), 0.002, 0.008, 1e-3);
+  EXPECT_NEAR(u.bondFloorForce, 20e3 * M_PI * 0.002 * 0.002, 1e-15);
+  const ContactConstants w = contactConstants(pairCoefficients(q), 0.005, 0.0, 1e-3);
+  EXPECT_NEAR(w.bondFloorForce, ft, 1e-12 * ft);
+  // with eps_c at delta_b the floor alone is the bond: a constant pull-off force
+  q.cohesionStrainLimit = q.breakageLimit > 0 ? q.breakageLimit : 1e-9;
+  const ContactConstants c = with(q);
+  NormalHistory hc;
+  EXPECT_EQ(at(c, hc, 4e-5).cohesive, ft);
+  EXPECT_EQ(at(c, hc, 8e-5).cohesive, ft);
+  // bonds that do not grow keep the floor; an unbonded contact has none
+  q = p;
+  q.bondTensileStrength = 20e3;
+  q.bondGrowth = 0.0;
+  const ContactConstants n = with(q);
+  NormalHistory kept = h; // broken above
+  NormalHistory prepared;
+  at(t, prepared, 1.5e-5);
+  EXPECT_EQ(at(n, prepared, 3e-5).cohesive, ft);
+  NormalHistory fresh;
+  EXPECT_EQ(at(n, fresh, 1e-5).cohesive, 0.0);
+  EXPECT_EQ(at(n, kept, 1e-5).cohesive, 0.0);
+  EXPECT_EQ(checkPair(q, "types 1-1"), "");
+  EXPECT_NE(checkValue(*findSpec("clayBondTensileStrength"), -1.0, "types 1-1").find("[0, inf)"),
+            std::string::npos);
+  EXPECT_EQ(checkValue(*findSpec("clayBondTensileStrength"), 0.0, "types 1-1"), "");
+}
+
 TEST(Shear, SpringThenCoulombSliding) {
   const ContactConstants k = contactConstants(pairCoefficients(soil()), 0.005, 0.005, 1e-3);
   const double en[3] = {1, 0, 0};
