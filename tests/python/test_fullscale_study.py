@@ -80,6 +80,10 @@ check(restored_experiments == planned == 23,
 report = open(os.path.join(published, "report.md")).read()
 check(all(f"| {n} |" in report for n in names) and f"and {planned} of the targeted experiments' cases" in report,
       "the published report has every case and names the restored ones")
+records = [open(os.path.join(published, "cases", n, "bin.txt")).read() for n in names]
+check(all(t.startswith("bins/") and t.count("/") == 1 for t in records),
+      "the published cases name their bin by its published folder, with no machine's path "
+      f"({sorted(set(records))[:2]})")
 check(r.stdout.index("=== cultivator:hard-dry:0") < r.stdout.index("=== knife:hard-dry:1")
       < r.stdout.index("=== combined:hardpan:0"), "the cases run bin by bin, the fullest bin first")
 finish()

@@ -32,6 +32,19 @@ def copy_matching(src_dir, dest_dir, patterns):
     return n
 
 
+def publish_bin_record(case_dir):
+    """A case's bin.txt names the bin the pull started from by its path on the machine that ran
+    it (/work/..., the runner's OUT); published, it names it by the folder the bin is published
+    in beside the case, bins/<name> from the study's (or variant's) folder: the path holds no
+    machine's layout, and the runner and the restore compare only the folder's name."""
+    record = os.path.join(case_dir, "bin.txt")
+    if not os.path.exists(record):
+        return
+    name = os.path.basename(os.path.normpath(open(record, encoding="utf-8").read().strip()))
+    with open(record, "w", encoding="utf-8") as f:
+        f.write(f"bins/{name}\n")
+
+
 def publish_bin(src_dir, dest_dir):
     """Copies a bin's BIN_FILES from SRC_DIR to DEST_DIR; the number copied. A bin is published
     once built (its build_wall_s.txt is written after LIGGGHTS returns): a bin still building
@@ -59,8 +72,9 @@ def publish(out, dest):
     for rel, root in roots:
         for case in sorted(glob.glob(os.path.join(root, "cases", "*"))):
             if os.path.exists(os.path.join(case, "done")):
-                n += copy_matching(case, os.path.join(dest, rel, "cases", os.path.basename(case)),
-                           EXPERIMENT_CASE_FILES if rel else CASE_FILES)
+                published_case = os.path.join(dest, rel, "cases", os.path.basename(case))
+                n += copy_matching(case, published_case, EXPERIMENT_CASE_FILES if rel else CASE_FILES)
+                publish_bin_record(published_case)
         for b in sorted(glob.glob(os.path.join(root, "bins", "*"))):
             n += publish_bin(b, os.path.join(dest, rel, "bins", os.path.basename(b)))
         n += copy_matching(os.path.join(root, "soils"), os.path.join(dest, rel, "soils"), ("*.liggghts",))
