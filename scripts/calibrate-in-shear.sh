@@ -15,7 +15,9 @@
 # K3_FACTOR (default 0.441): the start's k3 over the unconfined-only fit's; RS_START (default
 # 0.8) and RS_RANGE (default 0.6:1.0): the bond shear ratio's start and range; EXE (default
 # build/liggghts-clay): the executable every run uses; DRAINAGE (default drained; undrained:
-# the triaxial tests at constant volume, c and phi of the total stresses, docs/triaxial.md). About 13 min a
+# the triaxial tests at constant volume, c and phi of the total stresses, docs/triaxial.md);
+# DENSITY_IN (default mould; core: the specimen's core pressed to the state's density,
+# docs/calibration.md). About 13 min a
 # candidate, 20 for the box, 35 for the bin check, on 2 cores.
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -51,6 +53,10 @@ drainage=${DRAINAGE:-drained}
 case $drainage in drained|undrained) ;;
   *) echo "calibrate-in-shear.sh: DRAINAGE = $drainage: the triaxial tests' drainage must be drained or undrained" >&2; exit 2;;
 esac
+density_in=${DENSITY_IN:-mould}
+case $density_in in mould|core) ;;
+  *) echo "calibrate-in-shear.sh: DENSITY_IN = $density_in: where the preparation measures its density must be mould or core" >&2; exit 2;;
+esac
 options=${OPTIONS:-$here/input/soils/options/shear-calibration.liggghts}
 [ -f "$options" ] || { echo "calibrate-in-shear.sh: OPTIONS = $options: no such file" >&2; exit 2; }
 range=$(awk -v k="$k3" -v f="$factor" -v lo="$lo" -v hi="$hi" 'BEGIN {s = f * k; printf "%.4g %.4g:%.4g", s, lo * s, hi * s}')
@@ -63,7 +69,7 @@ $py "$here/postprocess/calibrate_joint.py" --soil "$soil" \
   --param "clayBondShearRatio=${RS_RANGE:-0.6:1.0}" --param "clayCohesionK3=$bounds:log" \
   --start "clayBondShearRatio=${RS_START:-0.8}" --start "clayCohesionK3=$start" --phi-weight 0 \
   --radius 0.00425 --mass-scale 9 --budget "${BUDGET:-5}" --repeats "${REPEATS:-1}" --jobs 2 \
-  --drainage "$drainage" \
+  --drainage "$drainage" --density-in "$density_in" \
   --exe "$exe" --run-dir "$out/joint"
 $py "$here/postprocess/shear_box.py" --soil "$out/joint/calibrated.liggghts" --radius 0.00425 \
   --sigma 50e3 100e3 200e3 --shear-end 0.15 --jobs 1 --exe "$exe" --out "$out/box"

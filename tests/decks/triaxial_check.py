@@ -51,7 +51,9 @@ for what, var, name in (("sigma3 < 0", {"sigma3": -1}, "sigma3"),
                         ("undrained neither 0 nor 1", {"undrained": 2}, "undrained = 2"),
                         ("undrained without a cell pressure", {"undrained": 1, "sigma3": 0}, "undrained = 1 needs"),
                         ("a volume loop gain out of range", {"volumeLoopGain": 0.5}, "volumeLoopGain"),
-                        ("a bond shear strength with brittle bonds", {"params": both}, "clayBondShearRatio")):
+                        ("a bond shear strength with brittle bonds", {"params": both}, "clayBondShearRatio"),
+                        ("compactionDensityInCore neither 0 nor 1", {"compactionDensityInCore": 2},
+                         "compactionDensityInCore = 2")):
     p = deck(dict(COARSE, out=tmp, **var))
     ok, err = refused(p, name)
     check(ok, f"deck: {what} stops with an error naming it: {err[0] if err else (p.stdout + p.stderr)[-300:]!r}")
@@ -158,6 +160,23 @@ if p.returncode == 0:
     check(p4.returncode == 0 and "51000041" in open(os.path.join(other, "log.lammps")).read() and len(por) == 2
           and por[0] != por[1] and abs(por[1] - por[0]) < 0.02,
           f"--seed 1: another packing ({por}) of the same preparation, its seeds in the log")
+    # the density criterion in the specimen's core (compactionDensityInCore 1): the press stops
+    # when the core, not the mould, holds the state's 1.40 g/cm^3, at a lower stress; measured
+    # after the release the core stands within 3 % of the state, where the mould's criterion
+    # leaves it denser than the state
+    core = os.path.join(tmp, "core")
+    os.makedirs(core)
+    p6 = deck(dict(COARSE, out=core, test=0, compactionDensityInCore=1))
+    def packed(folder):
+        w = open(os.path.join(folder, "packing.txt")).read().split()
+        return float(w[w.index("bulk_density_dry_g_cm3") + 1]), float(w[w.index("compaction_stress_Pa") + 1])
+    mould_density, mould_stress = packed(os.path.join(out, "specimen"))
+    core_density, core_stress = packed(core) if p6.returncode == 0 else (0.0, 0.0)
+    check(p6.returncode == 0 and "the density criterion measures the core" in p6.stdout
+          and abs(core_density / 1.40 - 1) < 0.03 and mould_density > 1.02 * 1.40
+          and core_stress < 0.7 * mould_stress,
+          f"compactionDensityInCore 1: the core at {core_density:.3f} g/cm^3 (state 1.40) pressed to "
+          f"{core_stress / 1e3:.0f} kPa; the mould's criterion {mould_density:.3f} at {mould_stress / 1e3:.0f} kPa")
     # a servo that cannot reach its stress in the chunks it has
     stuck = os.path.join(tmp, "stuck")
     os.makedirs(stuck)

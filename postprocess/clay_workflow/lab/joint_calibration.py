@@ -128,6 +128,7 @@ class Candidates:
                 "--drainage", a.drainage, "--volume-loop-gain", str(a.volume_loop_gain)]
         if a.compaction_stress:
             argv += ["--compaction-stress", str(a.compaction_stress)]
+        argv += ["--density-in", a.density_in]
         return triaxial_cell.parse(argv)
 
     def evaluate(self, values, seed=0):
@@ -287,7 +288,8 @@ def check(a, params):
         triaxial_cell.parse(["--soil", a.soil, "--radius", str(a.radius), "--sigma3"]
                             + [f"{s:g}" for s in a.sigma3]
                             + ["--mass-scale", str(a.mass_scale), "--strain-end", str(a.strain_end),
-                               "--compaction-stress", str(a.compaction_stress), "--out", a.run_dir,
+                               "--compaction-stress", str(a.compaction_stress), "--density-in", a.density_in,
+                               "--out", a.run_dir,
                                "--drainage", a.drainage, "--volume-loop-gain", str(a.volume_loop_gain)]
                             + ([] if a.dry_run else ["--exe", a.exe]))
     except UserError as e:
@@ -381,7 +383,8 @@ def main(argv=None):
             "mass_scale": args.mass_scale, "strain_end": args.strain_end,
             "compaction_stress_Pa": args.compaction_stress, "exe": os.path.abspath(args.exe),
             **({"drainage": args.drainage, "volume_loop_gain": args.volume_loop_gain}
-               if args.drainage != "drained" else {})},
+               if args.drainage != "drained" else {}),
+            **({"density_in": args.density_in} if args.density_in != "mould" else {})},
             files=[args.soil] + ([args.options] if args.options else []), deck_folders=("triaxial", "common"))
         starts = start_values(args.start, params, TOOL)
         start = [p.to_unit(starts[p.name]) if p.name in starts else 0.5 for p in params]

@@ -48,6 +48,8 @@ def common_variables(args):
         v["L"] = args.box
     if args.compaction_stress:
         v["compactionStress"] = args.compaction_stress
+    if args.density_in == "core":
+        v["compactionDensityInCore"] = 1
     if args.in_box:
         v["inBox"] = 1
     if args.pour_pass:
@@ -176,6 +178,10 @@ def main(argv=None):
                     help="specimen height / box side, - (0.3 to 1.5; default 0.5: six sphere diameters at 24 r)")
     ap.add_argument("--compaction-stress", type=float, default=0,
                     help="Pa; 0: the shared preparation's (input/common/compaction.liggghts)")
+    ap.add_argument("--density-in", choices=("mould", "core"), default="mould",
+                    help="where the preparation measures the density it presses to (when no compaction stress "
+                         "is given or carried by the fragment): mould, the whole mould as a lab weighs it "
+                         "(default), or core, the specimen's core clear of the walls (docs/calibration.md)")
     ap.add_argument("--in-box", action="store_true",
                     help="prepare the specimen in the box (the mould stays, as it must for a cohesionless packing); "
                          "default: demoulded, the box built around it")

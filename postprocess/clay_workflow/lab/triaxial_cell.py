@@ -98,6 +98,8 @@ def common_variables(args):
         v["strainRate"] = args.strain_rate
     if args.compaction_stress:
         v["compactionStress"] = args.compaction_stress
+    if args.density_in == "core":
+        v["compactionDensityInCore"] = 1
     if args.seed:
         v["seed"] = seed_primes(args.seed)
     return v
@@ -277,6 +279,8 @@ def add_specimen_arguments(ap):
     ap.add_argument("--mass-scale", type=float, default=1, help="density scaling of the tests, - (1 to 100)")
     ap.add_argument("--compaction-stress", type=float, default=0,
                     help="Pa; 0: the shared preparation's (input/common/compaction.liggghts)")
+    ap.add_argument("--density-in", choices=("mould", "core"), default="mould",
+                    help="where the preparation measures the density it presses to (when no compaction stress is given or carried by the fragment): mould, the whole mould as a lab weighs it (default), or core, the specimen's core clear of the walls, as the bulk of a bin (docs/calibration.md)")
     ap.add_argument("--drainage", choices=("drained", "undrained"), default="drained",
                     help="drained: the side walls hold sigma3 (default); undrained: after the "
                          "consolidation they hold the cell's volume, and c and phi are fitted to the "
