@@ -17,7 +17,9 @@
 # build/liggghts-clay): the executable every run uses; DRAINAGE (default drained; undrained:
 # the triaxial tests at constant volume, c and phi of the total stresses, docs/triaxial.md);
 # DENSITY_IN (default mould; core: the specimen's core pressed to the state's density,
-# docs/calibration.md). About 13 min a
+# docs/calibration.md); EXTRA_PARAMS (space-separated NAME=LO:HI[:log], more free parameters,
+# e.g. "clayBondTensileStrength=2e5:2e6:log") and EXTRA_STARTS (NAME=VALUE ...) their starts;
+# PHI_WEIGHT (default 0): the weight of the friction angle's term. About 13 min a
 # candidate, 20 for the box, 35 for the bin check, on 2 cores.
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -57,6 +59,25 @@ density_in=${DENSITY_IN:-mould}
 case $density_in in mould|core) ;;
   *) echo "calibrate-in-shear.sh: DENSITY_IN = $density_in: where the preparation measures its density must be mould or core" >&2; exit 2;;
 esac
+phi_weight=${PHI_WEIGHT:-0}
+awk -v x="$phi_weight" 'BEGIN {exit !(x ~ /^[0-9]*[.]?[0-9]+([eE][-+]?[0-9]+)?$/ || x == "0")}' ||
+  { echo "calibrate-in-shear.sh: PHI_WEIGHT = $phi_weight: the friction angle's weight (-) must be a number >= 0" >&2; exit 2; }
+# the free parameters a search may move: model clay's peratomtypepair table
+pair_names=$(sed -n 's/^ *{"\(clay[A-Za-z0-9]*\)".*Layout::PerTypePair.*/\1/p' "$here/src/law/clay_parameters.h")
+number='[0-9]*[.]?[0-9]+([eE][-+]?[0-9]+)?'
+extra=""; extra_names=""
+for p in ${EXTRA_PARAMS:-}; do
+  name=${p%%=*}
+  { echo "$p" | grep -Eq "^[A-Za-z0-9]+=$number:$number(:log)?\$" && echo "$pair_names" | grep -qx "$name"; } ||
+    { echo "calibrate-in-shear.sh: EXTRA_PARAMS: $p: must be NAME=LO:HI[:log] with NAME a peratomtypepair parameter of model clay (docs/reference/model_clay.md)" >&2; exit 2; }
+  extra="$extra --param $p"; extra_names="$extra_names $name"
+done
+for p in ${EXTRA_STARTS:-}; do
+  name=${p%%=*}
+  { echo "$p" | grep -Eq "^[A-Za-z0-9]+=$number\$" && echo "$extra_names" | tr ' ' '\n' | grep -qx "$name"; } ||
+    { echo "calibrate-in-shear.sh: EXTRA_STARTS: $p: must be NAME=VALUE with NAME one of EXTRA_PARAMS ($extra_names )" >&2; exit 2; }
+  extra="$extra --start $p"
+done
 options=${OPTIONS:-$here/input/soils/options/shear-calibration.liggghts}
 [ -f "$options" ] || { echo "calibrate-in-shear.sh: OPTIONS = $options: no such file" >&2; exit 2; }
 range=$(awk -v k="$k3" -v f="$factor" -v lo="$lo" -v hi="$hi" 'BEGIN {s = f * k; printf "%.4g %.4g:%.4g", s, lo * s, hi * s}')
@@ -67,9 +88,9 @@ out=$(cd "$2" && pwd)
 $py "$here/postprocess/calibrate_joint.py" --soil "$soil" \
   --options "$options" \
   --param "clayBondShearRatio=${RS_RANGE:-0.6:1.0}" --param "clayCohesionK3=$bounds:log" \
-  --start "clayBondShearRatio=${RS_START:-0.8}" --start "clayCohesionK3=$start" --phi-weight 0 \
+  --start "clayBondShearRatio=${RS_START:-0.8}" --start "clayCohesionK3=$start" --phi-weight "$phi_weight" \
   --radius 0.00425 --mass-scale 9 --budget "${BUDGET:-5}" --repeats "${REPEATS:-1}" --jobs 2 \
-  --drainage "$drainage" --density-in "$density_in" \
+  --drainage "$drainage" --density-in "$density_in" $extra \
   --exe "$exe" --run-dir "$out/joint"
 $py "$here/postprocess/shear_box.py" --soil "$out/joint/calibrated.liggghts" --radius 0.00425 \
   --sigma 50e3 100e3 200e3 --shear-end 0.15 --jobs 1 --exe "$exe" --out "$out/box"

@@ -2,7 +2,8 @@
 """Unit tier: the pure parts of postprocess/calibrate_joint.py (no LIGGGHTS): the targets read
 from a soil fragment, the misfit's terms in units of their tolerances, the candidate's params
 fragment (a fitted property replaces the fix in effect, an option neither fragment sets is set
-for every pair), the packings' seeds, and the search: COBYLA on the unit cube finds the minimum
+for the soil's pairs, and for the tool's too where the law's default is no value of it), the
+packings' seeds, and the search: COBYLA on the unit cube finds the minimum
 of a known misfit, and a second search over the same cache runs no candidate again."""
 import math
 import os
@@ -62,7 +63,15 @@ check("unfix clay_clayCohesionK3\n" in text and f"0.0005 0.0005 {wall_k3:.8g} &"
       "k3 replaces the soil fragment's fix, soil pairs only")
 check("fix joint_clayBondShearRatio all property/global clayBondShearRatio peratomtypepair 3 &\n   "
       "0.8 0.8 0.8 &\n   0.8 0.8 0.8 &\n   0.8 0.8 0.8\n" in text and "unfix" not in text.split("BondShearRatio")[0][-40:],
-      "an option neither fragment sets: every pair, nothing unfixed")
+      "an option neither fragment sets whose default is 'off': every pair, nothing unfixed")
+# an option whose default is a value (sigma_t 0 Pa: the paper's law): the tool's pairs keep it
+tensile = jc.Candidates(args, [Param("clayBondTensileStrength=2e5:2e6:log", jc.TOOL)]).fragment_text(
+    {"clayBondTensileStrength": 8e5})
+check("fix joint_clayBondTensileStrength all property/global clayBondTensileStrength peratomtypepair 3 &\n   "
+      "800000 800000 0 &\n   800000 800000 0 &\n   0 0 0\n" in tensile
+      and jc.LAW_DEFAULTS.get("clayBondTensileStrength") == 0.0 and "clayBondShearRatio" not in jc.LAW_DEFAULTS
+      and jc.LAW_DEFAULTS.get("clayPlasticStiffnessRatio") == 0.5,
+      "an option neither fragment sets whose default is a value: the soil's pairs only, the tool's keep the default")
 check("unfix opt_clayPlasticStiffnessRatio\n" in text and text.index("fix opt_clayFrictionOnNetForce") < text.index("joint_"),
       "a fitted property the options fragment sets replaces the options' fix, after the options")
 

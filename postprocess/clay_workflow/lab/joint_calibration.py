@@ -110,8 +110,14 @@ class Candidates:
                         m[i][j] = v
                 prefix = fix_id[:-len(name)]
                 text += property_line(name, m, prefix, new_id="joint")
-            else:  # an option neither fragment sets: every pair
-                rows = " &\n   ".join(" ".join(f"{v:.8g}" for _ in range(self.ntypes)) for _ in range(self.ntypes))
+            else:
+                # an option neither fragment sets: the soil pairs take the value; the tool's pairs
+                # keep the law's default where the default is a value of the parameter's range
+                # (a bond tensile strength of the soil is not the steel's), else they take the
+                # value too (an option whose default is 'off' cannot be off for one pair only)
+                tool = LAW_DEFAULTS.get(name, v)
+                m = [[v if i < 2 and j < 2 else tool for j in range(self.ntypes)] for i in range(self.ntypes)]
+                rows = " &\n   ".join(" ".join(f"{x:.8g}" for x in row) for row in m)
                 text += f"fix joint_{name} all property/global {name} peratomtypepair {self.ntypes} &\n   {rows}\n"
         return text
 
@@ -245,6 +251,24 @@ def parse(argv):
     params = [Param(s, TOOL) for s in args.param]
     check(args, params)
     return args, params
+
+
+def law_defaults():
+    """{name: default} of model clay's peratomtypepair parameters whose default (the value the law
+    takes when a deck leaves the parameter out) is a value of the parameter's own range, from
+    src/law/clay_parameters.h; an option off by default outside its range ('off') is not in it."""
+    text = open(os.path.join(ROOT, "src", "law", "clay_parameters.h"), encoding="utf-8").read()
+    out = {}
+    for name, fallback, lo, hi, lo_open, hi_open in re.findall(
+            r'\{"(clay\w+)",\s*"[^"]*",\s*"[^"]*",\s*Layout::PerTypePair,\s*\w+,\s*([-\d.eE]+),\s*([-\d.eE]+),'
+            r'\s*([-\d.eE]+|HUGE_VAL),\s*(true|false),\s*(true|false)', text):
+        f, a, b = float(fallback), float(lo), math.inf if hi == "HUGE_VAL" else float(hi)
+        if (f > a if lo_open == "true" else f >= a) and (f < b if hi_open == "true" else f <= b):
+            out[name] = f
+    return out
+
+
+LAW_DEFAULTS = law_defaults()
 
 
 def clay_pair_parameters():
