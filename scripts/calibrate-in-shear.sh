@@ -63,7 +63,7 @@ phi_weight=${PHI_WEIGHT:-0}
 awk -v x="$phi_weight" 'BEGIN {exit !(x ~ /^[0-9]*[.]?[0-9]+([eE][-+]?[0-9]+)?$/ || x == "0")}' ||
   { echo "calibrate-in-shear.sh: PHI_WEIGHT = $phi_weight: the friction angle's weight (-) must be a number >= 0" >&2; exit 2; }
 # the free parameters a search may move: model clay's peratomtypepair table
-pair_names=$(sed -n 's/^ *{"\(clay[A-Za-z0-9]*\)".*Layout::PerTypePair.*/\1/p' "$here/src/law/clay_parameters.h")
+pair_names=$(sed -n 's/^ *{"\([A-Za-z0-9]*\)".*Layout::PerTypePair.*/\1/p' "$here/src/law/clay_parameters.h")
 number='[0-9]*[.]?[0-9]+([eE][-+]?[0-9]+)?'
 extra=""; extra_names=""
 for p in ${EXTRA_PARAMS:-}; do
