@@ -40,7 +40,8 @@ common = ["--soil", soil, "--radius", "0.004", "--box", "0.08", "--shear-end", "
 # bad input first (cheap): the deck stops before any step
 for what, var, name in (("sigmaN = 0", {"sigmaN": 0}, "sigmaN"),
                         ("a box of 8 diameters", {"sigmaN": 5e4, "L": 0.064}, "L = 0.064"),
-                        ("a specimen height / side of 2", {"sigmaN": 5e4, "heightRatio": 2}, "heightRatio = 2")):
+                        ("a specimen height / side of 2", {"sigmaN": 5e4, "heightRatio": 2}, "heightRatio = 2"),
+                        ("a gap of two radii", {"sigmaN": 5e4, "gapRatio": 2}, "gapRatio = 2")):
     p = deck(dict({"r": 0.004, "out": tmp}, **var))
     err = [line for line in (p.stdout + p.stderr).splitlines() if "ERROR" in line]
     check(p.returncode != 0 and err and name in err[0] and "Step" not in p.stdout,
@@ -52,7 +53,8 @@ never = os.path.join(tmp, "never")
 for args, name in ((["--sigma", "-25e3", "50e3"], "--sigma = -25000"), (["--sigma", "50e3"], "--sigma"),
                    (["--box", "0.05"], "--box = 0.05"), (["--shear-end", "0.5"], "--shear-end"),
                    (["--pour-pass", "3"], "--pour-pass"), (["--soil", "nothing.liggghts"], "--soil = nothing"),
-                   (["--height-ratio", "0.2"], "--height-ratio = 0.2")):
+                   (["--height-ratio", "0.2"], "--height-ratio = 0.2"),
+                   (["--gap-ratio", "2"], "--gap-ratio = 2")):
     base = {"--soil": soil, "--radius": "0.004", "--out": never, "--exe": exe}
     argv = [x for k, v in base.items() if k not in args for x in (k, v)] + args
     p = subprocess.run(script + argv, cwd=ROOT, env=ENV, capture_output=True, text=True)

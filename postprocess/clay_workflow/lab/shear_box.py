@@ -39,7 +39,7 @@ def liggghts(args, folder, variables):
 
 def common_variables(args):
     v = {"r": args.radius, "soil": os.path.abspath(args.soil), "vshear": args.vshear,
-         "shearEnd": args.shear_end, "heightRatio": args.height_ratio}
+         "shearEnd": args.shear_end, "heightRatio": args.height_ratio, "gapRatio": args.gap_ratio}
     if args.params:
         v["params"] = os.path.abspath(args.params)
     if args.test_params:
@@ -92,6 +92,7 @@ def analyse(args, folders):
                              [r["residual_kPa"] for r in runs])
     summary = {"soil": os.path.relpath(os.path.abspath(args.soil), ROOT), "radius_m": args.radius,
                "in_box": bool(args.in_box), "box_m": args.box or 24 * args.radius, "height_ratio": args.height_ratio,
+               "gap_ratio": args.gap_ratio,
                "runs": runs, "peak_fit": peak, "residual_fit": resid,
                "c_target_kPa": c_t, "phi_target_deg": phi_t,
                "c_error": peak["c_kPa"] / c_t - 1, "phi_error_deg": peak["phi_deg"] - phi_t}
@@ -153,6 +154,8 @@ def check(a):
         refuse(TOOL, "--shear-end", a.shear_end, "the final displacement / box side must be in (0, 0.3]")
     if not 0.3 <= a.height_ratio <= 1.5:
         refuse(TOOL, "--height-ratio", a.height_ratio, "the specimen's height / box side must be in [0.3, 1.5]")
+    if not 0.1 <= a.gap_ratio <= 1.9:
+        refuse(TOOL, "--gap-ratio", a.gap_ratio, "the gap between the halves / sphere radius must be in [0.1, 1.9]")
     if a.compaction_stress < 0:
         refuse(TOOL, "--compaction-stress", a.compaction_stress, "must be >= 0 Pa (0: the shared preparation's)")
     if a.pour_pass and not 0.25 <= a.pour_pass <= 2:
@@ -176,6 +179,8 @@ def main(argv=None):
     ap.add_argument("--shear-end", type=float, default=0.15, help="final displacement / box side")
     ap.add_argument("--height-ratio", type=float, default=0.5,
                     help="specimen height / box side, - (0.3 to 1.5; default 0.5: six sphere diameters at 24 r)")
+    ap.add_argument("--gap-ratio", type=float, default=0.5,
+                    help="the gap between the halves / sphere radius, - (0.1 to 1.9; default 0.5)")
     ap.add_argument("--compaction-stress", type=float, default=0,
                     help="Pa; 0: the shared preparation's (input/common/compaction.liggghts)")
     ap.add_argument("--density-in", choices=("mould", "core"), default="mould",
