@@ -139,6 +139,21 @@ check(runner.run_tasks([(vargs, ("chisel", "hard-dry", 0))], 1) == 0
 res = finished_cases(out)
 check(res["chisel-hard-dry"].get("restored_from") == pub_case,
       "the report's cases know which were restored and from where")
+# published, a bin's info and stamp name the fragment by its path in the repository, not the machine's
+from clay_workflow.io.paths import ROOT
+from clay_workflow.study.publish import publish_bin
+built = os.path.join(work, "built-bin")
+os.makedirs(built)
+fragment = os.path.join(ROOT, "input", "soils", "calibrated", "hard-dry.liggghts")
+for name, text in (("build_wall_s.txt", "3339.9 2 2.0 2.0 2.0\n"), ("packing.txt", "bin porosity 0.36\n"),
+                   ("soilbin_info.liggghts", f"variable binSoil string {fragment}\n"),
+                   ("fragment.sha256", f"{'0' * 64}  {fragment}\n")):
+    open(os.path.join(built, name), "w").write(text)
+shown = os.path.join(work, "shown-bin")
+publish_bin(built, shown)
+texts = [open(os.path.join(shown, n)).read() for n in ("soilbin_info.liggghts", "fragment.sha256")]
+check(all(ROOT not in t and "input/soils/calibrated/hard-dry.liggghts" in t for t in texts),
+      f"a published bin names its fragment by the repository's path: {texts}")
 report = open(write_report(out, res, 1.0)).read()
 check("Restored from a published folder" in report and "chisel-hard-dry (`" in report,
       "the report names the restored cases") or print(report)

@@ -10,6 +10,8 @@ import os
 import re
 import shutil
 
+from ..io.paths import ROOT
+
 # per kind of folder, the files that are published (glob patterns)
 CASE_FILES = ("summary.json", "forces.csv", "*.png", "wall_s.txt", "segments.csv", "pull_start.liggghts",
               "bin.txt")
@@ -57,7 +59,16 @@ def publish_bin(src_dir, dest_dir):
     same = [os.path.join(d, "packing.txt") for d in (src_dir, dest_dir)]
     keep = (os.path.exists(os.path.join(dest_dir, "build_wall_s.txt")) and all(map(os.path.exists, same))
             and filecmp.cmp(*same, shallow=False))
-    return copy_matching(src_dir, dest_dir, [p for p in BIN_FILES if not (keep and p == "build_wall_s.txt")])
+    n = copy_matching(src_dir, dest_dir, [p for p in BIN_FILES if not (keep and p == "build_wall_s.txt")])
+    # the bin's info and stamp name the soil fragment by its path on the machine that built the
+    # bin; published, by its path in the repository (the restore compares the hash, not the path)
+    for name in ("soilbin_info.liggghts", "fragment.sha256"):
+        path = os.path.join(dest_dir, name)
+        if os.path.exists(path):
+            text = open(path, encoding="utf-8").read()
+            with open(path, "w", encoding="utf-8") as f:
+                f.write(text.replace(ROOT + os.sep, ""))
+    return n
 
 
 def publish(out, dest):
