@@ -36,8 +36,7 @@ out, bin_ = sys.argv[1:]
 s = json.load(open(f"{out}/cases/chisel-hard-dry/summary.json"))
 pull = {l.split()[1]: float(l.split()[3]) for l in open(f"{out}/cases/chisel-hard-dry/pull_start.liggghts")}
 bin_s = float(open(f"{bin_}/build_wall_s.txt").read().split()[0])
-ranks = s["ranks"] if isinstance(s["ranks"], list) else [s["ranks"]]  # the ranks of each session's segments
-print(f"density scaling {s['mass_scale']:g}, dt {s['dt_s']:.4g} s, on {', '.join(map(str, sorted(set(ranks))))} ranks")
+print(f"density scaling {s['mass_scale']:g}, dt {s['dt_s']:.4g} s, on {', '.join(map(str, s['ranks']))} ranks")
 steps = round(s["travel_m"] / (2.0 / 60.0) / pull["pullDt"])
 print(f"fullscale_case_h={s['wall_s'] / 3600:.2f} bin_min={bin_s / 60:.1f} particles={s['particles']} "
       f"steps={steps} draft_mean_N={s['draft_mean_N']:.0f} draft_cv={s['draft_cv']:.3f}")

@@ -214,10 +214,11 @@ inline ContactConstants contactConstants(const PairCoefficients &c, double ra, d
     dEq = ra + rb;
     const double inv = 1.0 / dEq;
     const double rMin = ra < rb ? ra : rb;
-    const double areaPerLength = kPi * rMin * rMin * inv; // A_int/D_eq, m
-    k.kn = c.stiffnessModulus * areaPerLength;             // eq. 2, N/m
-    k.kc = 2.0 * c.cohesionStress * areaPerLength;         // eq. 6, N/m
-    k.bondFloorForce = c.bondTensileStrength * areaPerLength * dEq; // sigma_t A_int, N
+    const double area = kPi * rMin * rMin;     // A_int, m^2
+    const double areaPerLength = area * inv;   // A_int/D_eq, m
+    k.kn = c.stiffnessModulus * areaPerLength; // eq. 2, N/m
+    k.kc = 2.0 * c.cohesionStress * areaPerLength; // eq. 6, N/m
+    k.bondFloorForce = c.bondTensileStrength * area; // sigma_t A_int, N
   }
   k.ks = c.shearRatio * k.kn; // eq. 4, N/m
   k.kp = c.plasticStiffnessRatio * k.kn;

@@ -579,8 +579,8 @@ TEST_F(ShearOptions, BondTensileStrengthIsAFloorUnderEq6) {
   EXPECT_NEAR(u.bondFloorForce, 20e3 * M_PI * 0.002 * 0.002, 1e-15);
   const ContactConstants w = contactConstants(pairCoefficients(q), 0.005, 0.0, 1e-3);
   EXPECT_NEAR(w.bondFloorForce, ft, 1e-12 * ft);
-  // with eps_c at delta_b the floor alone is the bond: a constant pull-off force
-  q.cohesionStrainLimit = q.breakageLimit > 0 ? q.breakageLimit : 1e-9;
+  // with eps_c at eps_b (0.00005) the floor alone is the bond: a constant pull-off force
+  q.cohesionStrainLimit = q.breakageLimit;
   const ContactConstants c = with(q);
   NormalHistory hc;
   EXPECT_EQ(at(c, hc, 4e-5).cohesive, ft);

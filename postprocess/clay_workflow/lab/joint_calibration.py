@@ -253,29 +253,27 @@ def parse(argv):
     return args, params
 
 
-def law_defaults():
-    """{name: default} of model clay's peratomtypepair parameters whose default (the value the law
-    takes when a deck leaves the parameter out) is a value of the parameter's own range, from
-    src/law/clay_parameters.h; an option off by default outside its range ('off') is not in it."""
+def clay_pair_specs():
+    """{name: (default, lo, hi, lo_open, hi_open)} of model clay's peratomtypepair parameters
+    named clay..., from the law's own table (src/law/clay_parameters.h, which
+    docs/reference/model_clay.md mirrors)."""
     text = open(os.path.join(ROOT, "src", "law", "clay_parameters.h"), encoding="utf-8").read()
-    out = {}
-    for name, fallback, lo, hi, lo_open, hi_open in re.findall(
-            r'\{"(clay\w+)",\s*"[^"]*",\s*"[^"]*",\s*Layout::PerTypePair,\s*\w+,\s*([-\d.eE]+),\s*([-\d.eE]+),'
-            r'\s*([-\d.eE]+|HUGE_VAL),\s*(true|false),\s*(true|false)', text):
-        f, a, b = float(fallback), float(lo), math.inf if hi == "HUGE_VAL" else float(hi)
-        if (f > a if lo_open == "true" else f >= a) and (f < b if hi_open == "true" else f <= b):
-            out[name] = f
-    return out
-
-
-LAW_DEFAULTS = law_defaults()
+    return {name: (float(fallback), float(lo), math.inf if hi == "HUGE_VAL" else float(hi),
+                   lo_open == "true", hi_open == "true")
+            for name, fallback, lo, hi, lo_open, hi_open in re.findall(
+                r'\{"(clay\w+)",\s*"[^"]*",\s*"[^"]*",\s*Layout::PerTypePair,\s*\w+,\s*([-\d.eE]+),'
+                r'\s*([-\d.eE]+),\s*([-\d.eE]+|HUGE_VAL),\s*(true|false),\s*(true|false)', text)}
 
 
 def clay_pair_parameters():
-    """The names of model clay's peratomtypepair parameters, from the law's own table
-    (src/law/clay_parameters.h, which docs/reference/model_clay.md mirrors)."""
-    text = open(os.path.join(ROOT, "src", "law", "clay_parameters.h"), encoding="utf-8").read()
-    return set(re.findall(r'\{"(clay\w+)",\s*"[^"]*",\s*"[^"]*",\s*Layout::PerTypePair', text))
+    """The names of model clay's peratomtypepair parameters (clay_pair_specs)."""
+    return set(clay_pair_specs())
+
+
+# the parameters whose default (the value the law takes when a deck leaves the parameter out) is
+# a value of its own range: an option off by default outside its range ('off', r_s) is not here
+LAW_DEFAULTS = {name: f for name, (f, a, b, lo_open, hi_open) in clay_pair_specs().items()
+                if (f > a if lo_open else f >= a) and (f < b if hi_open else f <= b)}
 
 
 def check(a, params):
