@@ -541,7 +541,7 @@ TEST_F(ShearOptions, BondTensileStrengthIsAFloorUnderEq6) {
   ClayParameters q = p;
   q.bondTensileStrength = 20e3;
   const ContactConstants t = with(q);
-  const double ft = 20e3 * M_PI * 0.005 * 0.005;
+  const double ft = 20e3 * (M_PI * 0.005 * 0.005); // sigma_t times A_int
   EXPECT_NEAR(t.bondFloorForce, ft, 1e-12 * ft);
   EXPECT_EQ(with(p).bondFloorForce, 0.0); // off by default: the paper's law
   EXPECT_EQ(t.kc, with(p).kc);             // the floor adds no stiffness (kc < kp holds as before)
