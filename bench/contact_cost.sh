@@ -12,6 +12,16 @@ set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 exe=${1:-$here/../build}/liggghts-clay
 N=${N:-35}; STEPS=${STEPS:-2000}; REPEAT=${REPEAT:-5}
+# every setting checked before the first run
+[ -x "$exe" ] || { echo "contact_cost.sh: build-dir = ${1:-$here/../build}: no executable liggghts-clay in it" >&2; exit 2; }
+[ -z "${BEFORE:-}" ] || [ -x "$BEFORE/liggghts-clay" ] || { echo "contact_cost.sh: BEFORE = $BEFORE: no executable liggghts-clay in it" >&2; exit 2; }
+for kv in "N=$N" "STEPS=$STEPS" "REPEAT=$REPEAT"; do
+  case ${kv#*=} in ''|*[!0-9]*|0) echo "contact_cost.sh: ${kv%%=*} = ${kv#*=}: a whole number >= 1 expected" >&2; exit 2;; esac
+done
+for model in ${MODELS:-clay clay_generic clay_nohistory hertz_sjkr spring}; do
+  [ -f "$here/models/$model.liggghts" ] || {
+    echo "contact_cost.sh: MODELS: $model: no bench/models/$model.liggghts (there are: $(cd "$here/models" && ls | sed 's/.liggghts//' | tr '\n' ' '))" >&2; exit 2; }
+done
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 cd "$here"
 results=$(mktemp)

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """The long-run scripts that take their settings from the environment (the calibration in shear
-of a soil state, the speed study, the bin levers, the full-scale study) refuse a bad setting the way the entry points do, before they
+of a soil state, the speed study, the bin levers, the contact cost, the host's ceiling for two ranks, the full-scale study) refuse a bad setting the way the entry points do, before they
 run anything: exit status 2, one line on stderr that names the script, the setting and its
 value, and no output folder made.
 
@@ -24,6 +24,9 @@ def main():
     speed = os.path.join(ROOT, "bench", "speed_study.sh")
     levers = os.path.join(ROOT, "bench", "bin_levers.sh")
     study = os.path.join(ROOT, "scripts", "fullscale-study.sh")
+    ceiling = os.path.join(ROOT, "bench", "core_ceiling.sh")
+    cost = os.path.join(ROOT, "bench", "contact_cost.sh")
+    build = os.path.dirname(exe)
     # (script, arguments, environment, the words the one line must hold)
     cases = [
         (calibrate, ["mud", out], {}, ["STATE = mud"]),
@@ -47,6 +50,11 @@ def main():
         (levers, [out], {"SEEDS": "0 x"}, ["SEEDS = 0 x", "whole numbers"]),
         (levers, [out], {"VARIANTS": "steady"}, ["VARIANTS: steady", "NAME:VAR=VALUE"]),
         (levers, [out], {"VARIANTS": "steady:pressSteadyTo"}, ["VARIANTS: steady:pressSteadyTo", "VAR=VALUE"]),
+        (ceiling, ["/nonexistent"], {}, ["build-dir = /nonexistent", "liggghts-clay"]),
+        (ceiling, [build], {"REPEAT": "0"}, ["REPEAT = 0", "whole number >= 1"]),
+        (ceiling, [build], {"MODELS": "clay hooke"}, ["MODELS: hooke", "spring"]),
+        (cost, [build], {"BEFORE": "/nonexistent"}, ["BEFORE = /nonexistent", "liggghts-clay"]),
+        (cost, [build], {"N": "3.5"}, ["N = 3.5", "whole number >= 1"]),
         (study, [out], {"COMPARE_WITH": "/nonexistent"}, ["COMPARE_WITH = /nonexistent", "no such folder"]),
     ]
     for script, argv, env, words in cases:
