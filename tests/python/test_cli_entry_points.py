@@ -60,6 +60,8 @@ def main():
         "calibrate_joint.py": [
             (["--soil", SOIL, "--param", "clayBondShearRatio=0.5:1", "--radius", "0.004", "--sigma3", "50e3", "70e3",
               "--run-dir", out] + common, ["--sigma3", "must include 0"]),
+            (["--soil", SOIL, "--param", "clayBondShearRatio=0.5:1", "--radius", "0.004", "--sigma3", "0", "70e3",
+              "--run-dir", out] + common, ["--sigma3 = 0 70000", "two confining stresses"]),
             (["--soil", SOIL, "--param", "clayBondShearRatio=1:0.5", "--radius", "0.004", "--run-dir", out] + common,
              ["--param", "LO < HI"]),
             (["--soil", SOIL, "--param", "clayBondShearRatoi=0.5:1", "--radius", "0.004", "--run-dir", out] + common,

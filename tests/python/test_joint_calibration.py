@@ -26,7 +26,9 @@ check(abs(t["q_u_kPa"] / v["clayUcsUpperKPa"] - 1) < 1e-6 and t["c_kPa"] == 163 
 
 
 def summary(peak, c, phi, e50_mpa):
-    return {"ucs_peak_kPa": peak, "fit": {"c_kPa": c, "phi_deg": phi, "c_se_kPa": 1, "phi_se_deg": 1},
+    # "fit" (every circle) differs from "fit_confined" (sigma3 > 0): the calibration reads the latter
+    return {"ucs_peak_kPa": peak, "fit": {"c_kPa": 2 * c, "phi_deg": phi + 10, "c_se_kPa": 1, "phi_se_deg": 1},
+            "fit_confined": {"c_kPa": c, "phi_deg": phi, "c_se_kPa": 1, "phi_se_deg": 1},
             "runs": [{"sigma3_target_kPa": 0, "e50_kPa": e50_mpa * 1000, "failed": True},
                      {"sigma3_target_kPa": 50, "e50_kPa": 1.0, "failed": False}],
             "mohr_coulomb_over_ucs": 1.0}

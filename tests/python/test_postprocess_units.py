@@ -132,6 +132,23 @@ class TriaxialMohrCoulomb(unittest.TestCase):
         with self.assertRaises(ValueError):
             triaxial.fit_mohr_coulomb([0, 50, 100], [300, 280, 260])
 
+    def test_phi_floor_gives_the_undrained_strength(self):
+        # undrained circles whose deviator falls with sigma3 (360, 340, 350 kPa): with the floor
+        # the constrained line has b = 1, phi 0 and c the mean half deviator, 175 kPa
+        s3 = [50.0, 70.0, 100.0]
+        fit = triaxial.fit_mohr_coulomb(s3, [x + q for x, q in zip(s3, (360.0, 340.0, 350.0))], phi_floor=True)
+        self.assertEqual(fit["phi_deg"], 0.0)
+        self.assertTrue(fit["phi_at_floor"])
+        self.assertAlmostEqual(fit["c_kPa"], 175.0, places=9)
+        # standard error of the mean half deviator: sd of (180, 170, 175) / sqrt(3)
+        self.assertAlmostEqual(fit["c_se_kPa"], 5.0 / math.sqrt(3), places=9)
+        # a growing strength is not touched by the floor
+        k = math.tan(math.radians(45 + 6.744 / 2))
+        exact = [x * k * k + 2 * 163 * k for x in s3]
+        self.assertEqual(triaxial.fit_mohr_coulomb(s3, exact, phi_floor=True),
+                         triaxial.fit_mohr_coulomb(s3, exact))
+        self.assertFalse(triaxial.fit_mohr_coulomb(s3, exact)["phi_at_floor"])
+
     def test_summary_of_a_curve(self):
         # a linear rise to 200 kPa at 2 % then softening: E50 is the slope, 10 MPa
         eps = [i * 0.001 for i in range(41)]

@@ -1,6 +1,7 @@
 """Calibrates model clay on two lab tests at once: the unconfined compression (its peak, and E50
-as a weighted term) and the triaxial test (c and phi from the Mohr circles), both read off one
-triaxial series per candidate (sigma3 = 0 is the unconfined test, in the same cell).
+as a weighted term) and the triaxial test (c and phi from the envelope of the confined tests'
+Mohr circles, sigma3 > 0, as Table 2's from 50, 70 and 100 kPa), both read off one triaxial
+series per candidate (sigma3 = 0 is the unconfined test, in the same cell).
 
 Every candidate prepares its own specimen with its own parameters (the bonds form while the
 soil is pressed) and is tested at every sigma3 by the triaxial test of postprocess/triaxial.py
@@ -75,7 +76,7 @@ def misfit_terms(n, target, phi_weight, e50_weight):
 
 def numbers(summary):
     """The candidate's numbers a reader compares with Table 2, from its triaxial summary."""
-    f = summary["fit"]
+    f = summary["fit_confined"]  # the paper's c and phi: the confined circles (check: two at least)
     e50 = next(r["e50_kPa"] for r in summary["runs"] if r["sigma3_target_kPa"] == 0) / 1000
     return {"ucs_peak_kPa": summary["ucs_peak_kPa"], "c_kPa": f["c_kPa"], "c_se_kPa": f["c_se_kPa"],
             "phi_deg": f["phi_deg"], "phi_se_deg": f["phi_se_deg"], "e50_MPa": e50,
@@ -234,7 +235,8 @@ def parse(argv):
     ap.add_argument("--param", action="append", required=True, help="NAME=LO:HI[:log], repeatable")
     ap.add_argument("--start", action="append", default=[], help="NAME=VALUE initial guess (default: middle)")
     # the specimen's and the tests' own arguments, as postprocess/triaxial.py takes them (--sigma3
-    # must include 0 here: the unconfined test is the calibration's first target)
+    # must include 0 here, the unconfined test is the calibration's first target, and two
+    # confining stresses for c and phi)
     triaxial_cell.add_specimen_arguments(ap)
     ap.add_argument("--phi-weight", type=float, default=1.0, help="weight of the friction angle's term, - (>= 0)")
     ap.add_argument("--e50-weight", type=float, default=0.1, help="weight of the E50 term, - (>= 0)")
@@ -290,8 +292,10 @@ def check(a, params):
             refuse(TOOL, "--param", p.name, "must be a peratomtypepair parameter of model clay "
                                             f"({', '.join(sorted(pair_names))}) or of the --soil fragment")
     start_values(a.start, params, TOOL)
-    if 0 not in a.sigma3:
-        refuse(TOOL, "--sigma3", " ".join(f"{s:g}" for s in a.sigma3), "must include 0: the unconfined test")
+    if 0 not in a.sigma3 or len({s for s in a.sigma3 if s > 0}) < 2:
+        refuse(TOOL, "--sigma3", " ".join(f"{s:g}" for s in a.sigma3),
+               "must include 0 (the unconfined test) and two confining stresses > 0 at least (c and phi "
+               "are the confined circles' envelope)")
     for option, value, ok, what in (
             ("--phi-weight", a.phi_weight, a.phi_weight >= 0, ">= 0"),
             ("--e50-weight", a.e50_weight, a.e50_weight >= 0, ">= 0"),

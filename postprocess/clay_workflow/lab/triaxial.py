@@ -54,12 +54,15 @@ def summarize(d, tail_fraction=0.2):
             "sigma3_deviation": hold}
 
 
-def fit_mohr_coulomb(sigma3, sigma1):
+def fit_mohr_coulomb(sigma3, sigma1, phi_floor=False):
     """c (kPa) and phi (deg) of the envelope of the Mohr circles (sigma3, sigma1) in kPa, from
     the least-squares line sigma1 = a + b sigma3: b = tan^2(45 + phi/2), a = 2 c tan(45 + phi/2),
     so sin(phi) = (b - 1)/(b + 1) and c = a / (2 sqrt(b)). Standard errors (nan with two
     circles) from the line's, by the delta method (the covariance of a and b included); R^2.
-    A slope b < 1 (strength falling with confinement) has no friction angle: a ValueError."""
+    A slope b < 1 (strength falling with confinement) has no friction angle: a ValueError, or
+    with phi_floor the least-squares line under the constraint b >= 1, which is then b = 1:
+    phi = 0 and c = mean(sigma1 - sigma3)/2, the undrained strength c_u of a phi_u = 0 soil
+    (its standard error that of the mean, phi's nan; "phi_at_floor" True)."""
     n = len(sigma3)
     if n < 2 or n != len(sigma1):
         raise ValueError(f"need at least two (sigma3, sigma1) pairs, got {n} and {len(sigma1)}")
@@ -69,6 +72,15 @@ def fit_mohr_coulomb(sigma3, sigma1):
         raise ValueError("the confining stresses are all equal: no friction angle")
     b = sum((s - m3) * (t - m1) for s, t in zip(sigma3, sigma1)) / sxx
     a = m1 - b * m3
+    if b < 1 and phi_floor:
+        half = [(t - x) / 2 for x, t in zip(sigma3, sigma1)]
+        c = sum(half) / n
+        resid = [2 * (h - c) for h in half]
+        sst = sum((t - m1) ** 2 for t in sigma1)
+        se_c = math.sqrt(sum(r * r for r in resid) / (n - 1) / n) / 2 if n > 1 else float("nan")
+        return {"c_kPa": c, "phi_deg": 0.0, "c_se_kPa": se_c, "phi_se_deg": float("nan"),
+                "r2": 1 - sum(r * r for r in resid) / sst if sst > 0 else 1.0,
+                "intercept_kPa": 2 * c, "slope": 1.0, "phi_at_floor": True}
     if b < 1:
         raise ValueError(f"the strength falls with the confining stress (sigma1 = {a:.4g} + {b:.4g} sigma3): "
                          "no friction angle")
@@ -90,7 +102,7 @@ def fit_mohr_coulomb(sigma3, sigma1):
     else:
         se_c = se_phi = float("nan")
     return {"c_kPa": c, "phi_deg": math.degrees(phi), "c_se_kPa": se_c, "phi_se_deg": se_phi,
-            "r2": r2, "intercept_kPa": a, "slope": b}
+            "r2": r2, "intercept_kPa": a, "slope": b, "phi_at_floor": False}
 
 
 def mohr_coulomb_ucs(c_kpa, phi_deg):

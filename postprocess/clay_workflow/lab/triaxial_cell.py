@@ -186,9 +186,12 @@ def analyse(args, folders):
         fit_effective = fit_mohr_coulomb(s3e, [a + r["peak_deviator_kPa"] for a, r in zip(s3e, runs)])
     except ValueError:
         fit_effective = None
+    # the paper's c and phi: the confined tests' circles alone (Table 2's tests were run at 50,
+    # 70 and 100 kPa); strengths that do not grow with sigma3 (undrained, they may even fall
+    # within the packing's scatter) give phi = 0 and c their mean undrained strength
     confined = [(a, b) for a, b, r in zip(s3, s1, runs) if r["sigma3_target_kPa"] > 0]
-    try:  # (undrained, the confined strengths may not grow with sigma3 at all: no envelope)
-        fit_confined = fit_mohr_coulomb(*zip(*confined)) if len(confined) >= 2 else None
+    try:  # (all at one sigma3: no envelope)
+        fit_confined = fit_mohr_coulomb(*zip(*confined), phi_floor=True) if len(confined) >= 2 else None
     except ValueError:
         fit_confined = None
     ucs = next((r["peak_deviator_kPa"] for r in runs if r["sigma3_target_kPa"] == 0), None)
@@ -372,5 +375,10 @@ def main(argv=None):
         print(f"triaxial: c = {f['c_kPa']:.1f} ± {f['c_se_kPa']:.1f} kPa (soil state {s['c_target_kPa']:g}), "
               f"phi = {f['phi_deg']:.2f} ± {f['phi_se_deg']:.2f} deg (soil state {s['phi_target_deg']:g}); "
               f"{os.path.join(args.out, 'summary.json')}")
+        g = s["fit_confined"]
+        if g and any(r["sigma3_target_kPa"] == 0 for r in s["runs"]):
+            print(f"triaxial: confined tests alone: c = {g['c_kPa']:.1f} ± {g['c_se_kPa']:.1f} kPa, "
+                  f"phi = {g['phi_deg']:.2f} ± {g['phi_se_deg']:.2f} deg"
+                  + (" (the strength does not grow with sigma3: phi at its floor 0)" if g["phi_at_floor"] else ""))
         return 0
     return run_main(TOOL, body, argv)
