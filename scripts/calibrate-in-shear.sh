@@ -19,8 +19,15 @@
 # DENSITY_IN (default mould; core: the specimen's core pressed to the state's density,
 # docs/calibration.md); EXTRA_PARAMS (space-separated NAME=LO:HI[:log], more free parameters,
 # e.g. "clayBondTensileStrength=2e5:2e6:log") and EXTRA_STARTS (NAME=VALUE ...) their starts;
-# PHI_WEIGHT (default 0): the weight of the friction angle's term. About 13 min a
-# candidate, 20 for the box, 35 for the bin check, on 2 cores.
+# PHI_WEIGHT (default 0): the weight of the friction angle's term. PARAMS (NAME=LO:HI[:log] ...)
+# replaces the default free parameters (k3 and the bond shear ratio, with their K3_* and RS_*
+# settings) by its own, STARTS (NAME=VALUE ...) their starts; EXTRA_PARAMS adds to either.
+# PACKING_POROSITY (default: the state fragment's, 0.40): the porosity the spheres' density
+# assumes (clay-soil --packing-porosity, docs/soil-properties.md), so that a preparation that
+# packs looser keeps the state's bulk density; COMPACTION_STRESS (Pa, default: none, the
+# specimen pressed to the state's density): a preparation pressed to this stress instead, carried
+# by the calibrated fragment to the box and the bin. About 13 min a candidate, 20 for the box,
+# 35 for the bin check, on 2 cores.
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
 [ $# -eq 2 ] || { echo "usage: scripts/calibrate-in-shear.sh STATE OUT" >&2; exit 2; }
@@ -33,7 +40,13 @@ exe=${EXE:-$here/build/liggghts-clay}
 [ -x "$exe" ] || { echo "calibrate-in-shear.sh: EXE = $exe: no such executable (build first: scripts/build.sh)" >&2; exit 2; }
 # a plain positive number (no sign, optional exponent)
 positive() { awk -v x="$1" 'BEGIN {exit !(x ~ /^[0-9]*[.]?[0-9]+([eE][-+]?[0-9]+)?$/ && x + 0 > 0)}'; }
-if [ -n "${K3_START:-}" ]; then
+if [ -n "${PARAMS:-}" ]; then
+  for v in K3_START K3_FACTOR K3_RANGE RS_START RS_RANGE; do
+    eval "val=\${$v:-}"
+    [ -z "$val" ] || { echo "calibrate-in-shear.sh: $v = $val: not used with PARAMS (which replaces k3 and the bond shear ratio as free parameters)" >&2; exit 2; }
+  done
+  k3=1; factor=1
+elif [ -n "${K3_START:-}" ]; then
   # the start as given, used as it is
   positive "$K3_START" ||
     { echo "calibrate-in-shear.sh: K3_START = $K3_START: k3 (-) must be a number > 0" >&2; exit 2; }
@@ -66,29 +79,52 @@ awk -v x="$phi_weight" 'BEGIN {exit !(x ~ /^[0-9]*[.]?[0-9]+([eE][-+]?[0-9]+)?$/
 pair_names=$(sed -n 's/^ *{"\([A-Za-z0-9]*\)".*Layout::PerTypePair.*/\1/p' "$here/src/law/clay_parameters.h")
 number='[0-9]*[.]?[0-9]+([eE][-+]?[0-9]+)?'
 extra=""; extra_names=""
-for p in ${EXTRA_PARAMS:-}; do
+for p in ${PARAMS:-} ${EXTRA_PARAMS:-}; do
   name=${p%%=*}
   { echo "$p" | grep -Eq "^[A-Za-z0-9]+=$number:$number(:log)?\$" && echo "$pair_names" | grep -qx "$name"; } ||
-    { echo "calibrate-in-shear.sh: EXTRA_PARAMS: $p: must be NAME=LO:HI[:log] with NAME a peratomtypepair parameter of model clay (docs/reference/model_clay.md)" >&2; exit 2; }
+    { echo "calibrate-in-shear.sh: PARAMS or EXTRA_PARAMS: $p: must be NAME=LO:HI[:log] with NAME a peratomtypepair parameter of model clay (docs/reference/model_clay.md)" >&2; exit 2; }
   extra="$extra --param $p"; extra_names="$extra_names $name"
 done
-for p in ${EXTRA_STARTS:-}; do
+for p in ${STARTS:-} ${EXTRA_STARTS:-}; do
   name=${p%%=*}
   { echo "$p" | grep -Eq "^[A-Za-z0-9]+=$number\$" && echo "$extra_names" | tr ' ' '\n' | grep -qx "$name"; } ||
-    { echo "calibrate-in-shear.sh: EXTRA_STARTS: $p: must be NAME=VALUE with NAME one of EXTRA_PARAMS ($extra_names )" >&2; exit 2; }
+    { echo "calibrate-in-shear.sh: STARTS or EXTRA_STARTS: $p: must be NAME=VALUE with NAME one of PARAMS and EXTRA_PARAMS ($extra_names )" >&2; exit 2; }
   extra="$extra --start $p"
 done
+porosity=${PACKING_POROSITY:-}
+if [ -n "$porosity" ]; then
+  awk -v x="$porosity" 'BEGIN {exit !(x ~ /^[0-9]*[.]?[0-9]+$/ && x + 0 >= 0.2 && x + 0 <= 0.6)}' ||
+    { echo "calibrate-in-shear.sh: PACKING_POROSITY = $porosity: the packing's porosity (-) must be in [0.2, 0.6]" >&2; exit 2; }
+  clay_soil=$(dirname "$exe")/clay-soil
+  [ -x "$clay_soil" ] || { echo "calibrate-in-shear.sh: PACKING_POROSITY = $porosity: needs clay-soil beside EXE ($clay_soil: none)" >&2; exit 2; }
+  command=$(sed -n 's/^# model clay parameters for .*, written by: clay-soil //p' "$soil")
+  [ -n "$command" ] || { echo "calibrate-in-shear.sh: PACKING_POROSITY = $porosity: $soil names no clay-soil command" >&2; exit 2; }
+fi
+stress=${COMPACTION_STRESS:-}
+if [ -n "$stress" ]; then
+  positive "$stress" ||
+    { echo "calibrate-in-shear.sh: COMPACTION_STRESS = $stress: the preparation's stress (Pa) must be a number > 0" >&2; exit 2; }
+  extra="$extra --compaction-stress $stress"
+fi
 options=${OPTIONS:-$here/input/soils/options/shear-calibration.liggghts}
 [ -f "$options" ] || { echo "calibrate-in-shear.sh: OPTIONS = $options: no such file" >&2; exit 2; }
 range=$(awk -v k="$k3" -v f="$factor" -v lo="$lo" -v hi="$hi" 'BEGIN {s = f * k; printf "%.4g %.4g:%.4g", s, lo * s, hi * s}')
 start=${range%% *}; bounds=${range#* }
+# the default free parameters, unless PARAMS names its own
+[ -n "${PARAMS:-}" ] || extra="--param clayBondShearRatio=${RS_RANGE:-0.6:1.0} --param clayCohesionK3=$bounds:log
+  --start clayBondShearRatio=${RS_START:-0.8} --start clayCohesionK3=$start $extra"
 # every input checked: now the output folder
 mkdir -p "$2"
 out=$(cd "$2" && pwd)
+if [ -n "$porosity" ]; then
+  # the state's fragment written again by its own clay-soil command, with the spheres' density
+  # for the packing's porosity
+  # shellcheck disable=SC2086 # the command's own words
+  "$clay_soil" $command --packing-porosity "$porosity" --liggghts "$out/$state.liggghts" > /dev/null
+  soil=$out/$state.liggghts
+fi
 $py "$here/postprocess/calibrate_joint.py" --soil "$soil" \
-  --options "$options" \
-  --param "clayBondShearRatio=${RS_RANGE:-0.6:1.0}" --param "clayCohesionK3=$bounds:log" \
-  --start "clayBondShearRatio=${RS_START:-0.8}" --start "clayCohesionK3=$start" --phi-weight "$phi_weight" \
+  --options "$options" --phi-weight "$phi_weight" \
   --radius 0.00425 --mass-scale 9 --budget "${BUDGET:-5}" --repeats "${REPEATS:-1}" --jobs 2 \
   --drainage "$drainage" --density-in "$density_in" $extra \
   --exe "$exe" --run-dir "$out/joint"

@@ -54,6 +54,8 @@ from .triaxial import mohr_coulomb_ucs
 TOOL = "calibrate_joint"
 # the tolerances the misfit counts in (docs/calibration.md, the targets)
 PEAK_TOLERANCE, C_TOLERANCE, PHI_TOLERANCE_DEG, E50_TOLERANCE = 0.10, 0.20, 4.0, 1.0
+# the circles c and phi are fitted on (numbers()): a cached result of another analysis is read again
+ENVELOPE = "confined"
 # the misfit of a candidate the law rejects or whose tests give no envelope: finite, so that
 # COBYLA steps back from it instead of stopping
 FAILED_MISFIT = 1.0e4
@@ -143,11 +145,19 @@ class Candidates:
         folder = self.folder(values, seed)
         result_path = os.path.join(folder, "result.json")
         if os.path.exists(result_path):  # the test's numbers; the misfit with today's weights
-            return self.scored(json.load(open(result_path, encoding="utf-8")))
+            cached = json.load(open(result_path, encoding="utf-8"))
+            if "numbers" in cached and cached.get("envelope") != ENVELOPE:
+                # numbers of an older analysis (the envelope through every circle): the finished
+                # tests are read again, none is run, and the numbers are today's
+                cached["numbers"] = numbers(triaxial_cell.run(self.triaxial_args(values, folder, seed)))
+                cached["envelope"] = ENVELOPE
+                with open(result_path, "w", encoding="utf-8") as f:
+                    json.dump(cached, f, indent=1)
+            return self.scored(cached)
         os.makedirs(folder, exist_ok=True)
         with open(os.path.join(folder, "params.liggghts"), "w", encoding="utf-8") as f:
             f.write(self.fragment_text(values))
-        result = {"params": values, "seed": seed}
+        result = {"params": values, "seed": seed, "envelope": ENVELOPE}
         print(f"{TOOL}: candidate " + " ".join(f"{k}={x:.4g}" for k, x in values.items())
               + (f" (packing {seed})" if seed else "") + f" in {folder}", flush=True)
         try:
