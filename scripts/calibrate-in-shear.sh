@@ -26,7 +26,8 @@
 # assumes (clay-soil --packing-porosity, docs/soil-properties.md), so that a preparation that
 # packs looser keeps the state's bulk density; COMPACTION_STRESS (Pa, default: none, the
 # specimen pressed to the state's density): a preparation pressed to this stress instead, carried
-# by the calibrated fragment to the box and the bin. About 13 min a candidate, 20 for the box,
+# by the calibrated fragment to the box and the bin; PACKINGS (default 1): packings every
+# candidate is tested on (calibrate_joint.py --packings). About 13 min a candidate (and packing), 20 for the box,
 # 35 for the bin check, on 2 cores.
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -125,7 +126,7 @@ if [ -n "$porosity" ]; then
 fi
 $py "$here/postprocess/calibrate_joint.py" --soil "$soil" \
   --options "$options" --phi-weight "$phi_weight" \
-  --radius 0.00425 --mass-scale 9 --budget "${BUDGET:-5}" --repeats "${REPEATS:-1}" --jobs 2 \
+  --radius 0.00425 --mass-scale 9 --budget "${BUDGET:-5}" --repeats "${REPEATS:-1}" --packings "${PACKINGS:-1}" --jobs 2 \
   --drainage "$drainage" --density-in "$density_in" $extra \
   --exe "$exe" --run-dir "$out/joint"
 $py "$here/postprocess/shear_box.py" --soil "$out/joint/calibrated.liggghts" --radius 0.00425 \

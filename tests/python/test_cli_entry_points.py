@@ -62,6 +62,8 @@ def main():
               "--run-dir", out] + common, ["--sigma3", "must include 0"]),
             (["--soil", SOIL, "--param", "clayBondShearRatio=0.5:1", "--radius", "0.004", "--sigma3", "0", "70e3",
               "--run-dir", out] + common, ["--sigma3 = 0 70000", "two confining stresses"]),
+            (["--soil", SOIL, "--param", "clayBondShearRatio=0.5:1", "--radius", "0.004", "--packings", "6",
+              "--run-dir", out] + common, ["--packings = 6", "in [1, 5]"]),
             (["--soil", SOIL, "--param", "clayBondShearRatio=1:0.5", "--radius", "0.004", "--run-dir", out] + common,
              ["--param", "LO < HI"]),
             (["--soil", SOIL, "--param", "clayBondShearRatoi=0.5:1", "--radius", "0.004", "--run-dir", out] + common,

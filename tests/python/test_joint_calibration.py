@@ -112,4 +112,31 @@ check(len(runs) == first and best2["params"] == best["params"] and len(cands2.hi
       f"a search over the same cache replays it: {len(runs) - first} new candidates")
 r, stats = jc.repeats(cands2, best2, 2)
 check(len(r) == 3 and stats["c_kPa"]["sd"] == 0 and len(runs) == first + 2, "the best on two more packings")
+
+# several packings per candidate: the means of their numbers, the standard errors of the mean
+m = jc.mean_numbers([{"c_kPa": 100, "c_se_kPa": 6, "phi_deg": 4, "peaked": 3, "tests": 4},
+                     {"c_kPa": 140, "c_se_kPa": 8, "phi_deg": 10, "peaked": 4, "tests": 4}])
+check(m == {"c_kPa": 120, "c_se_kPa": 5, "phi_deg": 7, "peaked": 7, "tests": 8}, f"mean of two packings' numbers: {m}")
+
+
+def seeded_evaluate(values, seed=0):
+    # a packing noise of +-20 kPa in c; packing 1 of a candidate with k3 above 0.0006 fails
+    if seed == 1 and values["clayCohesionK3"] > 0.0006:
+        return cands3.scored({"params": values, "seed": seed, "error": "ERROR: refused"})
+    num = {"ucs_peak_kPa": t["q_u_kPa"], "c_kPa": t["c_kPa"] + (20 if seed == 0 else -20), "c_se_kPa": 1,
+           "phi_deg": t["phi_deg"], "phi_se_deg": 1, "e50_MPa": t["E_MPa"], "mohr_coulomb_over_ucs": 1,
+           "peaked": 4, "tests": 4}
+    return cands3.scored({"params": values, "seed": seed, "numbers": num})
+
+
+cands3 = jc.Candidates(types.SimpleNamespace(soil=SOIL, options=None, run_dir="x", phi_weight=1.0, e50_weight=0.0,
+                                             packings=2), params[:2])
+cands3.evaluate = seeded_evaluate
+two = cands3.evaluate_packings({"clayCohesionK3": 0.0005, "clayBondShearRatio": 0.8})
+bad = cands3.evaluate_packings({"clayCohesionK3": 0.0007, "clayBondShearRatio": 0.8})
+check(abs(two["numbers"]["c_kPa"] - t["c_kPa"]) < 1e-9 and two["misfit"] < 1e-12 and len(two["packings"]) == 2
+      and two["numbers"]["tests"] == 8, f"two packings: the noise averages out (c {two['numbers']['c_kPa']}, misfit {two['misfit']})")
+check(bad["misfit"] == jc.FAILED_MISFIT and len(bad["packings"]) == 2, "a candidate one of whose packings fails has failed")
+r3, stats3 = jc.repeats(cands3, two, 1)
+check(len(r3) == 3 and [x.get("seed") for x in r3] == [0, 1, 2], "repeats after two searched packings: seeds 0, 1, 2")
 finish()

@@ -15,7 +15,9 @@ misfit counts each target in units of its tolerance (docs/calibration.md):
 q_u = 2 c_T tan(45 + phi_T/2), c_T, phi_T and E of the soil fragment (Table 2). Finished
 candidates are never run again (RUN_DIR/runs/<hash>/ keeps their tests' numbers, scored with
 the call's weights): the search is deterministic, so an interrupted calibration replays the
-finished ones from their results and goes on. The best
+finished ones from their results and goes on. --packings N tests every candidate on N packings
+and scores the means of their numbers (a small specimen's c and phi scatter between packings
+by more than the tolerances). The best
 candidate is then tested again on --repeats other packings (triaxial --seed) and the mean and
 scatter of its numbers reported; RUN_DIR/calibrated.liggghts is the soil fragment with the
 compaction stress at which the best candidate's specimen reached the state's density, the
@@ -179,9 +181,22 @@ class Candidates:
             return dict(result, terms=terms, misfit=sum(terms.values()))
         return dict(result, terms=None, misfit=FAILED_MISFIT)
 
+    def evaluate_packings(self, values):
+        """The candidate on --packings packings (seeds 0, 1, ...): one result whose numbers are
+        the packings' means (the packing noise of c and phi falls as 1/sqrt(n)), failed if any
+        packing failed; "packings" holds each packing's result."""
+        runs = [self.evaluate(values, seed) for seed in range(getattr(self.args, "packings", 1))]
+        if len(runs) == 1:
+            return runs[0]
+        failed = [r for r in runs if "numbers" not in r]
+        if failed:
+            return dict(failed[0], packings=runs)
+        return self.scored({"params": values, "numbers": mean_numbers([r["numbers"] for r in runs]),
+                            "packings": runs})
+
     def misfit(self, unit_point):
         values = rounded({p.name: p.from_unit(u) for p, u in zip(self.params, unit_point)})
-        r = self.evaluate(values)
+        r = self.evaluate_packings(values)
         self.history.append(r)
         n = r.get("numbers")
         print(f"  {len(self.history):2d}: " + " ".join(f"{k}={x:.4g}" for k, x in values.items())
@@ -189,6 +204,22 @@ class Candidates:
                  f" E50 {n['e50_MPa']:.1f} MPa" if n else "  failed: " + r["error"][-200:])
               + f"  misfit {r['misfit']:.4g}", flush=True)
         return r["misfit"]
+
+
+def mean_numbers(ns):
+    """The mean of several packings' numbers(): means of the values, the standard errors of the
+    means (sqrt of the summed squares over n), the counts summed."""
+    n = len(ns)
+    out = {}
+    for key in ns[0]:
+        xs = [x[key] for x in ns]
+        if key in ("peaked", "tests"):
+            out[key] = sum(xs)
+        elif key.endswith("_se_kPa") or key.endswith("_se_deg"):
+            out[key] = math.sqrt(sum(x * x for x in xs)) / n
+        else:
+            out[key] = sum(xs) / n
+    return out
 
 
 def search(cands, start, budget, step):
@@ -203,9 +234,10 @@ def search(cands, start, budget, step):
 
 
 def repeats(cands, best, n):
-    """The best candidate on n more packings: every result, the mean and the sample standard
-    deviation of its numbers."""
-    runs = [best] + [cands.evaluate(best["params"], seed) for seed in range(1, n + 1)]
+    """The best candidate on n more packings than the search's: every packing's result, the mean
+    and the sample standard deviation of its numbers."""
+    searched = getattr(cands.args, "packings", 1)
+    runs = [cands.evaluate(best["params"], seed) for seed in range(searched + n)]
     ok = [r for r in runs if "numbers" in r]
     stats = {}
     for key in ("ucs_peak_kPa", "c_kPa", "phi_deg", "e50_MPa", "mohr_coulomb_over_ucs"):
@@ -252,6 +284,8 @@ def parse(argv):
     ap.add_argument("--e50-weight", type=float, default=0.1, help="weight of the E50 term, - (>= 0)")
     ap.add_argument("--budget", type=int, default=12, help="candidates the search may run (>= number of params + 2)")
     ap.add_argument("--step", type=float, default=0.25, help="the search's first step, unit cube (0, 0.5]")
+    ap.add_argument("--packings", type=int, default=1,
+                    help="packings every candidate is tested on, its numbers their means (1 to 5)")
     ap.add_argument("--repeats", type=int, default=2, help="other packings the best is tested on (0 to 10)")
     ap.add_argument("--run-dir", required=True)
     ap.add_argument("--jobs", type=int, default=max(1, os.cpu_count() or 1), help="tests side by side")
@@ -312,6 +346,7 @@ def check(a, params):
             ("--budget", a.budget, a.budget >= len(params) + 2, f">= the number of --param + 2 = {len(params) + 2}"),
             ("--step", a.step, 0 < a.step <= 0.5, "in (0, 0.5] of the unit cube"),
             ("--repeats", a.repeats, 0 <= a.repeats <= 10, "in [0, 10]"),
+            ("--packings", a.packings, 1 <= a.packings <= 5, "in [1, 5]"),
             ("--jobs", a.jobs, a.jobs >= 1, ">= 1")):
         if not ok:
             refuse(TOOL, option, value, f"must be {what}")
