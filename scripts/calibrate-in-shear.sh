@@ -77,7 +77,9 @@ phi_weight=${PHI_WEIGHT:-0}
 awk -v x="$phi_weight" 'BEGIN {exit !(x ~ /^[0-9]*[.]?[0-9]+([eE][-+]?[0-9]+)?$/ || x == "0")}' ||
   { echo "calibrate-in-shear.sh: PHI_WEIGHT = $phi_weight: the friction angle's weight (-) must be a number >= 0" >&2; exit 2; }
 # the free parameters a search may move: model clay's peratomtypepair table
-pair_names=$(sed -n 's/^ *{"\([A-Za-z0-9]*\)".*Layout::PerTypePair.*/\1/p' "$here/src/law/clay_parameters.h")
+# (read by the calibration's own parser of the law's table: one reader of src/law/clay_parameters.h)
+pair_names=$(PYTHONPATH=$here/postprocess $py -c \
+  "from clay_workflow.lab.joint_calibration import clay_pair_parameters; print('\n'.join(sorted(clay_pair_parameters())))")
 number='[0-9]*[.]?[0-9]+([eE][-+]?[0-9]+)?'
 extra=""; extra_names=""
 for p in ${PARAMS:-} ${EXTRA_PARAMS:-}; do
