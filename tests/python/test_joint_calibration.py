@@ -41,6 +41,9 @@ check(all(abs(terms[k] - w) < 1e-9 for k, w in (("peak", 1), ("c", 1), ("phi", 0
       f"misfit terms in units of the tolerances: {terms}")
 n = jc.numbers(summary(300, 100, 25, 12))
 check(n["e50_MPa"] == 12 and n["peaked"] == 1 and n["tests"] == 2, f"numbers of a summary: {n}")
+# the one-material check from the confined envelope (c 100, phi 25: 2c tan(57.5) = 313.9 kPa)
+check(abs(n["mohr_coulomb_over_ucs"] - 2 * 100 * math.tan(math.radians(57.5)) / 300) < 1e-9 and n["c_kPa"] == 100,
+      f"c, phi and the Mohr-Coulomb check from the confined circles: {n['mohr_coulomb_over_ucs']:.4f}")
 
 # a cached result is scored with the call's weights; a failed one counts FAILED_MISFIT
 cands0 = jc.Candidates(types.SimpleNamespace(soil=SOIL, options=None, run_dir="x", phi_weight=0.0, e50_weight=0.0), [])

@@ -57,7 +57,7 @@ TOOL = "calibrate_joint"
 # the tolerances the misfit counts in (docs/calibration.md, the targets)
 PEAK_TOLERANCE, C_TOLERANCE, PHI_TOLERANCE_DEG, E50_TOLERANCE = 0.10, 0.20, 4.0, 1.0
 # the circles c and phi are fitted on (numbers()): a cached result of another analysis is read again
-ENVELOPE = "confined"
+ENVELOPE = "confined, its Mohr-Coulomb strength over the unconfined peak"
 # the misfit of a candidate the law rejects or whose tests give no envelope: finite, so that
 # COBYLA steps back from it instead of stopping
 FAILED_MISFIT = 1.0e4
@@ -84,7 +84,9 @@ def numbers(summary):
     e50 = next(r["e50_kPa"] for r in summary["runs"] if r["sigma3_target_kPa"] == 0) / 1000
     return {"ucs_peak_kPa": summary["ucs_peak_kPa"], "c_kPa": f["c_kPa"], "c_se_kPa": f["c_se_kPa"],
             "phi_deg": f["phi_deg"], "phi_se_deg": f["phi_se_deg"], "e50_MPa": e50,
-            "mohr_coulomb_over_ucs": summary["mohr_coulomb_over_ucs"],
+            # the check that the two tests describe one material: the confined envelope's
+            # unconfined strength 2c tan(45 + phi/2) over the unconfined test's peak
+            "mohr_coulomb_over_ucs": mohr_coulomb_ucs(f["c_kPa"], f["phi_deg"]) / summary["ucs_peak_kPa"],
             "peaked": sum(bool(r["failed"]) for r in summary["runs"]), "tests": len(summary["runs"])}
 
 
