@@ -27,8 +27,8 @@
 # packs looser keeps the state's bulk density; COMPACTION_STRESS (Pa, default: none, the
 # specimen pressed to the state's density): a preparation pressed to this stress instead, carried
 # by the calibrated fragment to the box and the bin; PACKINGS (default 1): packings every
-# candidate is tested on (calibrate_joint.py --packings). About 13 min a candidate (and packing), 20 for the box,
-# 35 for the bin check, on 2 cores.
+# candidate is tested on (calibrate_joint.py --packings). About 13 min a candidate and packing,
+# 20 for the box, 35 for the bin check, on 2 cores.
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
 [ $# -eq 2 ] || { echo "usage: scripts/calibrate-in-shear.sh STATE OUT" >&2; exit 2; }
@@ -46,7 +46,7 @@ if [ -n "${PARAMS:-}" ]; then
     eval "val=\${$v:-}"
     [ -z "$val" ] || { echo "calibrate-in-shear.sh: $v = $val: not used with PARAMS (which replaces k3 and the bond shear ratio as free parameters)" >&2; exit 2; }
   done
-  k3=1; factor=1
+  k3=1; factor=1  # (no k3 start is read: the default range below is not used)
 elif [ -n "${K3_START:-}" ]; then
   # the start as given, used as it is
   positive "$K3_START" ||
