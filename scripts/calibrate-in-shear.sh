@@ -116,6 +116,15 @@ start=${range%% *}; bounds=${range#* }
 # the default free parameters, unless PARAMS names its own
 [ -n "${PARAMS:-}" ] || extra="--param clayBondShearRatio=${RS_RANGE:-0.6:1.0} --param clayCohesionK3=$bounds:log
   --start clayBondShearRatio=${RS_START:-0.8} --start clayCohesionK3=$start $extra"
+# the calibration's own arguments, with the state's fragment as given (its porosity does not
+# change what is checked); a bad one stops here, before any folder is made
+joint() {
+  # shellcheck disable=SC2086 # $extra: the free parameters' words
+  $py "$here/postprocess/calibrate_joint.py" --soil "$1" --options "$options" --phi-weight "$phi_weight" \
+    --radius 0.00425 --mass-scale 9 --budget "${BUDGET:-5}" --repeats "${REPEATS:-1}" --packings "${PACKINGS:-1}" --jobs 2 \
+    --drainage "$drainage" --density-in "$density_in" $extra --exe "$exe" --run-dir "$2"
+}
+joint "$soil" "$2/joint" --check || exit 2
 # every input checked: now the output folder
 mkdir -p "$2"
 out=$(cd "$2" && pwd)
@@ -126,11 +135,7 @@ if [ -n "$porosity" ]; then
   "$clay_soil" $command --packing-porosity "$porosity" --liggghts "$out/$state.liggghts" > /dev/null
   soil=$out/$state.liggghts
 fi
-$py "$here/postprocess/calibrate_joint.py" --soil "$soil" \
-  --options "$options" --phi-weight "$phi_weight" \
-  --radius 0.00425 --mass-scale 9 --budget "${BUDGET:-5}" --repeats "${REPEATS:-1}" --packings "${PACKINGS:-1}" --jobs 2 \
-  --drainage "$drainage" --density-in "$density_in" $extra \
-  --exe "$exe" --run-dir "$out/joint"
+joint "$soil" "$out/joint"
 $py "$here/postprocess/shear_box.py" --soil "$out/joint/calibrated.liggghts" --radius 0.00425 \
   --sigma 50e3 100e3 200e3 --shear-end 0.15 --jobs 1 --exe "$exe" --out "$out/box"
 bin=-

@@ -72,6 +72,13 @@ def main():
               and all(w in lines[0] for w in words) and not os.path.exists(out))
         setting = " ".join(f"{k}={v}" for k, v in env.items())
         check(ok, f"{setting} {name} {' '.join(argv[:1])}: exit {p.returncode}, {lines[-1] if lines else ''!r}")
+    # a setting the calibration itself checks (calibrate_joint.py --check, run before OUT is made):
+    # its one line is the tool's and names the tool's option
+    e = dict(os.environ, EXE=exe, BUDGET="1")
+    p = subprocess.run(["sh", calibrate, "hard-dry", out], capture_output=True, text=True, cwd=ROOT, env=e, timeout=120)
+    lines = p.stderr.strip().splitlines()
+    check(p.returncode == 2 and len(lines) == 1 and lines[0].startswith("calibrate_joint: --budget = 1")
+          and not os.path.exists(out), f"BUDGET=1 calibrate-in-shear.sh: exit {p.returncode}, {lines[-1] if lines else ''!r}")
 
 
 if __name__ == "__main__":

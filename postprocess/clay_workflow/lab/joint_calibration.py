@@ -295,6 +295,8 @@ def parse(argv):
     ap.add_argument("--slurm", action="store_true", help="submit the calibration as one SLURM job")
     ap.add_argument("--slurm-time", default="24:00:00")
     ap.add_argument("--dry-run", action="store_true", help="with --slurm: print the job script, submit nothing")
+    ap.add_argument("--check", action="store_true",
+                    help="check every argument and input file, run and make nothing (for scripts that check first)")
     args = ap.parse_args(argv)
     params = [Param(s, TOOL) for s in args.param]
     check(args, params)
@@ -447,6 +449,8 @@ def write_outputs(cands, best, stats):
 def main(argv=None):
     def body(argv):
         args, params = parse(argv)
+        if args.check:
+            return 0
         if args.slurm:
             return slurm(args, argv)
         cands = Candidates(args, params)
