@@ -46,7 +46,7 @@ check(abs(n["mohr_coulomb_over_ucs"] - 2 * 100 * math.tan(math.radians(57.5)) / 
       f"c, phi and the Mohr-Coulomb check from the confined circles: {n['mohr_coulomb_over_ucs']:.4f}")
 
 # a cached result is scored with the call's weights; a failed one counts FAILED_MISFIT
-cands0 = jc.Candidates(types.SimpleNamespace(soil=SOIL, options=None, run_dir="x", phi_weight=0.0, e50_weight=0.0), [])
+cands0 = jc.Candidates(types.SimpleNamespace(soil=SOIL, options=None, run_dir="x", phi_weight=0.0, e50_weight=0.0, packings=1), [])
 cached = {"params": {}, "numbers": jc.numbers(summary(t["q_u_kPa"], t["c_kPa"], t["phi_deg"] + 20, 1))}
 check(cands0.scored(cached)["misfit"] < 1e-12 and cands0.scored({"error": "x"})["misfit"] == jc.FAILED_MISFIT,
       "a cached result scored with the call's weights (phi weight 0: a 20 deg miss does not count)")
@@ -58,7 +58,7 @@ check({"clayBondShearRatio", "clayCohesionK3", "clayFrictionOnNetForce"} <= name
 
 # the params fragment
 work = work_dir("joint")
-args = types.SimpleNamespace(soil=SOIL, options=OPTIONS, run_dir=work, phi_weight=1.0, e50_weight=0.1)
+args = types.SimpleNamespace(soil=SOIL, options=OPTIONS, run_dir=work, phi_weight=1.0, e50_weight=0.1, packings=1)
 params = [Param("clayCohesionK3=0.0004:0.0008:log", jc.TOOL), Param("clayBondShearRatio=0.5:1", jc.TOOL),
           Param("clayPlasticStiffnessRatio=0.5:1", jc.TOOL)]
 cands = jc.Candidates(args, params)

@@ -187,7 +187,7 @@ class Candidates:
         """The candidate on --packings packings (seeds 0, 1, ...): one result whose numbers are
         the packings' means (the packing noise of c and phi falls as 1/sqrt(n)), failed if any
         packing failed; "packings" holds each packing's result."""
-        runs = [self.evaluate(values, seed) for seed in range(getattr(self.args, "packings", 1))]
+        runs = [self.evaluate(values, seed) for seed in range(self.args.packings)]
         if len(runs) == 1:
             return runs[0]
         failed = [r for r in runs if "numbers" not in r]
@@ -238,8 +238,7 @@ def search(cands, start, budget, step):
 def repeats(cands, best, n):
     """The best candidate on n more packings than the search's: every packing's result, the mean
     and the sample standard deviation of its numbers."""
-    searched = getattr(cands.args, "packings", 1)
-    runs = [cands.evaluate(best["params"], seed) for seed in range(searched + n)]
+    runs = [cands.evaluate(best["params"], seed) for seed in range(cands.args.packings + n)]
     ok = [r for r in runs if "numbers" in r]
     stats = {}
     for key in ("ucs_peak_kPa", "c_kPa", "phi_deg", "e50_MPa", "mohr_coulomb_over_ucs"):
