@@ -21,7 +21,9 @@
 # e.g. "clayBondTensileStrength=2e5:2e6:log") and EXTRA_STARTS (NAME=VALUE ...) their starts;
 # PHI_WEIGHT (default 0): the weight of the friction angle's term. PARAMS (NAME=LO:HI[:log] ...)
 # replaces the default free parameters (k3 and the bond shear ratio, with their K3_* and RS_*
-# settings) by its own, STARTS (NAME=VALUE ...) their starts; EXTRA_PARAMS adds to either.
+# settings) by its own, STARTS (NAME=VALUE ...) their starts; EXTRA_PARAMS adds to either. A
+# NAME is a peratomtypepair parameter of model clay or of the state's fragment (coefficientFriction:
+# the soil pairs' mu, the tool's kept).
 # PACKING_POROSITY (default: the state fragment's, 0.40): the porosity the spheres' density
 # assumes (clay-soil --packing-porosity, docs/soil-properties.md), so that a preparation that
 # packs looser keeps the state's bulk density; COMPACTION_STRESS (Pa, default: none, the
@@ -80,12 +82,15 @@ awk -v x="$phi_weight" 'BEGIN {exit !(x ~ /^[0-9]*[.]?[0-9]+([eE][-+]?[0-9]+)?$/
 # (read by the calibration's own parser of the law's table: one reader of src/law/clay_parameters.h)
 pair_names=$(PYTHONPATH=$here/postprocess $py -c \
   "from clay_workflow.lab.joint_calibration import clay_pair_parameters; print('\n'.join(sorted(clay_pair_parameters())))")
+# and the state fragment's own peratomtypepair properties (coefficientFriction: the soil's mu)
+soil_pair_names=$(awk '$1 == "fix" && $4 == "property/global" && $6 == "peratomtypepair" {print $5}' "$soil")
 number='[0-9]*[.]?[0-9]+([eE][-+]?[0-9]+)?'
 extra=""; extra_names=""
 for p in ${PARAMS:-} ${EXTRA_PARAMS:-}; do
   name=${p%%=*}
-  { echo "$p" | grep -Eq "^[A-Za-z0-9]+=$number:$number(:log)?\$" && echo "$pair_names" | grep -qx "$name"; } ||
-    { echo "calibrate-in-shear.sh: PARAMS or EXTRA_PARAMS: $p: must be NAME=LO:HI[:log] with NAME a peratomtypepair parameter of model clay (docs/reference/model_clay.md)" >&2; exit 2; }
+  { echo "$p" | grep -Eq "^[A-Za-z0-9]+=$number:$number(:log)?\$" &&
+    { echo "$pair_names" | grep -qx "$name" || echo "$soil_pair_names" | grep -qx "$name"; }; } ||
+    { echo "calibrate-in-shear.sh: PARAMS or EXTRA_PARAMS: $p: must be NAME=LO:HI[:log] with NAME a peratomtypepair parameter of model clay (docs/reference/model_clay.md) or of the state's fragment (e.g. coefficientFriction)" >&2; exit 2; }
   extra="$extra --param $p"; extra_names="$extra_names $name"
 done
 for p in ${STARTS:-} ${EXTRA_STARTS:-}; do

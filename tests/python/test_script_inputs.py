@@ -48,6 +48,8 @@ def main():
         (calibrate, ["hard-dry", out], {"PARAMS": "clayBondTensileStrength=5e5:2e6:log", "RS_START": "1"},
          ["RS_START = 1", "not used with PARAMS"]),
         (calibrate, ["hard-dry", out], {"PARAMS": "clayBondTensileStrength=5e5"}, ["PARAMS", "LO:HI"]),
+        # the state fragment's peratomtype property is not a pair parameter a search may move
+        (calibrate, ["hard-dry", out], {"PARAMS": "youngsModulus=1e7:1e8:log"}, ["youngsModulus=1e7:1e8:log", "peratomtypepair"]),
         (calibrate, ["hard-dry", out], {"PACKING_POROSITY": "0.7"}, ["PACKING_POROSITY = 0.7", "[0.2, 0.6]"]),
         (calibrate, ["hard-dry", out], {"COMPACTION_STRESS": "-4e5"}, ["COMPACTION_STRESS = -4e5", "> 0"]),
         (speed, [out], {"SOILS": "/nonexistent"}, ["SOILS = /nonexistent", "no such folder"]),
@@ -79,6 +81,13 @@ def main():
     lines = p.stderr.strip().splitlines()
     check(p.returncode == 2 and len(lines) == 1 and lines[0].startswith("calibrate_joint: --budget = 1")
           and not os.path.exists(out), f"BUDGET=1 calibrate-in-shear.sh: exit {p.returncode}, {lines[-1] if lines else ''!r}")
+    # the state fragment's own pair property (the soil's mu) passes the script's check and
+    # reaches the calibration's: its budget line counts it among the free parameters
+    e = dict(os.environ, EXE=exe, BUDGET="1", PARAMS="coefficientFriction=0.01:0.15 clayBondTensileStrength=8e5:2e6:log")
+    p = subprocess.run(["sh", calibrate, "hard-dry", out], capture_output=True, text=True, cwd=ROOT, env=e, timeout=120)
+    lines = p.stderr.strip().splitlines()
+    check(p.returncode == 2 and len(lines) == 1 and "--param + 2 = 4" in lines[0] and not os.path.exists(out),
+          f"PARAMS=coefficientFriction=... BUDGET=1 calibrate-in-shear.sh: exit {p.returncode}, {lines[-1] if lines else ''!r}")
 
 
 if __name__ == "__main__":
