@@ -124,10 +124,12 @@ start=${range%% *}; bounds=${range#* }
 # the calibration's own arguments, with the state's fragment as given (its porosity does not
 # change what is checked); a bad one stops here, before any folder is made
 joint() {
+  # SOIL RUN_DIR [more options: --check]
+  joint_soil=$1; joint_dir=$2; shift 2
   # shellcheck disable=SC2086 # $extra: the free parameters' words
-  $py "$here/postprocess/calibrate_joint.py" --soil "$1" --options "$options" --phi-weight "$phi_weight" \
+  $py "$here/postprocess/calibrate_joint.py" --soil "$joint_soil" --options "$options" --phi-weight "$phi_weight" \
     --radius 0.00425 --mass-scale 9 --budget "${BUDGET:-5}" --repeats "${REPEATS:-1}" --packings "${PACKINGS:-1}" --jobs 2 \
-    --drainage "$drainage" --density-in "$density_in" $extra --exe "$exe" --run-dir "$2"
+    --drainage "$drainage" --density-in "$density_in" $extra --exe "$exe" --run-dir "$joint_dir" "$@"
 }
 joint "$soil" "$2/joint" --check || exit 2
 # every input checked: now the output folder

@@ -105,6 +105,10 @@ if p.returncode == 0:
           and summary["ucs_peak_kPa"] == runs[0]["peak_deviator_kPa"],
           f"summary.json: c = {summary['fit']['c_kPa']:.0f} kPa, phi = {summary['fit']['phi_deg']:.1f} deg, "
           f"the UCS peak {summary['ucs_peak_kPa']:.0f} kPa")
+    # one confined circle: no confined envelope, so no Mohr-Coulomb check of it (not a number)
+    check(summary["fit_confined"] is None and summary["mohr_coulomb_confined_over_ucs"] is None
+          and abs(summary["mohr_coulomb_over_ucs"] * summary["ucs_peak_kPa"] - summary["mohr_coulomb_ucs_kPa"]) < 1e-6,
+          "summary.json: the all-circle check as the ratio, none from one confined circle")
     check(os.path.getsize(os.path.join(out, "triaxial.png")) > 10000, "triaxial.png drawn")
     check(len(open(os.path.join(out, "triaxial.csv")).read().splitlines()) == 3, "triaxial.csv: a row per test")
     spec = os.path.join(out, "specimen", "specimen.restart")

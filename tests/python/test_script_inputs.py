@@ -6,6 +6,7 @@ value, and no output folder made.
 
 usage: test_script_inputs.py LIGGGHTS_CLAY
 """
+import json
 import os
 import subprocess
 import sys
@@ -81,6 +82,24 @@ def main():
     lines = p.stderr.strip().splitlines()
     check(p.returncode == 2 and len(lines) == 1 and lines[0].startswith("calibrate_joint: --budget = 1")
           and not os.path.exists(out), f"BUDGET=1 calibrate-in-shear.sh: exit {p.returncode}, {lines[-1] if lines else ''!r}")
+    # the check runs nothing: with every setting good, the calibration that runs is the one on the
+    # state's fragment re-written for PACKING_POROSITY (an engine that fails at once stops it at
+    # its first candidate; the run folder's inputs.json names the soil it ran on)
+    fake = os.path.join(work, "fake-build")
+    os.makedirs(fake)
+    os.symlink(os.path.abspath(os.path.join(build, "clay-soil")), os.path.join(fake, "clay-soil"))
+    with open(os.path.join(fake, "liggghts-clay"), "w") as f:
+        f.write("#!/bin/sh\nexit 1\n")
+    os.chmod(os.path.join(fake, "liggghts-clay"), 0o755)
+    ran = os.path.join(work, "ran")
+    e = dict(os.environ, EXE=os.path.join(fake, "liggghts-clay"), PACKING_POROSITY="0.489",
+             PARAMS="clayBondTensileStrength=8e5:2e6:log coefficientFriction=0.01:0.15", BUDGET="4")
+    p = subprocess.run(["sh", calibrate, "hard-dry", ran], capture_output=True, text=True, cwd=ROOT, env=e, timeout=300)
+    inputs = os.path.join(ran, "joint", "inputs.json")
+    soil = json.load(open(inputs)).get("soil") if os.path.exists(inputs) else None
+    check(p.returncode != 0 and soil == os.path.join(ran, "hard-dry.liggghts")
+          and os.path.exists(os.path.join(ran, "hard-dry.liggghts")),
+          f"PACKING_POROSITY=0.489: the calibration runs on the re-written fragment (it ran on {soil})")
     # the state fragment's own pair property (the soil's mu) passes the script's check and
     # reaches the calibration's: its budget line counts it among the free parameters
     e = dict(os.environ, EXE=exe, BUDGET="1", PARAMS="coefficientFriction=0.01:0.15 clayBondTensileStrength=8e5:2e6:log")

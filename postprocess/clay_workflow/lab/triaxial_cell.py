@@ -202,7 +202,11 @@ def analyse(args, folders):
                "fit_confined": fit_confined, "c_target_kPa": c_t, "phi_target_deg": phi_t,
                "c_error": fit["c_kPa"] / c_t - 1, "phi_error_deg": fit["phi_deg"] - phi_t,
                "ucs_peak_kPa": ucs, "mohr_coulomb_ucs_kPa": mc_ucs,
-               "mohr_coulomb_over_ucs": mc_ucs / ucs if ucs else None}
+               "mohr_coulomb_over_ucs": mc_ucs / ucs if ucs else None,
+               # the same check on the paper's envelope, the confined circles' (the calibration's)
+               "mohr_coulomb_confined_over_ucs":
+                   mohr_coulomb_ucs(fit_confined["c_kPa"], fit_confined["phi_deg"]) / ucs
+                   if ucs and fit_confined else None}
     with open(os.path.join(args.out, "summary.json"), "w", encoding="utf-8") as f:
         json.dump(summary, f, indent=1)
     keys = ("sigma3_target_kPa", "sigma3_at_peak_kPa", "peak_deviator_kPa", "sigma1_at_peak_kPa",
@@ -379,6 +383,7 @@ def main(argv=None):
         if g and any(r["sigma3_target_kPa"] == 0 for r in s["runs"]):
             print(f"triaxial: confined tests alone: c = {g['c_kPa']:.1f} ± {g['c_se_kPa']:.1f} kPa, "
                   f"phi = {g['phi_deg']:.2f} ± {g['phi_se_deg']:.2f} deg"
-                  + (" (the strength does not grow with sigma3: phi at its floor 0)" if g["phi_at_floor"] else ""))
+                  + (" (the strength does not grow with sigma3: phi at its floor 0)" if g["phi_at_floor"] else "")
+                  + f"; 2c tan(45 + phi/2) / unconfined peak {s['mohr_coulomb_confined_over_ucs']:.2f}")
         return 0
     return run_main(TOOL, body, argv)
