@@ -7,6 +7,7 @@ packings' seeds, and the search: COBYLA on the unit cube finds the minimum
 of a known misfit, and a second search over the same cache runs no candidate again."""
 import math
 import os
+import threading
 import types
 
 from clay_workflow.io.deck_io import read_fragment
@@ -104,12 +105,14 @@ def fake_evaluate(values, seed=0):
 cache = {}
 cands = jc.Candidates(args, params[:2])
 cands.evaluate = fake_evaluate
+cands.run_side_by_side = lambda values, seeds: None
 best = jc.search(cands, [0.5, 0.5], 30, 0.25)
 u = [p.to_unit(best["params"][p.name]) for p in cands.params]
 check(math.hypot(u[0] - 0.3, u[1] - 0.7) < 0.05, f"COBYLA finds the known minimum: {u} after {len(runs)} candidates")
 first = len(runs)
 cands2 = jc.Candidates(args, params[:2])
 cands2.evaluate = fake_evaluate
+cands2.run_side_by_side = lambda values, seeds: None
 best2 = jc.search(cands2, [0.5, 0.5], 30, 0.25)
 check(len(runs) == first and best2["params"] == best["params"] and len(cands2.history) == len(cands.history),
       f"a search over the same cache replays it: {len(runs) - first} new candidates")
@@ -135,6 +138,7 @@ def seeded_evaluate(values, seed=0):
 cands3 = jc.Candidates(types.SimpleNamespace(soil=SOIL, options=None, run_dir="x", phi_weight=1.0, e50_weight=0.0,
                                              packings=2), params[:2])
 cands3.evaluate = seeded_evaluate
+cands3.run_side_by_side = lambda values, seeds: None
 two = cands3.evaluate_packings({"clayCohesionK3": 0.0005, "clayBondShearRatio": 0.8})
 bad = cands3.evaluate_packings({"clayCohesionK3": 0.0007, "clayBondShearRatio": 0.8})
 check(abs(two["numbers"]["c_kPa"] - t["c_kPa"]) < 1e-9 and two["misfit"] < 1e-12 and len(two["packings"]) == 2
@@ -142,4 +146,37 @@ check(abs(two["numbers"]["c_kPa"] - t["c_kPa"]) < 1e-9 and two["misfit"] < 1e-12
 check(bad["misfit"] == jc.FAILED_MISFIT and len(bad["packings"]) == 2, "a candidate one of whose packings fails has failed")
 r3, stats3 = jc.repeats(cands3, two, 1)
 check(len(r3) == 3 and [x.get("seed") for x in r3] == [0, 1, 2], "repeats after two searched packings: seeds 0, 1, 2")
+
+# the packings of a candidate run side by side, --jobs shared among them, unanalysed (the
+# analysis draws with matplotlib, not thread-safe: evaluate() reads the finished tests after);
+# a packing with a result is not run again
+side = work_dir("joint-side")
+cands4 = jc.Candidates(types.SimpleNamespace(soil=SOIL, options=None, run_dir=side, phi_weight=1.0, e50_weight=0.0,
+                                             packings=2, jobs=2), params[:2])
+cands4.triaxial_args = lambda values, folder, seed, jobs=None: types.SimpleNamespace(seed=seed, jobs=jobs, out=folder)
+barrier = threading.Barrier(2, timeout=20)
+calls = []
+
+
+def fake_run(a, analysed=True):
+    calls.append((a.seed, a.jobs, analysed))
+    barrier.wait()  # both packings running at once, or a BrokenBarrierError
+    return []
+
+
+real_run = jc.triaxial_cell.run
+jc.triaxial_cell.run = fake_run
+try:
+    values = {"clayCohesionK3": 0.0005, "clayBondShearRatio": 0.8}
+    cands4.run_side_by_side(values, range(2))
+    check(sorted(calls) == [(0, 1, False), (1, 1, False)]
+          and all(os.path.exists(os.path.join(cands4.folder(values, k), "params.liggghts")) for k in (0, 1)),
+          f"two packings side by side, one job each, unanalysed: {sorted(calls)}")
+    with open(os.path.join(cands4.folder(values, 1), "result.json"), "w") as f:
+        f.write("{}")
+    calls.clear()
+    cands4.run_side_by_side(values, range(2))
+    check(calls == [], f"a packing with a result is not run again; one left runs in evaluate(): {calls}")
+finally:
+    jc.triaxial_cell.run = real_run
 finish()

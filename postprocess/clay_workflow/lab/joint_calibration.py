@@ -15,7 +15,7 @@ misfit counts each target in units of its tolerance (docs/calibration.md):
 q_u = 2 c_T tan(45 + phi_T/2), c_T, phi_T and E of the soil fragment (Table 2). Finished
 candidates are never run again (RUN_DIR/runs/<hash>/ keeps their tests' numbers, scored with
 the call's weights): the search is deterministic, so an interrupted calibration replays the
-finished ones from their results and goes on. --packings N tests every candidate on N packings
+finished ones from their results and goes on. --packings N tests every candidate on N packings (side by side, --jobs shared among them)
 and scores the means of their numbers (a small specimen's c and phi scatter between packings
 by more than the tolerances). The best
 candidate is then tested again on --repeats other packings (triaxial --seed) and the mean and
@@ -35,6 +35,7 @@ sets (an option such as clayBondShearRatio) is set for every pair. --slurm write
 calibration as one SLURM job of --jobs cores (RUN_DIR/slurm-calibration.sh) and submits it.
 """
 import argparse
+import concurrent.futures
 import hashlib
 import json
 import math
@@ -132,17 +133,43 @@ class Candidates:
         key = candidate_key(values)
         return os.path.join(self.run_dir, "runs", key if seed == 0 else f"{key}-seed{seed}")
 
-    def triaxial_args(self, values, folder, seed):
+    def triaxial_args(self, values, folder, seed, jobs=None):
         a = self.args
         argv = ["--soil", a.soil, "--params", os.path.join(folder, "params.liggghts"), "--radius", str(a.radius),
                 "--sigma3"] + [f"{s:g}" for s in a.sigma3] + [
                 "--mass-scale", str(a.mass_scale), "--strain-end", str(a.strain_end), "--seed", str(seed),
-                "--out", folder, "--jobs", str(a.jobs), "--exe", a.exe,
+                "--out", folder, "--jobs", str(jobs or a.jobs), "--exe", a.exe,
                 "--drainage", a.drainage, "--volume-loop-gain", str(a.volume_loop_gain)]
         if a.compaction_stress:
             argv += ["--compaction-stress", str(a.compaction_stress)]
         argv += ["--density-in", a.density_in]
         return triaxial_cell.parse(argv)
+
+    def write_params(self, values, folder):
+        os.makedirs(folder, exist_ok=True)
+        with open(os.path.join(folder, "params.liggghts"), "w", encoding="utf-8") as f:
+            f.write(self.fragment_text(values))
+
+    def run_side_by_side(self, values, seeds):
+        """Runs the tests of the packings `seeds` of a candidate at once, --jobs shared among
+        them (each packing's preparation is one serial run: side by side they keep every core
+        busy), without analysing them; evaluate() then reads the finished tests. A run that
+        fails is left to evaluate(), which runs it again and records its error."""
+        todo = [s for s in seeds if not os.path.exists(os.path.join(self.folder(values, s), "result.json"))]
+        if len(todo) < 2 or self.args.jobs < 2:
+            return
+        jobs = max(1, self.args.jobs // len(todo))
+
+        def one(seed):
+            folder = self.folder(values, seed)
+            self.write_params(values, folder)
+            try:
+                triaxial_cell.run(self.triaxial_args(values, folder, seed, jobs), analysed=False)
+            except RunFailed:
+                pass
+
+        with concurrent.futures.ThreadPoolExecutor(max_workers=len(todo)) as pool:
+            list(pool.map(one, todo))
 
     def evaluate(self, values, seed=0):
         """The candidate's result {params, seed, numbers, terms, misfit} (cached in its folder)."""
@@ -158,9 +185,7 @@ class Candidates:
                 with open(result_path, "w", encoding="utf-8") as f:
                     json.dump(cached, f, indent=1)
             return self.scored(cached)
-        os.makedirs(folder, exist_ok=True)
-        with open(os.path.join(folder, "params.liggghts"), "w", encoding="utf-8") as f:
-            f.write(self.fragment_text(values))
+        self.write_params(values, folder)
         result = {"params": values, "seed": seed, "envelope": ENVELOPE}
         print(f"{TOOL}: candidate " + " ".join(f"{k}={x:.4g}" for k, x in values.items())
               + (f" (packing {seed})" if seed else "") + f" in {folder}", flush=True)
@@ -187,6 +212,7 @@ class Candidates:
         """The candidate on --packings packings (seeds 0, 1, ...): one result whose numbers are
         the packings' means (the packing noise of c and phi falls as 1/sqrt(n)), failed if any
         packing failed; "packings" holds each packing's result."""
+        self.run_side_by_side(values, range(self.args.packings))
         runs = [self.evaluate(values, seed) for seed in range(self.args.packings)]
         if len(runs) == 1:
             return runs[0]
@@ -238,6 +264,7 @@ def search(cands, start, budget, step):
 def repeats(cands, best, n):
     """The best candidate on n more packings than the search's: every packing's result, the mean
     and the sample standard deviation of its numbers."""
+    cands.run_side_by_side(best["params"], range(cands.args.packings + n))
     runs = [cands.evaluate(best["params"], seed) for seed in range(cands.args.packings + n)]
     ok = [r for r in runs if "numbers" in r]
     stats = {}

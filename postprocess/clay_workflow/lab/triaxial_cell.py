@@ -361,14 +361,17 @@ def check(a):
     check_run_inputs(TOOL, a)
 
 
-def run(args):
+def run(args, analysed=True):
     """Prepares the specimen, runs every test and analyses them (args from parse); the summary.
-    The calibration on two tests (joint_calibration) runs its candidates through this."""
+    The calibration on two tests (joint_calibration) runs its candidates through this.
+    analysed=False runs the tests only and returns their folders: the analysis draws with
+    matplotlib, which is not thread-safe, so runs side by side in threads are analysed after."""
     args.jobs = max(1, args.jobs // args.np)
     os.makedirs(args.out, exist_ok=True)
     fragments = [args.soil] + [p for p in (args.params, args.test_params) if p]
     args.cell = cell_fragment(fragments, args.out) if args.walls == "smooth" else None
-    return analyse(args, run_all(args))
+    folders = run_all(args)
+    return analyse(args, folders) if analysed else folders
 
 
 def main(argv=None):
