@@ -159,6 +159,8 @@ class Candidates:
         if len(todo) < 2 or self.args.jobs < 2:
             return
         jobs = max(1, self.args.jobs // len(todo))
+        print(f"{TOOL}: candidate " + " ".join(f"{k}={x:.4g}" for k, x in values.items())
+              + f", packings {', '.join(map(str, todo))} side by side in {self.folder(values)}*", flush=True)
 
         def one(seed):
             folder = self.folder(values, seed)
