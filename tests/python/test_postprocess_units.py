@@ -105,6 +105,33 @@ class MohrCoulomb(unittest.TestCase):
             shear.fit_mohr_coulomb([50.0, 50.0], [30.0, 31.0])
 
 
+class TriaxialPeakWindow(unittest.TestCase):
+    """The peak read off the deviator averaged over a window of axial strain: a one-row spike on
+    a plateau of 100 kPa does not set it, the raw curve's is the spike; window 0 is the raw curve."""
+
+    def curve(self):
+        eps = [0.001 * k for k in range(101)]
+        q = [min(100.0, 4000.0 * e) for e in eps]
+        q[60] = 180.0  # a slip's top, one row
+        n = len(eps)
+        return {"axial_strain": eps, "deviator_kPa": q, "volumetric_strain": [0.0] * n,
+                "sigma_x_kPa": [50.0] * n, "sigma_y_kPa": [50.0] * n}
+
+    def test_window_averages_the_spike_out(self):
+        d = self.curve()
+        raw = triaxial.summarize(d)
+        smooth = triaxial.summarize(d, peak_window=0.0205)  # 21 rows: the spike adds 80/21 kPa
+        self.assertEqual(raw["peak_deviator_kPa"], 180.0)
+        self.assertAlmostEqual(smooth["peak_deviator_kPa"], 100.0 + 80.0 / 21, places=9)
+        self.assertEqual(triaxial.summarize(d, peak_window=0.0), raw)
+
+    def test_smoothed_is_a_centred_mean(self):
+        eps, q = [0.0, 0.001, 0.002, 0.003, 0.004], [0.0, 10.0, 0.0, 10.0, 0.0]
+        self.assertEqual(triaxial.smoothed(eps, q, 0.0), q)
+        for a, b in zip(triaxial.smoothed(eps, q, 0.0021), [5.0, 10 / 3, 20 / 3, 10 / 3, 5.0]):
+            self.assertAlmostEqual(a, b, places=12)
+
+
 class TriaxialMohrCoulomb(unittest.TestCase):
     """The envelope of the Mohr circles recovers c and phi of an exact Mohr-Coulomb material,
     sigma1 = sigma3 tan^2(45 + phi/2) + 2 c tan(45 + phi/2), and its unconfined strength."""

@@ -139,11 +139,17 @@ class Candidates:
                 "--sigma3"] + [f"{s:g}" for s in a.sigma3] + [
                 "--mass-scale", str(a.mass_scale), "--strain-end", str(a.strain_end), "--seed", str(seed),
                 "--out", folder, "--jobs", str(jobs or a.jobs), "--exe", a.exe,
-                "--drainage", a.drainage, "--volume-loop-gain", str(a.volume_loop_gain)]
+                "--drainage", a.drainage, "--volume-loop-gain", str(a.volume_loop_gain),
+                "--peak-window", str(a.peak_window)]
         if a.compaction_stress:
             argv += ["--compaction-stress", str(a.compaction_stress)]
         argv += ["--density-in", a.density_in]
         return triaxial_cell.parse(argv)
+
+    def envelope(self):
+        """The analysis a cached candidate's numbers come from (another one: read again)."""
+        w = getattr(self.args, "peak_window", 0)
+        return ENVELOPE + (f"; the peaks over {w:g} of axial strain" if w else "")
 
     def write_params(self, values, folder):
         os.makedirs(folder, exist_ok=True)
@@ -179,16 +185,16 @@ class Candidates:
         result_path = os.path.join(folder, "result.json")
         if os.path.exists(result_path):  # the test's numbers; the misfit with today's weights
             cached = json.load(open(result_path, encoding="utf-8"))
-            if "numbers" in cached and cached.get("envelope") != ENVELOPE:
+            if "numbers" in cached and cached.get("envelope") != self.envelope():
                 # numbers of an older analysis (the envelope through every circle): the finished
                 # tests are read again, none is run, and the numbers are today's
                 cached["numbers"] = numbers(triaxial_cell.run(self.triaxial_args(values, folder, seed)))
-                cached["envelope"] = ENVELOPE
+                cached["envelope"] = self.envelope()
                 with open(result_path, "w", encoding="utf-8") as f:
                     json.dump(cached, f, indent=1)
             return self.scored(cached)
         self.write_params(values, folder)
-        result = {"params": values, "seed": seed, "envelope": ENVELOPE}
+        result = {"params": values, "seed": seed, "envelope": self.envelope()}
         print(f"{TOOL}: candidate " + " ".join(f"{k}={x:.4g}" for k, x in values.items())
               + (f" (packing {seed})" if seed else "") + f" in {folder}", flush=True)
         try:
@@ -393,7 +399,8 @@ def check(a, params):
                             + ["--mass-scale", str(a.mass_scale), "--strain-end", str(a.strain_end),
                                "--compaction-stress", str(a.compaction_stress), "--density-in", a.density_in,
                                "--out", a.run_dir,
-                               "--drainage", a.drainage, "--volume-loop-gain", str(a.volume_loop_gain)]
+                               "--drainage", a.drainage, "--volume-loop-gain", str(a.volume_loop_gain),
+                               "--peak-window", str(a.peak_window)]
                             + ([] if a.dry_run else ["--exe", a.exe]))
     except UserError as e:
         raise UserError(TOOL + str(e)[len(triaxial_cell.TOOL):]) from None

@@ -18,7 +18,26 @@ def read_curve(folder):
     return d
 
 
-def summarize(d, tail_fraction=0.2):
+def smoothed(eps, q, window):
+    """q averaged over a centred window of axial strain (-): every row the mean of the rows
+    whose strain lies within window/2 of its own (the curve's slips, a small specimen's, averaged
+    out; window 0: q itself)."""
+    if window <= 0:
+        return list(q)
+    out, lo, hi, n = [], 0, 0, len(q)
+    total = 0.0
+    for i in range(n):
+        while hi < n and eps[hi] <= eps[i] + window / 2:
+            total += q[hi]
+            hi += 1
+        while eps[lo] < eps[i] - window / 2:
+            total -= q[lo]
+            lo += 1
+        out.append(total / (hi - lo))
+    return out
+
+
+def summarize(d, tail_fraction=0.2, peak_window=0.0):
     """The test's numbers: the peak deviator q (kPa) and the axial strain at it; sigma3 as the
     cell held it at the peak (the mean of the two lateral stresses over the rows around it,
     kPa) and sigma1 = sigma3 + q there; failed: whether the test reached its strength, its
@@ -27,8 +46,10 @@ def summarize(d, tail_fraction=0.2):
     not failed, its peak is a lower bound); E50, the secant modulus at half the peak (kPa); the volumetric strain at the
     peak and at the end (> 0: the specimen lost volume) and the largest compaction before
     dilation; the lateral stresses' mean relative deviation from their own mean over the test
-    (how well the servo held sigma3)."""
-    eps, q, ev = d["axial_strain"], d["deviator_kPa"], d["volumetric_strain"]
+    (how well the servo held sigma3). peak_window (axial strain, -; 0: none): every number is
+    read off the deviator averaged over that window (smoothed()) instead of the raw curve."""
+    eps, ev = d["axial_strain"], d["volumetric_strain"]
+    q = smoothed(eps, d["deviator_kPa"], peak_window)
     sx, sy = d["sigma_x_kPa"], d["sigma_y_kPa"]
     i = max(range(len(q)), key=lambda k: q[k])
     lo, hi = max(0, i - 2), min(len(q), i + 3)

@@ -159,7 +159,7 @@ def analyse(args, folders):
     c_t, phi_t = variables["clayCohesionUpperKPa"], variables["clayFrictionAngleUpperDeg"]
     runs = []
     for sigma3, folder in zip(args.sigma3, folders):
-        s = summarize(read_curve(folder))
+        s = summarize(read_curve(folder), peak_window=args.peak_window)
         s["sigma3_target_kPa"] = sigma3 / 1000
         s["sigma3_effective_at_peak_kPa"] = s["sigma3_at_peak_kPa"]
         s["pore_pressure_at_peak_kPa"] = 0.0
@@ -198,7 +198,7 @@ def analyse(args, folders):
     mc_ucs = mohr_coulomb_ucs(fit["c_kPa"], fit["phi_deg"])
     summary = {"soil": os.path.relpath(os.path.abspath(args.soil), ROOT), "radius_m": args.radius, "seed": args.seed,
                "side_m": args.side or 24 * args.radius, "aspect": args.aspect, "walls": args.walls,
-               "drainage": args.drainage, "runs": runs, "fit": fit, "fit_effective": fit_effective,
+               "drainage": args.drainage, "peak_window": args.peak_window, "runs": runs, "fit": fit, "fit_effective": fit_effective,
                "fit_confined": fit_confined, "c_target_kPa": c_t, "phi_target_deg": phi_t,
                "c_error": fit["c_kPa"] / c_t - 1, "phi_error_deg": fit["phi_deg"] - phi_t,
                "ucs_peak_kPa": ucs, "mohr_coulomb_ucs_kPa": mc_ucs,
@@ -292,6 +292,9 @@ def add_specimen_arguments(ap):
                     help="drained: the side walls hold sigma3 (default); undrained: after the "
                          "consolidation they hold the cell's volume, and c and phi are fitted to the "
                          "total stresses (the cell pressure sigma3)")
+    ap.add_argument("--peak-window", type=float, default=0.0,
+                    help="axial strain, - [0, 0.03]: read each test's peak (and every number) off the "
+                         "deviator averaged over this window of axial strain; 0: the raw curve (default)")
     ap.add_argument("--volume-loop-gain", type=float, default=0.01,
                     help="undrained: the fraction of the volume error the side walls correct per step, "
                          "- (0, 0.05]")
@@ -342,6 +345,9 @@ def check(a):
     if len(set(a.sigma3)) < 2 or len(set(a.sigma3)) != len(a.sigma3):
         refuse(TOOL, "--sigma3", " ".join(f"{s:g}" for s in a.sigma3),
                "at least two different confining stresses, each once, are needed for c and phi")
+    if not 0 <= a.peak_window <= 0.03:
+        refuse(TOOL, "--peak-window", a.peak_window, "the window of axial strain the peak is averaged over "
+                                                     "must be in [0, 0.03] (0: the raw curve)")
     if a.strain_rate < 0 or a.strain_rate > 10:
         refuse(TOOL, "--strain-rate", a.strain_rate, "must be in (0, 10] 1/s, or 0 for the paper's rate")
     if not 1 <= a.aspect <= 3:
