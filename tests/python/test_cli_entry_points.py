@@ -57,6 +57,10 @@ def main():
             (["--soil", SOIL, "--radius", "0.004", "--sigma3", "-25e3", "--out", out] + common, ["--sigma3"]),
             (["--soil", SOIL, "--radius", "0.004", "--seed", "-1", "--out", out] + common, ["--seed = -1"]),
         ],
+        "triaxial_scatter.py": [
+            ([work, "--out", out], ["RUN = " + work, "two packings"]),
+            ([work, out, "--out", out], ["RUN = " + work, "sigma3_0"]),
+        ],
         "calibrate_joint.py": [
             (["--soil", SOIL, "--param", "clayBondShearRatio=0.5:1", "--radius", "0.004", "--sigma3", "50e3", "70e3",
               "--run-dir", out] + common, ["--sigma3", "must include 0"]),

@@ -132,6 +132,48 @@ class TriaxialPeakWindow(unittest.TestCase):
             self.assertAlmostEqual(a, b, places=12)
 
 
+class TriaxialScatter(unittest.TestCase):
+    """The packing scatter (lab.triaxial_scatter) of three synthetic packings of an exact
+    Mohr-Coulomb material whose c differs between them: each packing's c and phi recovered, the
+    mean and sample standard deviation, and the packings a calibration needs."""
+
+    @staticmethod
+    def write_run(folder, c, phi):
+        n = math.tan(math.radians(45 + phi / 2))
+        for s3 in (0, 50, 100):
+            q_f = s3 * (n * n - 1) + 2 * c * n  # sigma1 - sigma3 at failure
+            d = os.path.join(folder, f"sigma3_{s3}")
+            os.makedirs(d)
+            with open(os.path.join(d, "triaxial_raw.csv"), "w") as f:
+                f.write("axial_strain,deviator_kPa,volumetric_strain,sigma1_kPa,sigma_x_kPa,sigma_y_kPa,time_s\n")
+                for k in range(101):
+                    e = 0.001 * k
+                    q = min(q_f, q_f * e / 0.02)
+                    f.write(f"{e},{q},0,{s3 + q},{s3},{s3},{e}\n")
+
+    def test_three_packings(self):
+        from clay_workflow.lab import triaxial_scatter as ts
+        with tempfile.TemporaryDirectory() as tmp:
+            runs = []
+            for k, c in enumerate((90.0, 100.0, 110.0)):
+                runs.append(os.path.join(tmp, f"seed{k}"))
+                self.write_run(runs[-1], c, 10.0)
+            r = ts.scatter(runs, [0.0])["0"]
+            for n, c in zip(r["packings"], (90.0, 100.0, 110.0)):
+                self.assertAlmostEqual(n["c_kPa"], c, places=6)
+                self.assertAlmostEqual(n["phi_deg"], 10.0, places=6)
+                self.assertAlmostEqual(n["mohr_coulomb_over_ucs"], 1.0, places=6)
+            self.assertAlmostEqual(r["c_kPa"]["mean"], 100.0, places=6)
+            self.assertAlmostEqual(r["c_kPa"]["sd"], 10.0, places=6)
+            # (2 x 10 / (0.2 x 100))^2 = 1; phi does not scatter: one packing
+            self.assertEqual(r["c_kPa"]["packings_needed"], 1)
+            self.assertEqual(r["phi_deg"]["packings_needed"], 0)
+            self.assertEqual(ts.packings_needed("phi_deg", 10.0, 8.0), 16)
+            with self.assertRaises(cli.UserError) as e:
+                ts.parse(runs + ["--windows", "0.1", "--out", os.path.join(tmp, "out")])
+            self.assertIn("--windows = 0.1", str(e.exception))
+
+
 class TriaxialMohrCoulomb(unittest.TestCase):
     """The envelope of the Mohr circles recovers c and phi of an exact Mohr-Coulomb material,
     sigma1 = sigma3 tan^2(45 + phi/2) + 2 c tan(45 + phi/2), and its unconfined strength."""
