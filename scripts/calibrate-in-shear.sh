@@ -29,7 +29,9 @@
 # packs looser keeps the state's bulk density; COMPACTION_STRESS (Pa, default: none, the
 # specimen pressed to the state's density): a preparation pressed to this stress instead, carried
 # by the calibrated fragment to the box and the bin; PACKINGS (default 1): packings every
-# candidate is tested on (calibrate_joint.py --packings). About 13 min a candidate and packing,
+# candidate is tested on (calibrate_joint.py --packings), side by side; PEAK_WINDOW (default 0,
+# the raw curve): the window of axial strain the triaxial peaks are read over (calibrate_joint.py
+# --peak-window, docs/triaxial.md). About 13 min a candidate and packing,
 # 20 for the box, 35 for the bin check, on 2 cores.
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -75,6 +77,9 @@ density_in=${DENSITY_IN:-mould}
 case $density_in in mould|core) ;;
   *) echo "calibrate-in-shear.sh: DENSITY_IN = $density_in: where the preparation measures its density must be mould or core" >&2; exit 2;;
 esac
+peak_window=${PEAK_WINDOW:-0}
+awk -v x="$peak_window" 'BEGIN {exit !((x ~ /^[0-9]*[.]?[0-9]+([eE][-+]?[0-9]+)?$/ || x == "0") && x + 0 <= 0.03)}' ||
+  { echo "calibrate-in-shear.sh: PEAK_WINDOW = $peak_window: the window of axial strain the peaks are read over (-) must be in [0, 0.03]" >&2; exit 2; }
 phi_weight=${PHI_WEIGHT:-0}
 awk -v x="$phi_weight" 'BEGIN {exit !(x ~ /^[0-9]*[.]?[0-9]+([eE][-+]?[0-9]+)?$/ || x == "0")}' ||
   { echo "calibrate-in-shear.sh: PHI_WEIGHT = $phi_weight: the friction angle's weight (-) must be a number >= 0" >&2; exit 2; }
@@ -129,7 +134,7 @@ joint() {
   # shellcheck disable=SC2086 # $extra: the free parameters' words
   $py "$here/postprocess/calibrate_joint.py" --soil "$joint_soil" --options "$options" --phi-weight "$phi_weight" \
     --radius 0.00425 --mass-scale 9 --budget "${BUDGET:-5}" --repeats "${REPEATS:-1}" --packings "${PACKINGS:-1}" --jobs 2 \
-    --drainage "$drainage" --density-in "$density_in" $extra --exe "$exe" --run-dir "$joint_dir" "$@"
+    --drainage "$drainage" --density-in "$density_in" --peak-window "$peak_window" $extra --exe "$exe" --run-dir "$joint_dir" "$@"
 }
 joint "$soil" "$2/joint" --check || exit 2
 # every input checked: now the output folder

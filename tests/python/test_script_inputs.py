@@ -53,6 +53,7 @@ def main():
         (calibrate, ["hard-dry", out], {"PARAMS": "youngsModulus=1e7:1e8:log"}, ["youngsModulus=1e7:1e8:log", "peratomtypepair"]),
         (calibrate, ["hard-dry", out], {"PACKING_POROSITY": "0.7"}, ["PACKING_POROSITY = 0.7", "[0.2, 0.6]"]),
         (calibrate, ["hard-dry", out], {"COMPACTION_STRESS": "-4e5"}, ["COMPACTION_STRESS = -4e5", "> 0"]),
+        (calibrate, ["hard-dry", out], {"PEAK_WINDOW": "0.05"}, ["PEAK_WINDOW = 0.05", "[0, 0.03]"]),
         (speed, [out], {"SOILS": "/nonexistent"}, ["SOILS = /nonexistent", "no such folder"]),
         (levers, [out], {"SOIL": "/nonexistent.liggghts"}, ["SOIL = /nonexistent.liggghts", "no such file"]),
         (levers, [out], {"SEEDS": "0 x"}, ["SEEDS = 0 x", "whole numbers"]),

@@ -176,7 +176,8 @@ class Candidates:
             except RunFailed:
                 pass
 
-        with concurrent.futures.ThreadPoolExecutor(max_workers=len(todo)) as pool:
+        # no more packings at once than --jobs: each runs its tests one after the other then
+        with concurrent.futures.ThreadPoolExecutor(max_workers=min(len(todo), self.args.jobs)) as pool:
             list(pool.map(one, todo))
 
     def evaluate(self, values, seed=0):
@@ -384,7 +385,7 @@ def check(a, params):
             ("--budget", a.budget, a.budget >= len(params) + 2, f">= the number of --param + 2 = {len(params) + 2}"),
             ("--step", a.step, 0 < a.step <= 0.5, "in (0, 0.5] of the unit cube"),
             ("--repeats", a.repeats, 0 <= a.repeats <= 10, "in [0, 10]"),
-            ("--packings", a.packings, 1 <= a.packings <= 5, "in [1, 5]"),
+            ("--packings", a.packings, 1 <= a.packings <= 16, "in [1, 16]"),
             ("--jobs", a.jobs, a.jobs >= 1, ">= 1")):
         if not ok:
             refuse(TOOL, option, value, f"must be {what}")
