@@ -15,9 +15,9 @@ misfit counts each target in units of its tolerance (docs/calibration.md):
 q_u = 2 c_T tan(45 + phi_T/2), c_T, phi_T and E of the soil fragment (Table 2). Finished
 candidates are never run again (RUN_DIR/runs/<hash>/ keeps their tests' numbers, scored with
 the call's weights): the search is deterministic, so an interrupted calibration replays the
-finished ones from their results and goes on. --packings N tests every candidate on N packings (side by side, --jobs shared among them)
-and scores the means of their numbers (a small specimen's c and phi scatter between packings
-by more than the tolerances). The best
+finished ones from their results and goes on. --packings N tests every candidate on N packings
+(side by side, --jobs shared among them) and scores the means of their numbers (a small
+specimen's c and phi scatter between packings by more than the tolerances). The best
 candidate is then tested again on --repeats other packings (triaxial --seed) and the mean and
 scatter of its numbers reported; RUN_DIR/calibrated.liggghts is the soil fragment with the
 compaction stress at which the best candidate's specimen reached the state's density, the

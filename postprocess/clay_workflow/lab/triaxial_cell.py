@@ -393,6 +393,7 @@ def main(argv=None):
             print(f"triaxial: confined tests alone: c = {g['c_kPa']:.1f} ± {g['c_se_kPa']:.1f} kPa, "
                   f"phi = {g['phi_deg']:.2f} ± {g['phi_se_deg']:.2f} deg"
                   + (" (the strength does not grow with sigma3: phi at its floor 0)" if g["phi_at_floor"] else "")
-                  + f"; 2c tan(45 + phi/2) / unconfined peak {s['mohr_coulomb_confined_over_ucs']:.2f}")
+                  + (f"; 2c tan(45 + phi/2) / unconfined peak {s['mohr_coulomb_confined_over_ucs']:.2f}"
+                     if s["mohr_coulomb_confined_over_ucs"] is not None else ""))
         return 0
     return run_main(TOOL, body, argv)

@@ -77,9 +77,9 @@ def plot(result, runs, png):
     import matplotlib.pyplot as plt
     fig, (a1, a2, a3) = plt.subplots(1, 3, figsize=(15, 4.3))
     windows = list(result)
-    for j, (key, ax, label) in enumerate((("ucs_peak_kPa", a1, "unconfined peak, kPa"),
-                                          ("c_kPa", a2, "c of the confined circles, kPa"),
-                                          ("phi_deg", a3, "φ of the confined circles, °"))):
+    for key, ax, label in (("ucs_peak_kPa", a1, "unconfined peak, kPa"),
+                           ("c_kPa", a2, "c of the confined circles, kPa"),
+                           ("phi_deg", a3, "φ of the confined circles, °")):
         for i, w in enumerate(windows):
             xs = [n[key] for n in result[w]["packings"]]
             ax.plot([i] * len(xs), xs, "o", alpha=0.6, color="C0")
