@@ -177,6 +177,16 @@ try:
     calls.clear()
     cands4.run_side_by_side(values, range(2))
     check(calls == [], f"a packing with a result is not run again; one left runs in evaluate(): {calls}")
+    # five packings on two jobs: two at a time with one job each, the fifth alone with both
+    cands5 = jc.Candidates(types.SimpleNamespace(soil=SOIL, options=None, run_dir=side, phi_weight=1.0, e50_weight=0.0,
+                                                 packings=5, jobs=2), params[:2])
+    cands5.triaxial_args = cands4.triaxial_args
+    calls.clear()
+    jc.triaxial_cell.run = lambda a, analysed=True: calls.append((a.seed, a.jobs, analysed)) or []
+    five = {"clayCohesionK3": 0.0006, "clayBondShearRatio": 0.8}
+    cands5.run_side_by_side(five, range(5))
+    check(sorted(calls) == [(0, 1, False), (1, 1, False), (2, 1, False), (3, 1, False), (4, 2, False)],
+          f"five packings on two jobs: {sorted(calls)}")
 finally:
     jc.triaxial_cell.run = real_run
 finish()

@@ -164,7 +164,13 @@ class Candidates:
         todo = [s for s in seeds if not os.path.exists(os.path.join(self.folder(values, s), "result.json"))]
         if len(todo) < 2 or self.args.jobs < 2:
             return
-        jobs = max(1, self.args.jobs // len(todo))
+        # at most --jobs packings at once, the jobs shared among them; the packings of a last
+        # round that is not full share them among fewer (5 packings on 2 jobs: four with one
+        # job each, two at a time, then the fifth with both)
+        workers = min(len(todo), self.args.jobs)
+        last = len(todo) % workers
+        jobs = {s: max(1, self.args.jobs // (last if last and k >= len(todo) - last else workers))
+                for k, s in enumerate(todo)}
         print(f"{TOOL}: candidate " + " ".join(f"{k}={x:.4g}" for k, x in values.items())
               + f", packings {', '.join(map(str, todo))} side by side in {self.folder(values)}*", flush=True)
 
@@ -172,12 +178,11 @@ class Candidates:
             folder = self.folder(values, seed)
             self.write_params(values, folder)
             try:
-                triaxial_cell.run(self.triaxial_args(values, folder, seed, jobs), analysed=False)
+                triaxial_cell.run(self.triaxial_args(values, folder, seed, jobs[seed]), analysed=False)
             except RunFailed:
                 pass
 
-        # no more packings at once than --jobs: each runs its tests one after the other then
-        with concurrent.futures.ThreadPoolExecutor(max_workers=min(len(todo), self.args.jobs)) as pool:
+        with concurrent.futures.ThreadPoolExecutor(max_workers=workers) as pool:
             list(pool.map(one, todo))
 
     def evaluate(self, values, seed=0):
