@@ -31,8 +31,9 @@
 # by the calibrated fragment to the box and the bin; PACKINGS (default 1): packings every
 # candidate is tested on (calibrate_joint.py --packings), side by side; PEAK_WINDOW (default 0,
 # the raw curve): the window of axial strain the triaxial peaks are read over (calibrate_joint.py
-# --peak-window, docs/triaxial.md). About 13 min a candidate and packing,
-# 20 for the box, 35 for the bin check, on 2 cores.
+# --peak-window, docs/triaxial.md). About 10 core-minutes a packing (its preparation and four
+# tests of the loose preparation: five packings a candidate take 25-30 min on 2 cores), 20 min
+# for the box, 35 for the bin check, on 2 cores.
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
 [ $# -eq 2 ] || { echo "usage: scripts/calibrate-in-shear.sh STATE OUT" >&2; exit 2; }
