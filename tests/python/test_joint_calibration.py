@@ -153,7 +153,7 @@ check(len(r3) == 3 and [x.get("seed") for x in r3] == [0, 1, 2], "repeats after 
 side = work_dir("joint-side")
 cands4 = jc.Candidates(types.SimpleNamespace(soil=SOIL, options=None, run_dir=side, phi_weight=1.0, e50_weight=0.0,
                                              packings=2, jobs=2), params[:2])
-cands4.triaxial_args = lambda values, folder, seed, jobs=None: types.SimpleNamespace(seed=seed, jobs=jobs, out=folder)
+cands4.triaxial_args = lambda values, folder, seed, jobs=None: types.SimpleNamespace(seed=seed, jobs=jobs, out=folder, sigma3=[0.0])
 barrier = threading.Barrier(2, timeout=20)
 calls = []
 
@@ -164,7 +164,7 @@ def fake_run(a, analysed=True):
     return []
 
 
-real_run = jc.triaxial_cell.run
+real_run, real_numbers = jc.triaxial_cell.run, jc.numbers
 jc.triaxial_cell.run = fake_run
 try:
     values = {"clayCohesionK3": 0.0005, "clayBondShearRatio": 0.8}
@@ -187,6 +187,30 @@ try:
     cands5.run_side_by_side(five, range(5))
     check(sorted(calls) == [(0, 1, False), (1, 1, False), (2, 1, False), (3, 1, False), (4, 2, False)],
           f"five packings on two jobs: {sorted(calls)}")
+    # a packing the law refuses (ERROR) is recorded failed side by side and not run again by
+    # evaluate(); one killed (no ERROR) is left to evaluate(), which resumes it
+    refused = {"clayCohesionK3": 0.0007, "clayBondShearRatio": 0.8}
+    calls.clear()
+
+    def refusing_run(a, analysed=True):
+        calls.append((a.seed, analysed))
+        if a.seed == 1:
+            raise jc.RunFailed("liggghts-clay: ERROR: clayBondShearRatio out of range")
+        if a.seed == 0 and analysed is False:
+            raise jc.RunFailed("liggghts-clay: killed by signal 9")
+        return []
+
+    jc.triaxial_cell.run = refusing_run
+    jc.numbers = lambda runs: {"ucs_peak_kPa": 1.0}
+    cands4.scored = lambda r: r
+    cands4.run_side_by_side(refused, range(2))
+    first = sorted(calls)
+    calls.clear()
+    r0, r1 = cands4.evaluate(refused, 0), cands4.evaluate(refused, 1)
+    check(first == [(0, False), (1, False)] and calls == [(0, True)]
+          and "ERROR" in r1.get("error", "") and "numbers" in r0,
+          f"a refused packing recorded once, a killed one resumed by evaluate(): side by side {first}, "
+          f"then {calls}; results {r0}, {r1}")
 finally:
-    jc.triaxial_cell.run = real_run
+    jc.triaxial_cell.run, jc.numbers = real_run, real_numbers
 finish()

@@ -52,7 +52,7 @@ from ..io.paths import DEFAULT_EXE, ROOT
 from . import triaxial_cell
 from .calibration import Param, candidate_key, keep_inputs, rounded, start_values, write_calibrated
 from .lab_inputs import check_fragment
-from .triaxial import mohr_coulomb_ucs
+from .triaxial import mean_sd, mohr_coulomb_ucs
 
 TOOL = "calibrate_joint"
 # the tolerances the misfit counts in (docs/calibration.md, the targets)
@@ -159,8 +159,9 @@ class Candidates:
     def run_side_by_side(self, values, seeds):
         """Runs the tests of the packings `seeds` of a candidate at once, --jobs shared among
         them (each packing's preparation is one serial run: side by side they keep every core
-        busy), without analysing them; evaluate() then reads the finished tests. A run that
-        fails is left to evaluate(), which runs it again and records its error."""
+        busy), without analysing them; evaluate() then reads the finished tests. A run the law
+        or the deck refuses is recorded as failed here (evaluate() does not run it again); one
+        killed or out of time is left to evaluate(), which resumes it."""
         todo = [s for s in seeds if not os.path.exists(os.path.join(self.folder(values, s), "result.json"))]
         if len(todo) < 2 or self.args.jobs < 2:
             return
@@ -179,8 +180,9 @@ class Candidates:
             self.write_params(values, folder)
             try:
                 triaxial_cell.run(self.triaxial_args(values, folder, seed, jobs[seed]), analysed=False)
-            except RunFailed:
-                pass
+            except RunFailed as e:
+                if "ERROR" in str(e):
+                    self.record_failure(values, seed, e)
 
         with concurrent.futures.ThreadPoolExecutor(max_workers=workers) as pool:
             list(pool.map(one, todo))
@@ -201,19 +203,30 @@ class Candidates:
             return self.scored(cached)
         self.write_params(values, folder)
         result = {"params": values, "seed": seed, "envelope": self.envelope()}
-        print(f"{TOOL}: candidate " + " ".join(f"{k}={x:.4g}" for k, x in values.items())
+        targs = self.triaxial_args(values, folder, seed)
+        done = triaxial_cell.tests_finished(folder, targs.sigma3)
+        print(f"{TOOL}: {'reading the tests of ' if done else ''}candidate "
+              + " ".join(f"{k}={x:.4g}" for k, x in values.items())
               + (f" (packing {seed})" if seed else "") + f" in {folder}", flush=True)
         try:
-            result["numbers"] = numbers(triaxial_cell.run(self.triaxial_args(values, folder, seed)))
+            result["numbers"] = numbers(triaxial_cell.run(targs))
         except RunFailed as e:
             if "ERROR" not in str(e):  # killed, out of time: not the parameters' doing, nothing cached
                 raise SystemExit(f"{TOOL}: {e}; run the calibration again to resume") from None
-            result["error"] = str(e)[-2000:]  # the law or the deck refuses the set
+            return self.scored(self.record_failure(values, seed, e))  # the law or the deck refuses the set
         except ValueError as e:  # the circles give no envelope
-            result["error"] = str(e)[-2000:]
+            return self.scored(self.record_failure(values, seed, e))
         with open(result_path, "w", encoding="utf-8") as f:
             json.dump(result, f, indent=1)
         return self.scored(result)
+
+    def record_failure(self, values, seed, error):
+        """Caches the packing `seed` of a candidate as failed with `error` (its last 2000
+        characters) and returns that result."""
+        result = {"params": values, "seed": seed, "envelope": self.envelope(), "error": str(error)[-2000:]}
+        with open(os.path.join(self.folder(values, seed), "result.json"), "w", encoding="utf-8") as f:
+            json.dump(result, f, indent=1)
+        return result
 
     def scored(self, result):
         """The result with its misfit terms and misfit under this calibration's weights."""
@@ -284,8 +297,7 @@ def repeats(cands, best, n):
     stats = {}
     for key in ("ucs_peak_kPa", "c_kPa", "phi_deg", "e50_MPa", "mohr_coulomb_over_ucs"):
         xs = [r["numbers"][key] for r in ok]
-        mean = sum(xs) / len(xs)
-        sd = math.sqrt(sum((x - mean) ** 2 for x in xs) / (len(xs) - 1)) if len(xs) > 1 else float("nan")
+        mean, sd = mean_sd(xs)
         stats[key] = {"mean": mean, "sd": sd, "values": xs}
     return runs, stats
 

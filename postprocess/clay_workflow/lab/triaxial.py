@@ -129,3 +129,26 @@ def fit_mohr_coulomb(sigma3, sigma1, phi_floor=False):
 def mohr_coulomb_ucs(c_kpa, phi_deg):
     """The unconfined compressive strength of a Mohr-Coulomb material, 2 c tan(45 + phi/2), kPa."""
     return 2 * c_kpa * math.tan(math.radians(45 + phi_deg / 2))
+
+
+def confined_envelope(circles):
+    """The paper's c and phi: the envelope of the confined tests' circles alone, from
+    [(sigma3 the cell was asked for, sigma3 at the peak, sigma1 at the peak)] in kPa (Table 2's
+    tests were run at 50, 70 and 100 kPa; the unconfined test, asked for 0, is left out).
+    Strengths that do not grow with sigma3 give phi = 0 and c their mean undrained strength
+    (fit_mohr_coulomb's phi_floor); None when fewer than two confined circles stand at two
+    confining stresses (no envelope)."""
+    confined = [(s3, s1) for target, s3, s1 in circles if target > 0]
+    if len(confined) < 2:
+        return None
+    try:
+        return fit_mohr_coulomb(*zip(*confined), phi_floor=True)
+    except ValueError:  # all at one sigma3
+        return None
+
+
+def mean_sd(xs):
+    """The mean and the sample standard deviation (n - 1; nan for one value) of xs."""
+    m = sum(xs) / len(xs)
+    sd = math.sqrt(sum((x - m) ** 2 for x in xs) / (len(xs) - 1)) if len(xs) > 1 else float("nan")
+    return m, sd

@@ -33,7 +33,7 @@ from ..io.deck_io import property_line, read_fragment
 from ..io.liggghts import finished, run_deck
 from ..io.paths import DEFAULT_EXE, ROOT
 from .lab_inputs import check_run_inputs
-from .triaxial import fit_mohr_coulomb, mohr_coulomb_ucs, read_curve, summarize
+from .triaxial import confined_envelope, fit_mohr_coulomb, mohr_coulomb_ucs, read_curve, summarize
 
 TOOL = "triaxial.py"
 DECK = "input/triaxial/triaxial.liggghts"
@@ -132,6 +132,13 @@ def test_dir(out, sigma3):
     return os.path.join(out, f"sigma3_{sigma3 / 1000:g}")
 
 
+def tests_finished(out, sigma3s):
+    """True when the specimen of the run folder `out` and its tests at every sigma3 (Pa) are
+    done: run() then only analyses them."""
+    return finished(os.path.join(out, "specimen"), "triaxial: specimen prepared") and \
+        all(finished(test_dir(out, s3), "triaxial: done") for s3 in sigma3s)
+
+
 def run_all(args):
     spec_dir = os.path.join(args.out, "specimen")
     if not finished(spec_dir, "triaxial: specimen prepared") or \
@@ -186,14 +193,9 @@ def analyse(args, folders):
         fit_effective = fit_mohr_coulomb(s3e, [a + r["peak_deviator_kPa"] for a, r in zip(s3e, runs)])
     except ValueError:
         fit_effective = None
-    # the paper's c and phi: the confined tests' circles alone (Table 2's tests were run at 50,
-    # 70 and 100 kPa); strengths that do not grow with sigma3 (undrained, they may even fall
-    # within the packing's scatter) give phi = 0 and c their mean undrained strength
-    confined = [(a, b) for a, b, r in zip(s3, s1, runs) if r["sigma3_target_kPa"] > 0]
-    try:  # (all at one sigma3: no envelope)
-        fit_confined = fit_mohr_coulomb(*zip(*confined), phi_floor=True) if len(confined) >= 2 else None
-    except ValueError:
-        fit_confined = None
+    # the paper's c and phi: the confined tests' circles alone (undrained strengths that fall
+    # within the packing's scatter give phi = 0 and c their mean undrained strength)
+    fit_confined = confined_envelope([(r["sigma3_target_kPa"], a, b) for a, b, r in zip(s3, s1, runs)])
     ucs = next((r["peak_deviator_kPa"] for r in runs if r["sigma3_target_kPa"] == 0), None)
     mc_ucs = mohr_coulomb_ucs(fit["c_kPa"], fit["phi_deg"])
     summary = {"soil": os.path.relpath(os.path.abspath(args.soil), ROOT), "radius_m": args.radius, "seed": args.seed,

@@ -10,7 +10,7 @@ import math
 import os
 
 from ..io.cli import Parser, UserError, refuse, run_main
-from .triaxial import fit_mohr_coulomb, mohr_coulomb_ucs, read_curve, summarize
+from .triaxial import confined_envelope, mean_sd, mohr_coulomb_ucs, read_curve, summarize
 
 TOOL = "triaxial_scatter.py"
 # the calibration's tolerances (joint_calibration): relative for the peak and c, degrees for phi
@@ -34,18 +34,13 @@ def packing_numbers(run, window):
     peak, c and phi of the confined circles (as the calibration's), the confined peaks."""
     tests = sigma3_folders(run)
     s = {k: summarize(read_curve(f), peak_window=window) for k, f in sorted(tests.items())}
-    confined = [(s[k]["sigma3_at_peak_kPa"], s[k]["sigma1_at_peak_kPa"]) for k in s if k > 0]
-    f = fit_mohr_coulomb(*zip(*confined), phi_floor=True)
+    f = confined_envelope([(k, s[k]["sigma3_at_peak_kPa"], s[k]["sigma1_at_peak_kPa"]) for k in s])
+    if f is None:
+        raise ValueError(f"{run}: its confined tests stand at one confining stress, no envelope")
     peak = s[0.0]["peak_deviator_kPa"]
     return {"ucs_peak_kPa": peak, "c_kPa": f["c_kPa"], "phi_deg": f["phi_deg"],
             "mohr_coulomb_over_ucs": mohr_coulomb_ucs(f["c_kPa"], f["phi_deg"]) / peak,
             "confined_peaks_kPa": {f"{k:g}": s[k]["peak_deviator_kPa"] for k in s if k > 0}}
-
-
-def mean_sd(xs):
-    m = sum(xs) / len(xs)
-    sd = math.sqrt(sum((x - m) ** 2 for x in xs) / (len(xs) - 1)) if len(xs) > 1 else float("nan")
-    return m, sd
 
 
 def packings_needed(key, mean, sd):
