@@ -26,7 +26,8 @@
 # the soil pairs' mu, the tool's kept).
 # PACKING_POROSITY (default: the state fragment's, 0.40): the porosity the spheres' density
 # assumes (clay-soil --packing-porosity, docs/soil-properties.md), so that a preparation that
-# packs looser keeps the state's bulk density; COMPACTION_STRESS (Pa, default: none, the
+# packs looser keeps the state's bulk density, a number or a specimen's packing.txt (the
+# porosity its press reached); COMPACTION_STRESS (Pa, default: none, the
 # specimen pressed to the state's density): a preparation pressed to this stress instead, carried
 # by the calibrated fragment to the box and the bin; PACKINGS (default 1): packings every
 # candidate is tested on (calibrate_joint.py --packings), side by side; PEAK_WINDOW (default 0,
@@ -106,9 +107,13 @@ for p in ${STARTS:-} ${EXTRA_STARTS:-}; do
   extra="$extra --start $p"
 done
 porosity=${PACKING_POROSITY:-}
+if [ -f "$porosity" ]; then  # a specimen's packing.txt: the porosity its press reached
+  porosity=$(awk '{for (i = 1; i < NF; i++) if ($i == "porosity") {print $(i + 1); exit}}' "$porosity")
+  [ -n "$porosity" ] || { echo "calibrate-in-shear.sh: PACKING_POROSITY = $PACKING_POROSITY: the file names no porosity (a specimen's packing.txt does)" >&2; exit 2; }
+fi
 if [ -n "$porosity" ]; then
   awk -v x="$porosity" 'BEGIN {exit !(x ~ /^[0-9]*[.]?[0-9]+$/ && x + 0 >= 0.2 && x + 0 <= 0.6)}' ||
-    { echo "calibrate-in-shear.sh: PACKING_POROSITY = $porosity: the packing's porosity (-) must be in [0.2, 0.6]" >&2; exit 2; }
+    { echo "calibrate-in-shear.sh: PACKING_POROSITY = $PACKING_POROSITY: the packing's porosity (-) must be in [0.2, 0.6], it is $porosity" >&2; exit 2; }
   clay_soil=$(dirname "$exe")/clay-soil
   [ -x "$clay_soil" ] || { echo "calibrate-in-shear.sh: PACKING_POROSITY = $porosity: needs clay-soil beside EXE ($clay_soil: none)" >&2; exit 2; }
   command=$(sed -n 's/^# model clay parameters for .*, written by: clay-soil //p' "$soil")

@@ -28,6 +28,9 @@ def main():
     ceiling = os.path.join(ROOT, "bench", "core_ceiling.sh")
     cost = os.path.join(ROOT, "bench", "contact_cost.sh")
     build = os.path.dirname(exe)
+    packing_txt = os.path.join(work, "packing.txt")  # a specimen's, pressed too loose for a calibration
+    with open(packing_txt, "w") as f:
+        f.write("triaxial-specimen porosity 0.75 bulk_density_wet_g_cm3 0.9 bulk_density_dry_g_cm3 0.8\n")
     # (script, arguments, environment, the words the one line must hold)
     cases = [
         (calibrate, ["mud", out], {}, ["STATE = mud"]),
@@ -52,6 +55,9 @@ def main():
         # the state fragment's peratomtype property is not a pair parameter a search may move
         (calibrate, ["hard-dry", out], {"PARAMS": "youngsModulus=1e7:1e8:log"}, ["youngsModulus=1e7:1e8:log", "peratomtypepair"]),
         (calibrate, ["hard-dry", out], {"PACKING_POROSITY": "0.7"}, ["PACKING_POROSITY = 0.7", "[0.2, 0.6]"]),
+        (calibrate, ["hard-dry", out], {"PACKING_POROSITY": os.path.join(ROOT, "README.md")},
+         ["PACKING_POROSITY = " + os.path.join(ROOT, "README.md"), "names no porosity"]),
+        (calibrate, ["hard-dry", out], {"PACKING_POROSITY": packing_txt}, ["PACKING_POROSITY = " + packing_txt, "[0.2, 0.6], it is 0.75"]),
         (calibrate, ["hard-dry", out], {"COMPACTION_STRESS": "-4e5"}, ["COMPACTION_STRESS = -4e5", "> 0"]),
         (calibrate, ["hard-dry", out], {"PEAK_WINDOW": "0.05"}, ["PEAK_WINDOW = 0.05", "[0, 0.03]"]),
         (speed, [out], {"SOILS": "/nonexistent"}, ["SOILS = /nonexistent", "no such folder"]),
@@ -93,14 +99,20 @@ def main():
         f.write("#!/bin/sh\nexit 1\n")
     os.chmod(os.path.join(fake, "liggghts-clay"), 0o755)
     ran = os.path.join(work, "ran")
-    e = dict(os.environ, EXE=os.path.join(fake, "liggghts-clay"), PACKING_POROSITY="0.489",
+    # (the porosity read off a specimen's packing.txt)
+    specimen_txt = os.path.join(work, "specimen-packing.txt")
+    with open(specimen_txt, "w") as f:
+        f.write("triaxial-specimen porosity 0.489 bulk_density_wet_g_cm3 1.52 bulk_density_dry_g_cm3 1.38\n")
+    e = dict(os.environ, EXE=os.path.join(fake, "liggghts-clay"), PACKING_POROSITY=specimen_txt,
              PARAMS="clayBondTensileStrength=8e5:2e6:log coefficientFriction=0.01:0.15", BUDGET="4")
     p = subprocess.run(["sh", calibrate, "hard-dry", ran], capture_output=True, text=True, cwd=ROOT, env=e, timeout=300)
     inputs = os.path.join(ran, "joint", "inputs.json")
     soil = json.load(open(inputs)).get("soil") if os.path.exists(inputs) else None
-    check(p.returncode != 0 and soil == os.path.join(ran, "hard-dry.liggghts")
-          and os.path.exists(os.path.join(ran, "hard-dry.liggghts")),
-          f"PACKING_POROSITY=0.489: the calibration runs on the re-written fragment (it ran on {soil})")
+    rewritten = os.path.join(ran, "hard-dry.liggghts")
+    porosity_line = "variable clayPackingPorosity equal 0.489"
+    check(p.returncode != 0 and soil == rewritten and os.path.exists(rewritten)
+          and porosity_line in open(rewritten).read(),
+          f"PACKING_POROSITY=packing.txt (0.489): the calibration runs on the re-written fragment (it ran on {soil})")
     # the state fragment's own pair property (the soil's mu) passes the script's check and
     # reaches the calibration's: its budget line counts it among the free parameters
     e = dict(os.environ, EXE=exe, BUDGET="1", PARAMS="coefficientFriction=0.01:0.15 clayBondTensileStrength=8e5:2e6:log")
