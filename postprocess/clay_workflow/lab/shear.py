@@ -5,6 +5,7 @@ import math
 import os
 
 from ..io.deck_io import read_csv
+from .line_fit import least_squares_line
 
 
 def read_curve(folder):
@@ -40,25 +41,10 @@ def fit_mohr_coulomb(sigma, tau):
     """Least-squares line tau = c + sigma tan(phi) through (sigma, tau) in kPa.
     Returns c (kPa), phi (deg) and their standard errors (nan with fewer than
     three points), and R^2."""
-    n = len(sigma)
-    if n < 2 or n != len(tau):
-        raise ValueError(f"need at least two (sigma, tau) pairs, got {n} and {len(tau)}")
-    ms, mt = sum(sigma) / n, sum(tau) / n
-    sxx = sum((s - ms) ** 2 for s in sigma)
-    if sxx == 0:
-        raise ValueError("the normal stresses are all equal: no friction angle")
-    slope = sum((s - ms) * (t - mt) for s, t in zip(sigma, tau)) / sxx
-    c = mt - slope * ms
-    resid = [t - (c + slope * s) for s, t in zip(sigma, tau)]
-    sst = sum((t - mt) ** 2 for t in tau)
-    r2 = 1 - sum(r * r for r in resid) / sst if sst > 0 else 1.0
-    if n > 2:
-        s2 = sum(r * r for r in resid) / (n - 2)
-        se_slope = math.sqrt(s2 / sxx)
-        se_c = math.sqrt(s2 * (1.0 / n + ms * ms / sxx))
-        # phi = atan(slope): d phi / d slope = 1/(1 + slope^2)
-        se_phi = math.degrees(se_slope / (1 + slope * slope))
-    else:
-        se_c = se_phi = float("nan")
+    line = least_squares_line(sigma, tau, "(sigma, tau)", "normal stresses")
+    c, slope = line["a"], line["b"]
+    se_c = math.sqrt(line["var_a"])
+    # phi = atan(slope): d phi / d slope = 1/(1 + slope^2)
+    se_phi = math.degrees(math.sqrt(line["var_b"]) / (1 + slope * slope))
     return {"c_kPa": c, "phi_deg": math.degrees(math.atan(slope)), "c_se_kPa": se_c,
-            "phi_se_deg": se_phi, "r2": r2}
+            "phi_se_deg": se_phi, "r2": line["r2"]}

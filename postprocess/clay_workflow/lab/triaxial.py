@@ -5,6 +5,7 @@ import math
 import os
 
 from ..io.deck_io import read_csv
+from .line_fit import least_squares_line
 
 
 def read_curve(folder):
@@ -84,20 +85,13 @@ def fit_mohr_coulomb(sigma3, sigma1, phi_floor=False):
     with phi_floor the least-squares line under the constraint b >= 1, which is then b = 1:
     phi = 0 and c = mean(sigma1 - sigma3)/2, the undrained strength c_u of a phi_u = 0 soil
     (its standard error that of the mean, phi's nan; "phi_at_floor" True)."""
-    n = len(sigma3)
-    if n < 2 or n != len(sigma1):
-        raise ValueError(f"need at least two (sigma3, sigma1) pairs, got {n} and {len(sigma1)}")
-    m3, m1 = sum(sigma3) / n, sum(sigma1) / n
-    sxx = sum((s - m3) ** 2 for s in sigma3)
-    if sxx == 0:
-        raise ValueError("the confining stresses are all equal: no friction angle")
-    b = sum((s - m3) * (t - m1) for s, t in zip(sigma3, sigma1)) / sxx
-    a = m1 - b * m3
+    line = least_squares_line(sigma3, sigma1, "(sigma3, sigma1)", "confining stresses")
+    n, a, b = line["n"], line["a"], line["b"]
     if b < 1 and phi_floor:
         half = [(t - x) / 2 for x, t in zip(sigma3, sigma1)]
         c = sum(half) / n
         resid = [2 * (h - c) for h in half]
-        sst = sum((t - m1) ** 2 for t in sigma1)
+        sst = sum((t - line["mean_y"]) ** 2 for t in sigma1)
         se_c = math.sqrt(sum(r * r for r in resid) / (n - 1) / n) / 2 if n > 1 else float("nan")
         return {"c_kPa": c, "phi_deg": 0.0, "c_se_kPa": se_c, "phi_se_deg": float("nan"),
                 "r2": 1 - sum(r * r for r in resid) / sst if sst > 0 else 1.0,
@@ -105,25 +99,16 @@ def fit_mohr_coulomb(sigma3, sigma1, phi_floor=False):
     if b < 1:
         raise ValueError(f"the strength falls with the confining stress (sigma1 = {a:.4g} + {b:.4g} sigma3): "
                          "no friction angle")
-    sin_phi = (b - 1) / (b + 1)
-    phi = math.asin(sin_phi)
+    phi = math.asin((b - 1) / (b + 1))
     c = a / (2 * math.sqrt(b))
-    resid = [t - (a + b * s) for s, t in zip(sigma3, sigma1)]
-    sst = sum((t - m1) ** 2 for t in sigma1)
-    r2 = 1 - sum(r * r for r in resid) / sst if sst > 0 else 1.0
-    if n > 2:
-        s2 = sum(r * r for r in resid) / (n - 2)
-        var_b = s2 / sxx
-        var_a = s2 * (1.0 / n + m3 * m3 / sxx)
-        cov_ab = -m3 * s2 / sxx
-        # d phi/d b = 1/((b + 1) sqrt(b)); d c/d a = 1/(2 sqrt b), d c/d b = -a/(4 b^1.5)
-        se_phi = math.degrees(math.sqrt(var_b) / ((b + 1) * math.sqrt(b)))
-        ga, gb = 1 / (2 * math.sqrt(b)), -a / (4 * b ** 1.5)
-        se_c = math.sqrt(max(0.0, ga * ga * var_a + gb * gb * var_b + 2 * ga * gb * cov_ab))
-    else:
-        se_c = se_phi = float("nan")
+    # the delta method: d phi/d b = 1/((b + 1) sqrt(b)); d c/d a = 1/(2 sqrt b), d c/d b = -a/(4 b^1.5)
+    # (nan with two circles: the line's variances are)
+    se_phi = math.degrees(math.sqrt(line["var_b"]) / ((b + 1) * math.sqrt(b)))
+    ga, gb = 1 / (2 * math.sqrt(b)), -a / (4 * b ** 1.5)
+    var_c = ga * ga * line["var_a"] + gb * gb * line["var_b"] + 2 * ga * gb * line["cov_ab"]
+    se_c = math.sqrt(max(0.0, var_c)) if var_c == var_c else float("nan")
     return {"c_kPa": c, "phi_deg": math.degrees(phi), "c_se_kPa": se_c, "phi_se_deg": se_phi,
-            "r2": r2, "intercept_kPa": a, "slope": b, "phi_at_floor": False}
+            "r2": line["r2"], "intercept_kPa": a, "slope": b, "phi_at_floor": False}
 
 
 def mohr_coulomb_ucs(c_kpa, phi_deg):
