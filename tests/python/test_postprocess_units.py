@@ -241,6 +241,31 @@ class TriaxialMohrCoulomb(unittest.TestCase):
         self.assertFalse(triaxial.summarize(rising)["failed"])
 
 
+class ConfinedEnvelope(unittest.TestCase):
+    def test_the_unconfined_circle_is_left_out(self):
+        # confined circles on sigma1 = 100 + 3 sigma3 (phi 30 deg, c = 100 / (2 sqrt 3)); the
+        # unconfined one far off that line does not move the fit
+        circles = [(0.0, 0.0, 40.0)] + [(s, s, 100.0 + 3.0 * s) for s in (50.0, 70.0, 100.0)]
+        f = triaxial.confined_envelope(circles)
+        self.assertAlmostEqual(f["phi_deg"], 30.0, places=9)
+        self.assertAlmostEqual(f["c_kPa"], 100.0 / (2 * math.sqrt(3.0)), places=9)
+
+    def test_no_envelope_from_one_confining_stress(self):
+        self.assertIsNone(triaxial.confined_envelope([(0.0, 0.0, 40.0), (50.0, 50.0, 200.0)]))
+        self.assertIsNone(triaxial.confined_envelope([(50.0, 50.0, 200.0), (50.0, 50.0, 210.0)]))
+
+    def test_strength_that_falls_is_the_undrained_floor(self):
+        f = triaxial.confined_envelope([(50.0, 50.0, 350.0), (100.0, 100.0, 390.0)])
+        self.assertTrue(f["phi_at_floor"])
+        self.assertAlmostEqual(f["c_kPa"], (300.0 + 290.0) / 4, places=9)
+
+    def test_mean_and_sample_standard_deviation(self):
+        m, sd = triaxial.mean_sd([1.0, 2.0, 3.0, 6.0])
+        self.assertAlmostEqual(m, 3.0, places=12)
+        self.assertAlmostEqual(sd, math.sqrt((4 + 1 + 0 + 9) / 3), places=12)
+        self.assertTrue(math.isnan(triaxial.mean_sd([5.0])[1]))
+
+
 class TriaxialCellWalls(unittest.TestCase):
     """The smooth cell: the wall type's friction and cohesion are 0, the soil's as the fragments
     in effect give them (a calibration fragment's fix replaces the soil fragment's)."""
