@@ -115,9 +115,9 @@ if [ -n "$porosity" ]; then
   awk -v x="$porosity" 'BEGIN {exit !(x ~ /^[0-9]*[.]?[0-9]+$/ && x + 0 >= 0.2 && x + 0 <= 0.6)}' ||
     { echo "calibrate-in-shear.sh: PACKING_POROSITY = $PACKING_POROSITY: the packing's porosity (-) must be in [0.2, 0.6], it is $porosity" >&2; exit 2; }
   clay_soil=$(dirname "$exe")/clay-soil
-  [ -x "$clay_soil" ] || { echo "calibrate-in-shear.sh: PACKING_POROSITY = $porosity: needs clay-soil beside EXE ($clay_soil: none)" >&2; exit 2; }
+  [ -x "$clay_soil" ] || { echo "calibrate-in-shear.sh: PACKING_POROSITY = $PACKING_POROSITY: needs clay-soil beside EXE ($clay_soil: none)" >&2; exit 2; }
   command=$(sed -n 's/^# model clay parameters for .*, written by: clay-soil //p' "$soil")
-  [ -n "$command" ] || { echo "calibrate-in-shear.sh: PACKING_POROSITY = $porosity: $soil names no clay-soil command" >&2; exit 2; }
+  [ -n "$command" ] || { echo "calibrate-in-shear.sh: PACKING_POROSITY = $PACKING_POROSITY: $soil names no clay-soil command" >&2; exit 2; }
 fi
 stress=${COMPACTION_STRESS:-}
 if [ -n "$stress" ]; then
