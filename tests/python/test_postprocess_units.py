@@ -138,18 +138,21 @@ class TriaxialScatter(unittest.TestCase):
     mean and sample standard deviation, and the packings a calibration needs."""
 
     @staticmethod
-    def write_run(folder, c, phi):
+    def write_run(folder, c, phi, walls=1.0):
+        """Three tests of an exact Mohr-Coulomb material; the side walls hold `walls` times
+        the cell pressure (1: drained)."""
         n = math.tan(math.radians(45 + phi / 2))
         for s3 in (0, 50, 100):
             q_f = s3 * (n * n - 1) + 2 * c * n  # sigma1 - sigma3 at failure
             d = os.path.join(folder, f"sigma3_{s3}")
             os.makedirs(d)
+            lateral = walls * s3
             with open(os.path.join(d, "triaxial_raw.csv"), "w") as f:
                 f.write("axial_strain,deviator_kPa,volumetric_strain,sigma1_kPa,sigma_x_kPa,sigma_y_kPa,time_s\n")
                 for k in range(101):
                     e = 0.001 * k
                     q = min(q_f, q_f * e / 0.02)
-                    f.write(f"{e},{q},0,{s3 + q},{s3},{s3},{e}\n")
+                    f.write(f"{e},{q},0,{lateral + q},{lateral},{lateral},{e}\n")
 
     def test_three_packings(self):
         from clay_workflow.lab import triaxial_scatter as ts
@@ -172,6 +175,21 @@ class TriaxialScatter(unittest.TestCase):
             with self.assertRaises(cli.UserError) as e:
                 ts.parse(runs + ["--windows", "0.1", "--out", os.path.join(tmp, "out")])
             self.assertIn("--windows = 0.1", str(e.exception))
+
+    def test_an_undrained_run_stands_at_the_cell_pressure(self):
+        # walls that held half the cell pressure (the effective stress of an undrained test):
+        # the circles are read at the cell pressure, so the envelope is the material's
+        from clay_workflow.lab import triaxial_scatter as ts
+        with tempfile.TemporaryDirectory() as tmp:
+            run = os.path.join(tmp, "seed0")
+            self.write_run(run, 100.0, 10.0, walls=0.5)
+            drained = ts.packing_numbers(run, 0.0)
+            with open(os.path.join(run, "summary.json"), "w") as f:
+                json.dump({"drainage": "undrained"}, f)
+            undrained = ts.packing_numbers(run, 0.0)
+            self.assertAlmostEqual(undrained["c_kPa"], 100.0, places=6)
+            self.assertAlmostEqual(undrained["phi_deg"], 10.0, places=6)
+            self.assertGreater(drained["phi_deg"], 15.0)  # the same peaks over half the stress
 
 
 class TriaxialMohrCoulomb(unittest.TestCase):

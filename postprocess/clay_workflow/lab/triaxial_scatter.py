@@ -29,12 +29,28 @@ def sigma3_folders(run):
     return out
 
 
+def drainage(run):
+    """The drainage of a triaxial run folder as its summary.json records it (postprocess/
+    triaxial.py --drainage); drained where the folder has none."""
+    path = os.path.join(run, "summary.json")
+    if not os.path.isfile(path):
+        return "drained"
+    with open(path, encoding="utf-8") as f:
+        return json.load(f).get("drainage", "drained")
+
+
 def packing_numbers(run, window):
     """One packing's numbers with the peaks read over `window` of axial strain: the unconfined
-    peak, c and phi of the confined circles (as the calibration's), the confined peaks."""
+    peak, c and phi of the confined circles (as the calibration's), the confined peaks. The
+    circles of an undrained run stand at the cell pressure, the total stress (the walls hold
+    the effective one), as triaxial.py's analysis puts them."""
     tests = sigma3_folders(run)
     s = {k: summarize(read_curve(f), peak_window=window) for k, f in sorted(tests.items())}
-    f = confined_envelope([(k, s[k]["sigma3_at_peak_kPa"], s[k]["sigma1_at_peak_kPa"]) for k in s])
+    if drainage(run) == "undrained":
+        circles = [(k, k, k + s[k]["peak_deviator_kPa"]) for k in s]
+    else:
+        circles = [(k, s[k]["sigma3_at_peak_kPa"], s[k]["sigma1_at_peak_kPa"]) for k in s]
+    f = confined_envelope(circles)
     if f is None:
         raise ValueError(f"{run}: its confined tests stand at one confining stress, no envelope")
     peak = s[0.0]["peak_deviator_kPa"]
