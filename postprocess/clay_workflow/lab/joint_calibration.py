@@ -167,7 +167,8 @@ class Candidates:
             return
         # at most --jobs packings at once, the jobs shared among them; the packings of a last
         # round that is not full share them among fewer (5 packings on 2 jobs: four with one
-        # job each, two at a time, then the fifth with both)
+        # job each, two at a time, then the fifth with both; it starts when a thread is free,
+        # so it may share the cores with the fourth's last tests for a while)
         workers = min(len(todo), self.args.jobs)
         last = len(todo) % workers
         jobs = {s: max(1, self.args.jobs // (last if last and k >= len(todo) - last else workers))

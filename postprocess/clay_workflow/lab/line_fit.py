@@ -6,7 +6,7 @@ import math
 
 def least_squares_line(x, y, points, stresses):
     """The line y = a + b x through the points (x, y): {"a", "b", "var_a", "var_b", "cov_ab"
-    (nan with two points: no residual left), "r2", "resid", "n", "mean_x", "mean_y"}.
+    (nan with two points: no residual left), "r2", "n", "mean_y"}.
     `points` and `stresses` name the pairs and the x values in the errors: fewer than two
     pairs, or every x alike (no slope), are a ValueError."""
     n = len(x)
@@ -26,5 +26,4 @@ def least_squares_line(x, y, points, stresses):
         var_b, var_a, cov_ab = s2 / sxx, s2 * (1.0 / n + mx * mx / sxx), -mx * s2 / sxx
     else:
         var_a = var_b = cov_ab = float("nan")
-    return {"a": a, "b": b, "var_a": var_a, "var_b": var_b, "cov_ab": cov_ab, "r2": r2, "resid": resid,
-            "n": n, "mean_x": mx, "mean_y": my}
+    return {"a": a, "b": b, "var_a": var_a, "var_b": var_b, "cov_ab": cov_ab, "r2": r2, "n": n, "mean_y": my}

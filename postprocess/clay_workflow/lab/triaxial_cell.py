@@ -132,24 +132,34 @@ def test_dir(out, sigma3):
     return os.path.join(out, f"sigma3_{sigma3 / 1000:g}")
 
 
+def specimen_done(out):
+    """Whether the run folder `out` holds a prepared specimen (its log's last line and restart)."""
+    spec_dir = os.path.join(out, "specimen")
+    return finished(spec_dir, "triaxial: specimen prepared") and \
+        os.path.exists(os.path.join(spec_dir, "specimen.restart"))
+
+
+def test_done(out, sigma3):
+    """Whether the test of the run folder `out` at sigma3 (Pa) has finished."""
+    return finished(test_dir(out, sigma3), "triaxial: done")
+
+
 def tests_finished(out, sigma3s):
     """True when the specimen of the run folder `out` and its tests at every sigma3 (Pa) are
     done: run() then only analyses them."""
-    return finished(os.path.join(out, "specimen"), "triaxial: specimen prepared") and \
-        all(finished(test_dir(out, s3), "triaxial: done") for s3 in sigma3s)
+    return specimen_done(out) and all(test_done(out, s3) for s3 in sigma3s)
 
 
 def run_all(args):
     spec_dir = os.path.join(args.out, "specimen")
-    if not finished(spec_dir, "triaxial: specimen prepared") or \
-            not os.path.exists(os.path.join(spec_dir, "specimen.restart")):
+    if not specimen_done(args.out):
         print(f"triaxial: preparing the specimen in {spec_dir}", flush=True)
         liggghts(args, spec_dir, dict(common_variables(args), out=os.path.abspath(spec_dir), test=0))
     restart = os.path.abspath(os.path.join(spec_dir, "specimen.restart"))
 
     def one(sigma3):
         folder = test_dir(args.out, sigma3)
-        if finished(folder, "triaxial: done"):
+        if test_done(args.out, sigma3):
             return folder
         print(f"triaxial: testing at sigma3 = {sigma3 / 1000:g} kPa in {folder}", flush=True)
         liggghts(args, folder, dict(common_variables(args), out=os.path.abspath(folder), sigma3=sigma3,
@@ -161,28 +171,34 @@ def run_all(args):
         return list(pool.map(one, args.sigma3))
 
 
+def read_test(folder, sigma3, drainage, peak_window):
+    """One test's numbers (triaxial.summarize over `peak_window`) with its Mohr circle at the
+    peak in total stresses: sigma3 (Pa) the cell was asked for, `drainage` the series'. The
+    unconfined test has no walls (its lateral stress is zero by construction, its volume not
+    measured); in an undrained test the walls measure the effective lateral stress, the total
+    one is the cell pressure, the difference the excess pore pressure a saturated specimen
+    would carry."""
+    s = summarize(read_curve(folder), peak_window=peak_window)
+    s["sigma3_target_kPa"] = sigma3 / 1000
+    s["sigma3_effective_at_peak_kPa"] = s["sigma3_at_peak_kPa"]
+    s["pore_pressure_at_peak_kPa"] = 0.0
+    if sigma3 == 0:
+        s["sigma3_at_peak_kPa"], s["sigma1_at_peak_kPa"] = 0.0, s["peak_deviator_kPa"]
+        s["sigma3_effective_at_peak_kPa"] = 0.0
+        for k in ("volumetric_strain_at_peak", "volumetric_strain_end", "largest_compaction", "sigma3_deviation"):
+            s[k] = None
+    elif drainage == "undrained":
+        s["sigma3_at_peak_kPa"] = sigma3 / 1000
+        s["sigma1_at_peak_kPa"] = sigma3 / 1000 + s["peak_deviator_kPa"]
+        s["pore_pressure_at_peak_kPa"] = sigma3 / 1000 - s["sigma3_effective_at_peak_kPa"]
+        s["sigma3_deviation"] = None  # sigma3 is not what the walls hold
+    return s
+
+
 def analyse(args, folders):
     variables, _ = read_fragment(args.soil)
     c_t, phi_t = variables["clayCohesionUpperKPa"], variables["clayFrictionAngleUpperDeg"]
-    runs = []
-    for sigma3, folder in zip(args.sigma3, folders):
-        s = summarize(read_curve(folder), peak_window=args.peak_window)
-        s["sigma3_target_kPa"] = sigma3 / 1000
-        s["sigma3_effective_at_peak_kPa"] = s["sigma3_at_peak_kPa"]
-        s["pore_pressure_at_peak_kPa"] = 0.0
-        if sigma3 == 0:  # no walls: the lateral stress is zero by construction, the volume not measured
-            s["sigma3_at_peak_kPa"], s["sigma1_at_peak_kPa"] = 0.0, s["peak_deviator_kPa"]
-            s["sigma3_effective_at_peak_kPa"] = 0.0
-            for k in ("volumetric_strain_at_peak", "volumetric_strain_end", "largest_compaction", "sigma3_deviation"):
-                s[k] = None
-        elif args.drainage == "undrained":
-            # the walls measure the effective lateral stress; the total one is the cell pressure,
-            # the difference the excess pore pressure a saturated specimen would carry
-            s["sigma3_at_peak_kPa"] = sigma3 / 1000
-            s["sigma1_at_peak_kPa"] = sigma3 / 1000 + s["peak_deviator_kPa"]
-            s["pore_pressure_at_peak_kPa"] = sigma3 / 1000 - s["sigma3_effective_at_peak_kPa"]
-            s["sigma3_deviation"] = None  # sigma3 is not what the walls hold
-        runs.append(s)
+    runs = [read_test(folder, sigma3, args.drainage, args.peak_window) for sigma3, folder in zip(args.sigma3, folders)]
     s3 = [r["sigma3_at_peak_kPa"] for r in runs]
     s1 = [r["sigma1_at_peak_kPa"] for r in runs]
     fit = fit_mohr_coulomb(s3, s1)

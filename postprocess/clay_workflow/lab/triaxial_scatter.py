@@ -10,7 +10,8 @@ import math
 import os
 
 from ..io.cli import Parser, UserError, refuse, run_main
-from .triaxial import confined_envelope, mean_sd, mohr_coulomb_ucs, read_curve, summarize
+from .triaxial import confined_envelope, mean_sd, mohr_coulomb_ucs
+from .triaxial_cell import read_test
 
 TOOL = "triaxial_scatter.py"
 # the calibration's tolerances (joint_calibration): relative for the peak and c, degrees for phi
@@ -41,16 +42,12 @@ def drainage(run):
 
 def packing_numbers(run, window):
     """One packing's numbers with the peaks read over `window` of axial strain: the unconfined
-    peak, c and phi of the confined circles (as the calibration's), the confined peaks. The
-    circles of an undrained run stand at the cell pressure, the total stress (the walls hold
-    the effective one), as triaxial.py's analysis puts them."""
-    tests = sigma3_folders(run)
-    s = {k: summarize(read_curve(f), peak_window=window) for k, f in sorted(tests.items())}
-    if drainage(run) == "undrained":
-        circles = [(k, k, k + s[k]["peak_deviator_kPa"]) for k in s]
-    else:
-        circles = [(k, s[k]["sigma3_at_peak_kPa"], s[k]["sigma1_at_peak_kPa"]) for k in s]
-    f = confined_envelope(circles)
+    peak, c and phi of the confined circles (as the calibration's), the confined peaks; every
+    test read as triaxial.py's analysis reads it (triaxial_cell.read_test: an undrained run's
+    circles at the cell pressure)."""
+    kind = drainage(run)
+    s = {k: read_test(f, k * 1000, kind, window) for k, f in sorted(sigma3_folders(run).items())}
+    f = confined_envelope([(k, s[k]["sigma3_at_peak_kPa"], s[k]["sigma1_at_peak_kPa"]) for k in s])
     if f is None:
         raise ValueError(f"{run}: its confined tests stand at one confining stress, no envelope")
     peak = s[0.0]["peak_deviator_kPa"]
